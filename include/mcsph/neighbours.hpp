@@ -34,8 +34,9 @@ struct CellList {
 
 struct PairList {
   std::vector<PetscInt> i, j;
-  std::vector<Vec2>     x_build; // positions when the list was built
-  PetscReal             skin = 0.0;
+  std::vector<Vec2>     x_build; // positions of the owned particles when the list was built
+  PetscReal             skin    = 0.0;
+  PetscInt              npoints = 0; // points the list indexes: owned plus ghosts (halo.hpp)
 };
 
 // The pairs of the list that interact on one configuration (|x_ij| < 2 h_ij), compacted, with grad_i W_ij: every
@@ -52,6 +53,10 @@ PetscErrorCode     CellListBuild(const Domain &dom, PetscInt n, const Vec2 *x, C
 // All pairs i < j with |x_ij| < 2 h_ij + skin, h_ij = (h_i + h_j)/2 (the symmetric average where spacings differ).
 PetscErrorCode     PairListBuild(const Domain &dom, const CellList &cl, PetscInt n, const Vec2 *x, const PetscReal *h, PetscReal skin, PairList &pl);
 PetscErrorCode     PairListBuildBruteForce(const Domain &dom, PetscInt n, const Vec2 *x, const PetscReal *h, PetscReal skin, PairList &pl);
+// Drops the pairs of two ghosts (points >= nowned) and orders the rest by the particle ids (i the smaller, then
+// (pid_i, pid_j) ascending), so that every sum over a particle's neighbours runs in the same order whatever the
+// rank layout and the local numbering: N ranks then reproduce one rank's arithmetic.
+PetscErrorCode     PairListOrder(PairList &pl, PetscInt nowned, const PetscInt64 *pid);
 // True when some particle moved more than skin/2 since the list was built (then a pair could be missing).
 [[nodiscard]] bool PairListStale(const Domain &dom, const PairList &pl, PetscInt n, const Vec2 *x);
 PetscErrorCode     PairGeometryCompute(const Domain &dom, const PairList &pl, const Vec2 *x, const PetscReal *h, PairGeometry &g);

@@ -5,6 +5,7 @@
 #include <vector>
 #include <petscdmswarm.h>
 #include <petscts.h>
+#include "mcsph/halo.hpp"
 #include "mcsph/material.hpp"
 #include "mcsph/neighbours.hpp"
 #include "mcsph/strength.hpp"
@@ -35,7 +36,8 @@ struct Scheme {
   Vec2              g{0.0, 0.0};
 };
 
-// Per-particle quantities that live only within one step (not migrated).
+// Per-particle quantities that live only within one step (not migrated). The ones read at a neighbour (acc, divv,
+// dedt, L are accumulated there too and discarded) span owned plus ghost particles; xstart, rho_n, rate the owned.
 struct Scratch {
   std::vector<Vec2>      acc;    // accelerations of the current stage
   std::vector<PetscReal> divv;   // velocity divergence (Eq. 7)
@@ -70,6 +72,8 @@ struct _p_Sim {
   CellList               cells;
   PairList               pairs; // pairs on the geometry at the start of the step
   PairGeometry           geom_n, geom_star;
+  Halo                   halo;  // ghost particles of the other ranks (halo.hpp)
+  Ghosted                ghost; // owned plus ghost values of the fields read at a neighbour
   Scratch                scratch;
   Counters               counters;
   PetscReal              t_end     = 0.0; // time after first contact at which the run stops

@@ -55,8 +55,8 @@ struct Field {
 // Creates the DMDA cell DM over sim->domain and the PIC swarm with every field registered.
 PetscErrorCode SwarmCreate(_p_Sim *sim);
 // Appends n particles of one body with positions x and spacing dx (mass rho0 dx^2), state at rest in body
-// velocity; ids continue from *next_id.
-PetscErrorCode SwarmAddParticles(_p_Sim *sim, PetscInt body, PetscInt n, const Vec2 *x, const PetscReal *dx, PetscInt64 *next_id);
+// velocity; ids continue from *next_id, or are ids[k] when ids is given.
+PetscErrorCode SwarmAddParticles(_p_Sim *sim, PetscInt body, PetscInt n, const Vec2 *x, const PetscReal *dx, PetscInt64 *next_id, const PetscInt64 *ids = nullptr);
 PetscErrorCode SwarmGetLocalSize(_p_Sim *sim, PetscInt *n);
 PetscErrorCode SwarmGetSize(_p_Sim *sim, PetscInt *n);
 // Wraps periodic coordinates, removes (counting and reporting each, with its mass, momentum and energy) particles

@@ -3,6 +3,7 @@
 namespace mcsph {
 PetscClassId  MCSPH_CLASSID;
 PetscLogEvent MCSPH_Neighbours, MCSPH_Geometry, MCSPH_BodyForce, MCSPH_Deviatoric, MCSPH_Continuity, MCSPH_EOS, MCSPH_PressureCorrection, MCSPH_PositionUpdate, MCSPH_Energy, MCSPH_Jaumann, MCSPH_Plasticity, MCSPH_Migrate, MCSPH_StableStep, MCSPH_FiniteCheck, MCSPH_Monitor, MCSPH_Output;
+PetscLogEvent MCSPH_HaloBuild, MCSPH_HaloUpdate;
 
 PetscErrorCode LogRegisterAll()
 {
@@ -27,6 +28,8 @@ PetscErrorCode LogRegisterAll()
   PetscCall(PetscLogEventRegister("MCSPHFiniteCheck", MCSPH_CLASSID, &MCSPH_FiniteCheck));
   PetscCall(PetscLogEventRegister("MCSPHMonitor", MCSPH_CLASSID, &MCSPH_Monitor));
   PetscCall(PetscLogEventRegister("MCSPHOutput", MCSPH_CLASSID, &MCSPH_Output));
+  PetscCall(PetscLogEventRegister("MCSPHHaloBuild", MCSPH_CLASSID, &MCSPH_HaloBuild));
+  PetscCall(PetscLogEventRegister("MCSPHHaloUpdate", MCSPH_CLASSID, &MCSPH_HaloUpdate));
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

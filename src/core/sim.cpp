@@ -28,6 +28,7 @@ PetscErrorCode SimDestroy(Sim *sim)
   PetscFunctionBeginUser;
   if (!*sim) PetscFunctionReturn(0);
   PetscCall(MetricsDestroy(&(*sim)->metrics));
+  PetscCall(HaloDestroy(&(*sim)->halo));
   PetscCall(DMDestroy(&(*sim)->swarm));
   PetscCall(DMDestroy(&(*sim)->celldm));
   delete *sim;
@@ -123,12 +124,23 @@ PetscErrorCode SimSetUp(Sim sim)
   }
   sim->pairs.skin = sim->scheme.skin * hmax;
   PetscCall(SwarmCreate(sim));
-  // Rank 0 inserts every particle; the first migration distributes them over the cell DM.
+  PetscCall(HaloSetUp(sim, cmin));
+  // Each rank inserts the particles in its own region, with the id they have in the scene (migration moves a
+  // particle only to a neighbouring rank; the first migration settles those on a region edge).
   PetscCallMPI(MPI_Comm_rank(sim->comm, &rank));
   for (size_t b = 0; b < scene.bodies.size(); b++) {
-    const PetscInt n = (PetscInt)scene.particles[b].x.size();
-    if (!rank) PetscCall(SwarmAddParticles(sim, (PetscInt)b, n, scene.particles[b].x.data(), scene.particles[b].dx.data(), &next_id));
-    else next_id += n;
+    const PetscInt          n = (PetscInt)scene.particles[b].x.size();
+    std::vector<Vec2>       xs;
+    std::vector<PetscReal>  dxs;
+    std::vector<PetscInt64> ids;
+    for (PetscInt k = 0; k < n; k++) {
+      if (HaloOwnerOf(sim, scene.particles[b].x[k]) != rank) continue;
+      xs.push_back(scene.particles[b].x[k]);
+      dxs.push_back(scene.particles[b].dx[k]);
+      ids.push_back(next_id + k);
+    }
+    PetscCall(SwarmAddParticles(sim, (PetscInt)b, (PetscInt)xs.size(), xs.data(), dxs.data(), &next_id, ids.data()));
+    next_id += n;
   }
   PetscBool reordered;
   PetscCall(SwarmGetSize(sim, &sim->N0));

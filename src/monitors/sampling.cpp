@@ -55,25 +55,26 @@ PetscErrorCode SampleAtPoint(Sim sim, Vec2 xs, PetscInt b, PointSample *out)
 PetscErrorCode SmoothOverBody(Sim sim, PetscInt b, SmoothedQuantity q, std::vector<PetscReal> &out, std::vector<PetscReal> *support)
 {
   PetscInt               n;
-  Field<Vec2>            x;
-  Field<PetscReal>       m, rho, p, h;
-  Field<Stress>          S;
-  Field<PetscInt>        body;
   std::vector<PetscReal> num, den;
+  Ghosted               &gh = sim->ghost;
 
   PetscFunctionBeginUser;
   PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(x.Get(sim->swarm, field::x));
-  PetscCall(m.Get(sim->swarm, field::m));
-  PetscCall(rho.Get(sim->swarm, field::rho));
-  PetscCall(p.Get(sim->swarm, field::p));
-  PetscCall(h.Get(sim->swarm, field::h));
-  PetscCall(S.Get(sim->swarm, field::S));
-  PetscCall(body.Get(sim->swarm, field::body));
-  auto value = [&](PetscInt i) { return q == SmoothedQuantity::Pressure ? p[i] : S[i].xx - p[i]; };
-  num.assign(n, 0.0);
-  den.assign(n, 0.0);
-  for (PetscInt i = 0; i < n; i++) {
+  // The sums run over the pair list, owned and ghost particles (halo.hpp), with the current state (m, h, body are
+  // refreshed at every halo build).
+  PetscCall(HaloUpdateField(sim, field::x, gh.x));
+  PetscCall(HaloUpdateField(sim, field::rho, gh.rho));
+  PetscCall(HaloUpdateField(sim, field::p, gh.p));
+  PetscCall(HaloUpdateField(sim, field::S, gh.S));
+  const PetscInt nx = n + sim->halo.ng;
+  const auto    &x  = gh.x;
+  const auto    &S  = gh.S;
+  const auto    &m = gh.m, &rho = gh.rho, &p = gh.p, &h = gh.h;
+  const auto    &body  = gh.body;
+  auto           value = [&](PetscInt i) { return q == SmoothedQuantity::Pressure ? p[i] : S[i].xx - p[i]; };
+  num.assign(nx, 0.0);
+  den.assign(nx, 0.0);
+  for (PetscInt i = 0; i < nx; i++) {
     const PetscReal w = m[i] / rho[i] * KernelW(sim->scheme.kernel, 0.0, h[i]);
     num[i]            = w * value(i);
     den[i]            = w;
@@ -92,14 +93,10 @@ PetscErrorCode SmoothOverBody(Sim sim, PetscInt b, SmoothedQuantity q, std::vect
   }
   out.assign(n, 0.0);
   for (PetscInt i = 0; i < n; i++) out[i] = body[i] == b ? num[i] / den[i] : 0.0;
-  if (support) *support = den;
-  PetscCall(body.Restore());
-  PetscCall(S.Restore());
-  PetscCall(h.Restore());
-  PetscCall(p.Restore());
-  PetscCall(rho.Restore());
-  PetscCall(m.Restore());
-  PetscCall(x.Restore());
+  if (support) {
+    den.resize(n);
+    *support = den;
+  }
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

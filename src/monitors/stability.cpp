@@ -11,9 +11,9 @@ namespace mcsph {
 PetscErrorCode StabilityEvaluate(Sim sim, PetscInt *full_neighbours, StabilitySample *s)
 {
   PetscInt              n;
-  Field<Vec2>           x;
-  Field<PetscReal>      h, rho;
+  Field<PetscReal>      rho;
   Field<PetscInt>       body;
+  Ghosted              &gh = sim->ghost;
   std::vector<PetscInt> count;
   PetscReal             dmin2 = PETSC_MAX_REAL, rmax = 0.0, glob[2];
   PetscInt              cmax = 0, low = 0, red[2], gred[2];
@@ -21,11 +21,13 @@ PetscErrorCode StabilityEvaluate(Sim sim, PetscInt *full_neighbours, StabilitySa
 
   PetscFunctionBeginUser;
   PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(x.Get(sim->swarm, field::x));
-  PetscCall(h.Get(sim->swarm, field::h));
+  // Pairs over owned and ghost particles (halo.hpp) at the current positions; only the owned ends are counted.
+  PetscCall(HaloUpdateField(sim, field::x, gh.x));
+  const auto &x = gh.x;
+  const auto &h = gh.h;
   PetscCall(rho.Get(sim->swarm, field::rho));
   PetscCall(body.Get(sim->swarm, field::body));
-  count.assign(n, 0);
+  count.assign(n + sim->halo.ng, 0);
   const PairList &pl = sim->pairs;
   for (size_t k = 0; k < pl.i.size(); k++) {
     const PetscInt  i = pl.i[k], j = pl.j[k];
@@ -47,8 +49,6 @@ PetscErrorCode StabilityEvaluate(Sim sim, PetscInt *full_neighbours, StabilitySa
     if (4 * count[i] < *full_neighbours) low++;
   PetscCall(body.Restore());
   PetscCall(rho.Restore());
-  PetscCall(h.Restore());
-  PetscCall(x.Restore());
   red[0] = low;
   red[1] = n;
   PetscCallMPI(MPI_Allreduce(red, gred, 2, MPIU_INT, MPI_SUM, sim->comm));

@@ -80,7 +80,35 @@ PetscErrorCode PairListBuild(const Domain &dom, const CellList &cl, PetscInt n, 
     }
   }
   pl.x_build.assign(x, x + n);
-  pl.skin = skin;
+  pl.skin    = skin;
+  pl.npoints = n;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode PairListOrder(PairList &pl, PetscInt nowned, const PetscInt64 *pid)
+{
+  struct Key {
+    PetscInt64 a, b;
+    PetscInt   i, j;
+  };
+  std::vector<Key> keys;
+
+  PetscFunctionBeginUser;
+  keys.reserve(pl.i.size());
+  for (size_t k = 0; k < pl.i.size(); k++) {
+    PetscInt i = pl.i[k], j = pl.j[k];
+    if (i >= nowned && j >= nowned) continue; // both ghosts: their owners hold the pair
+    if (pid[i] > pid[j]) std::swap(i, j);
+    keys.push_back({pid[i], pid[j], i, j});
+  }
+  std::sort(keys.begin(), keys.end(), [](const Key &p, const Key &q) { return p.a < q.a || (p.a == q.a && p.b < q.b); });
+  pl.i.resize(keys.size());
+  pl.j.resize(keys.size());
+  for (size_t k = 0; k < keys.size(); k++) {
+    pl.i[k] = keys[k].i;
+    pl.j[k] = keys[k].j;
+  }
+  if ((PetscInt)pl.x_build.size() > nowned) pl.x_build.resize(nowned);
   PetscFunctionReturn(0);
 }
 
@@ -96,7 +124,8 @@ PetscErrorCode PairListBuildBruteForce(const Domain &dom, PetscInt n, const Vec2
         pl.j.push_back(q);
       }
   pl.x_build.assign(x, x + n);
-  pl.skin = skin;
+  pl.skin    = skin;
+  pl.npoints = n;
   PetscFunctionReturn(0);
 }
 
@@ -135,7 +164,7 @@ PetscErrorCode PairGeometryCompute(const Domain &dom, const PairList &pl, const 
   size_t       a  = 0;
 
   PetscFunctionBeginUser;
-  InverseH(h, pl.x_build.size(), g.inv_h);
+  InverseH(h, (size_t)pl.npoints, g.inv_h);
   g.i.resize(np);
   g.j.resize(np);
   g.gradW.resize(np);

@@ -9,8 +9,9 @@ namespace mcsph {
 PetscErrorCode StageContinuity(Sim sim, PetscReal dt)
 {
   PetscInt                n;
-  Field<Vec2>             vs;
-  Field<PetscReal>        m, rho;
+  Field<PetscReal>        rho;
+  const Ghosted          &gh    = sim->ghost; // v**, m and rho(t - dt) of owned and ghost particles (halo.hpp)
+  const auto             &vs    = gh.v_star;
   std::vector<PetscReal> &divv  = sim->scratch.divv;
   const PairGeometry     &g     = sim->scheme.predicted_geometry ? sim->geom_star : sim->geom_n;
   const PairGeometry     &pairs = sim->geom_n; // the interacting pairs (both geometries share them)
@@ -18,12 +19,11 @@ PetscErrorCode StageContinuity(Sim sim, PetscReal dt)
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_Continuity, 0, 0, 0, 0));
   PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(vs.Get(sim->swarm, field::v_star));
-  PetscCall(m.Get(sim->swarm, field::m));
+  const PetscInt nx = n + sim->halo.ng;
   PetscCall(rho.Get(sim->swarm, field::rho));
-  std::fill(divv.begin(), divv.begin() + n, 0.0);
+  std::fill(divv.begin(), divv.begin() + nx, 0.0);
   std::vector<PetscReal> &V = sim->scratch.vol;
-  for (PetscInt i = 0; i < n; i++) V[i] = m[i] / rho[i];
+  for (PetscInt i = 0; i < nx; i++) V[i] = gh.m[i] / gh.rho[i];
   for (size_t k = 0; k < pairs.i.size(); k++) {
     const PetscInt  i = pairs.i[k], j = pairs.j[k];
     const PetscReal d = Dot(vs[j] - vs[i], g.gradW[k]);
@@ -32,8 +32,6 @@ PetscErrorCode StageContinuity(Sim sim, PetscReal dt)
   }
   for (PetscInt i = 0; i < n; i++) rho[i] -= rho[i] * divv[i] * dt;
   PetscCall(rho.Restore());
-  PetscCall(m.Restore());
-  PetscCall(vs.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_Continuity, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

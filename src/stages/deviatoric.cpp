@@ -10,8 +10,9 @@ PetscErrorCode StageDeviatoric(Sim sim, PetscReal dt)
 {
   PetscInt            n;
   Field<Vec2>         x, vs, xs;
-  Field<PetscReal>    m, rho;
-  Field<Stress>       S;
+  const Ghosted      &gh = sim->ghost; // m, rho, S of owned and ghost particles (halo.hpp)
+  const auto         &m = gh.m, &rho = gh.rho;
+  const auto         &S     = gh.S;
   std::vector<Vec2>  &acc   = sim->scratch.acc;
   const PairGeometry &g     = sim->geom_n;
   const PairGeometry &pairs = sim->geom_n; // the interacting pairs (both geometries share them)
@@ -19,15 +20,13 @@ PetscErrorCode StageDeviatoric(Sim sim, PetscReal dt)
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_Deviatoric, 0, 0, 0, 0));
   PetscCall(SwarmGetLocalSize(sim, &n));
+  const PetscInt nx = n + sim->halo.ng;
   PetscCall(x.Get(sim->swarm, field::x));
   PetscCall(vs.Get(sim->swarm, field::v_star));
   PetscCall(xs.Get(sim->swarm, field::x_star));
-  PetscCall(m.Get(sim->swarm, field::m));
-  PetscCall(rho.Get(sim->swarm, field::rho));
-  PetscCall(S.Get(sim->swarm, field::S));
-  std::fill(acc.begin(), acc.begin() + n, Vec2{0.0, 0.0});
+  std::fill(acc.begin(), acc.begin() + nx, Vec2{0.0, 0.0});
   std::vector<Stress> &A = sim->scratch.Sr_n;
-  for (PetscInt i = 0; i < n; i++) A[i] = pair::ScaledStress(S[i], rho[i]);
+  for (PetscInt i = 0; i < nx; i++) A[i] = pair::ScaledStress(S[i], rho[i]);
   if (sim->scheme.strength) {
     for (size_t k = 0; k < pairs.i.size(); k++) {
       const PetscInt i = pairs.i[k], j = pairs.j[k];
@@ -40,9 +39,6 @@ PetscErrorCode StageDeviatoric(Sim sim, PetscReal dt)
     vs[i] = vs[i] + dt * acc[i];
     xs[i] = x[i] + dt * vs[i];
   }
-  PetscCall(S.Restore());
-  PetscCall(rho.Restore());
-  PetscCall(m.Restore());
   PetscCall(xs.Restore());
   PetscCall(vs.Restore());
   PetscCall(x.Restore());

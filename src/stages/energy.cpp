@@ -12,9 +12,10 @@ namespace mcsph {
 PetscErrorCode StageEnergy(Sim sim, PetscReal dt)
 {
   PetscInt                n;
-  Field<Vec2>             v, vp;
-  Field<PetscReal>        m, rho, p, e;
-  Field<Stress>           S;
+  Field<PetscReal>        e;
+  const Ghosted          &gh = sim->ghost; // m, v(t) and v(t - dt) of owned and ghost particles (halo.hpp)
+  const auto             &m  = gh.m;
+  const auto             &v = gh.v, &vp = gh.v_prev;
   std::vector<PetscReal> &dedt    = sim->scratch.dedt;
   std::vector<Vec2>      &vbar    = sim->scratch.acc; // free after the pressure correction
   const PairGeometry     &gn      = sim->geom_n;
@@ -24,15 +25,10 @@ PetscErrorCode StageEnergy(Sim sim, PetscReal dt)
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_Energy, 0, 0, 0, 0));
   PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(v.Get(sim->swarm, field::v));
-  PetscCall(vp.Get(sim->swarm, field::v_prev));
-  PetscCall(m.Get(sim->swarm, field::m));
-  PetscCall(rho.Get(sim->swarm, field::rho));
-  PetscCall(p.Get(sim->swarm, field::p));
+  const PetscInt nx = n + sim->halo.ng;
   PetscCall(e.Get(sim->swarm, field::e));
-  PetscCall(S.Get(sim->swarm, field::S));
-  for (PetscInt i = 0; i < n; i++) vbar[i] = centred ? 0.5 * (v[i] + vp[i]) : v[i];
-  std::fill(dedt.begin(), dedt.begin() + n, 0.0);
+  for (PetscInt i = 0; i < nx; i++) vbar[i] = centred ? 0.5 * (v[i] + vp[i]) : v[i];
+  std::fill(dedt.begin(), dedt.begin() + nx, 0.0);
   // S/rho^2 of the deviatoric force (S and rho at t - dt) and p/rho^2 of the pressure correction, as those stages
   // left them: each work term is the work of the force that was applied.
   const std::vector<Stress>    &A  = sim->scratch.Sr_n;
@@ -52,13 +48,7 @@ PetscErrorCode StageEnergy(Sim sim, PetscReal dt)
     dedt[j] += m[i] * w;
   }
   for (PetscInt i = 0; i < n; i++) e[i] += dt * dedt[i];
-  PetscCall(S.Restore());
   PetscCall(e.Restore());
-  PetscCall(p.Restore());
-  PetscCall(rho.Restore());
-  PetscCall(m.Restore());
-  PetscCall(vp.Restore());
-  PetscCall(v.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_Energy, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

@@ -9,9 +9,9 @@ namespace mcsph {
 PetscErrorCode StageJaumann(Sim sim, PetscReal dt)
 {
   PetscInt            n;
-  Field<Vec2>         v;
-  Field<PetscReal>    m, rho;
   Field<Stress>       S;
+  const Ghosted      &gh = sim->ghost; // v(t), m and rho* of owned and ghost particles (halo.hpp)
+  const auto         &v  = gh.v;
   Field<PetscInt>     body;
   std::vector<Grad2> &L     = sim->scratch.L;
   const PairGeometry &g     = sim->scheme.predicted_geometry ? sim->geom_star : sim->geom_n;
@@ -21,14 +21,12 @@ PetscErrorCode StageJaumann(Sim sim, PetscReal dt)
   if (!sim->scheme.strength) PetscFunctionReturn(0);
   PetscCall(PetscLogEventBegin(MCSPH_Jaumann, 0, 0, 0, 0));
   PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(v.Get(sim->swarm, field::v));
-  PetscCall(m.Get(sim->swarm, field::m));
-  PetscCall(rho.Get(sim->swarm, field::rho));
+  const PetscInt nx = n + sim->halo.ng;
   PetscCall(S.Get(sim->swarm, field::S));
   PetscCall(body.Get(sim->swarm, field::body));
-  std::fill(L.begin(), L.begin() + n, Grad2{0.0, 0.0, 0.0, 0.0});
+  std::fill(L.begin(), L.begin() + nx, Grad2{0.0, 0.0, 0.0, 0.0});
   std::vector<PetscReal> &V = sim->scratch.vol;
-  for (PetscInt i = 0; i < n; i++) V[i] = m[i] / rho[i];
+  for (PetscInt i = 0; i < nx; i++) V[i] = gh.m[i] / gh.rho[i];
   for (size_t k = 0; k < pairs.i.size(); k++) {
     const PetscInt i = pairs.i[k], j = pairs.j[k];
     const Vec2     dv = v[j] - v[i];
@@ -42,9 +40,6 @@ PetscErrorCode StageJaumann(Sim sim, PetscReal dt)
   }
   PetscCall(body.Restore());
   PetscCall(S.Restore());
-  PetscCall(rho.Restore());
-  PetscCall(m.Restore());
-  PetscCall(v.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_Jaumann, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

@@ -10,7 +10,8 @@ PetscErrorCode StagePressureCorrection(Sim sim, PetscReal dt)
 {
   PetscInt            n;
   Field<Vec2>         v, vs;
-  Field<PetscReal>    m, rho, p;
+  const Ghosted      &gh = sim->ghost; // m, rho* and P of owned and ghost particles (halo.hpp)
+  const auto         &m = gh.m, &rho = gh.rho, &p = gh.p;
   std::vector<Vec2>  &acc   = sim->scratch.acc;
   const PairGeometry &g     = sim->scheme.predicted_geometry ? sim->geom_star : sim->geom_n;
   const PairGeometry &pairs = sim->geom_n; // the interacting pairs (both geometries share them)
@@ -18,14 +19,12 @@ PetscErrorCode StagePressureCorrection(Sim sim, PetscReal dt)
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_PressureCorrection, 0, 0, 0, 0));
   PetscCall(SwarmGetLocalSize(sim, &n));
+  const PetscInt nx = n + sim->halo.ng;
   PetscCall(v.Get(sim->swarm, field::v));
   PetscCall(vs.Get(sim->swarm, field::v_star));
-  PetscCall(m.Get(sim->swarm, field::m));
-  PetscCall(rho.Get(sim->swarm, field::rho));
-  PetscCall(p.Get(sim->swarm, field::p));
-  std::fill(acc.begin(), acc.begin() + n, Vec2{0.0, 0.0});
+  std::fill(acc.begin(), acc.begin() + nx, Vec2{0.0, 0.0});
   std::vector<PetscReal> &pr = sim->scratch.pr;
-  for (PetscInt i = 0; i < n; i++) pr[i] = p[i] / (rho[i] * rho[i]);
+  for (PetscInt i = 0; i < nx; i++) pr[i] = p[i] / (rho[i] * rho[i]);
   for (size_t k = 0; k < pairs.i.size(); k++) {
     const PetscInt  i = pairs.i[k], j = pairs.j[k];
     const PetscReal b = pr[i] + pr[j]; // pair::PressureBracket with p/rho^2 precomputed
@@ -33,9 +32,6 @@ PetscErrorCode StagePressureCorrection(Sim sim, PetscReal dt)
     acc[j]            = acc[j] + (m[i] * b) * g.gradW[k];
   }
   for (PetscInt i = 0; i < n; i++) v[i] = vs[i] + dt * acc[i];
-  PetscCall(p.Restore());
-  PetscCall(rho.Restore());
-  PetscCall(m.Restore());
   PetscCall(vs.Restore());
   PetscCall(v.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_PressureCorrection, 0, 0, 0, 0));

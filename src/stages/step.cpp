@@ -5,68 +5,82 @@
 #include <cmath>
 #include "mcsph/stages.hpp"
 #include "mcsph/swarm.hpp"
+#include "mcsph/halo.hpp"
 #include "mcsph/log.hpp"
 
 namespace mcsph {
-static PetscErrorCode UpdateNeighbours(Sim sim, PetscInt n, const Vec2 *x, const PetscReal *h, PetscBool force, PetscBool *rebuilt)
+// The halo, cell list and pair list on the current positions, over the owned and ghost particles.
+PetscErrorCode SimBuildNeighbours(Sim sim)
 {
+  Ghosted &g = sim->ghost;
+
   PetscFunctionBeginUser;
-  *rebuilt = PETSC_FALSE;
-  if (force || PairListStale(sim->domain, sim->pairs, n, x)) {
-    *rebuilt = PETSC_TRUE;
-    PetscCall(PetscLogEventBegin(MCSPH_Neighbours, 0, 0, 0, 0));
-    PetscCall(CellListBuild(sim->domain, n, x, sim->cells));
-    PetscCall(PairListBuild(sim->domain, sim->cells, n, x, h, sim->pairs.skin, sim->pairs));
-    PetscCall(PetscLogEventEnd(MCSPH_Neighbours, 0, 0, 0, 0));
-  }
+  PetscCall(HaloBuild(sim));
+  PetscCall(PetscLogEventBegin(MCSPH_Neighbours, 0, 0, 0, 0));
+  const PetscInt nx = sim->halo.n + sim->halo.ng;
+  PetscCall(CellListBuild(sim->domain, nx, g.x.data(), sim->cells));
+  PetscCall(PairListBuild(sim->domain, sim->cells, nx, g.x.data(), g.h.data(), sim->pairs.skin, sim->pairs));
+  PetscCall(PairListOrder(sim->pairs, sim->halo.n, g.pid.data()));
+  PetscCall(PetscLogEventEnd(MCSPH_Neighbours, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode SimBuildNeighbours(Sim sim)
+// Collective. When some particle (on any rank) has moved more than half the skin since the pair list was built, the
+// particles migrate (periodic wrap, escapes, new owners) and the halo and pair list are rebuilt. Between two builds
+// no particle moves more than half the skin, so the list and the ghosts chosen at the build (within the kernel
+// support plus the skin of the rank's region) hold every pair that can interact, and migration can wait: the
+// schedule depends only on the particle motion, not on the rank layout.
+static PetscErrorCode UpdateNeighbours(Sim sim)
 {
-  PetscInt         n;
-  PetscBool        rebuilt;
-  Field<Vec2>      x;
-  Field<PetscReal> h;
+  PetscInt    n;
+  PetscBool   stale, stale_any, reordered;
+  Field<Vec2> x;
 
   PetscFunctionBeginUser;
   PetscCall(SwarmGetLocalSize(sim, &n));
   PetscCall(x.Get(sim->swarm, field::x));
-  PetscCall(h.Get(sim->swarm, field::h));
-  PetscCall(UpdateNeighbours(sim, n, x.data, h.data, PETSC_TRUE, &rebuilt));
-  PetscCall(h.Restore());
+  stale = PairListStale(sim->domain, sim->pairs, n, x.data) ? PETSC_TRUE : PETSC_FALSE;
   PetscCall(x.Restore());
+  PetscCall(MPIU_Allreduce(&stale, &stale_any, 1, MPIU_BOOL, MPI_LOR, sim->comm));
+  if (!stale_any) PetscFunctionReturn(0);
+  PetscCall(SwarmMigrate(sim, &reordered));
+  PetscCall(SimBuildNeighbours(sim));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
 {
-  PetscInt  n;
-  PetscBool reordered, rebuilt;
-  Scratch  &s = sim->scratch;
+  PetscInt n, nx;
+  Scratch &s = sim->scratch;
+  Ghosted &g = sim->ghost;
 
   PetscFunctionBeginUser;
+  PetscCall(UpdateNeighbours(sim));
   PetscCall(SwarmGetLocalSize(sim, &n));
-  s.acc.resize(n);
-  s.divv.resize(n);
-  s.dedt.resize(n);
-  s.L.resize(n);
+  nx = n + sim->halo.ng;
+  s.acc.resize(nx);
+  s.divv.resize(nx);
+  s.dedt.resize(nx);
+  s.L.resize(nx);
   s.xstart.resize(n);
   s.rho_n.resize(n);
-  s.vol.resize(n);
-  s.pr.resize(n);
-  s.Sr_n.resize(n);
+  s.vol.resize(nx);
+  s.pr.resize(nx);
+  s.Sr_n.resize(nx);
+  // Halo refresh for the geometry and the deviatoric step: r, v (as v(t - dt)), rho and S at t - dt.
+  PetscCall(HaloUpdateField(sim, field::x, g.x));
+  PetscCall(HaloUpdateField(sim, field::v, g.v_prev));
+  PetscCall(HaloUpdateField(sim, field::rho, g.rho));
+  PetscCall(HaloUpdateField(sim, field::S, g.S));
   {
     Field<Vec2>      x, v, vp;
-    Field<PetscReal> h, rho;
+    Field<PetscReal> rho;
     PetscCall(x.Get(sim->swarm, field::x));
     PetscCall(v.Get(sim->swarm, field::v));
     PetscCall(vp.Get(sim->swarm, field::v_prev));
-    PetscCall(h.Get(sim->swarm, field::h));
     PetscCall(rho.Get(sim->swarm, field::rho));
-    PetscCall(UpdateNeighbours(sim, n, x.data, h.data, PETSC_FALSE, &rebuilt));
     PetscCall(PetscLogEventBegin(MCSPH_Geometry, 0, 0, 0, 0));
-    PetscCall(PairGeometryCompute(sim->domain, sim->pairs, x.data, h.data, sim->geom_n));
+    PetscCall(PairGeometryCompute(sim->domain, sim->pairs, g.x.data(), g.h.data(), sim->geom_n));
     PetscCall(PetscLogEventEnd(MCSPH_Geometry, 0, 0, 0, 0));
     for (PetscInt i = 0; i < n; i++) {
       s.xstart[i] = x[i];
@@ -74,29 +88,30 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
       s.rho_n[i]  = rho[i];
     }
     PetscCall(rho.Restore());
-    PetscCall(h.Restore());
     PetscCall(vp.Restore());
     PetscCall(v.Restore());
     PetscCall(x.Restore());
   }
   PetscCall(StageBodyForce(sim, dt));
   PetscCall(StageDeviatoric(sim, dt));
+  // Halo refresh for r* and the continuity step: v** and r* of Eq. 23.
+  PetscCall(HaloUpdateField(sim, field::v_star, g.v_star));
+  PetscCall(HaloUpdateField(sim, field::x_star, g.x_star));
   if (sim->scheme.predicted_geometry) {
-    Field<Vec2>      xs;
-    Field<PetscReal> h;
-    PetscCall(xs.Get(sim->swarm, field::x_star));
-    PetscCall(h.Get(sim->swarm, field::h));
     // r* is one step's motion from r(t - dt): the pairs interacting there are those of r(t - dt) up to pairs
     // entering the support within the step, whose kernel gradient is negligible (PairGeometryUpdate).
     PetscCall(PetscLogEventBegin(MCSPH_Geometry, 0, 0, 0, 0));
-    PetscCall(PairGeometryUpdate(sim->domain, sim->geom_n, xs.data, h.data, sim->geom_star));
+    PetscCall(PairGeometryUpdate(sim->domain, sim->geom_n, g.x_star.data(), g.h.data(), sim->geom_star));
     PetscCall(PetscLogEventEnd(MCSPH_Geometry, 0, 0, 0, 0));
-    PetscCall(h.Restore());
-    PetscCall(xs.Restore());
   }
   PetscCall(StageContinuity(sim, dt));
   PetscCall(StageEOS(sim));
+  // Halo refresh for the pressure correction and the Jaumann rate: rho* (Eq. 24) and P (Eqs. 30-32).
+  PetscCall(HaloUpdateField(sim, field::rho, g.rho));
+  PetscCall(HaloUpdateField(sim, field::p, g.p));
   PetscCall(StagePressureCorrection(sim, dt));
+  // Halo refresh for the energy and the Jaumann rate: v(t) of Eq. 25.2.
+  PetscCall(HaloUpdateField(sim, field::v, g.v));
   PetscCall(StagePositionUpdate(sim, dt));
   PetscCall(StageEnergy(sim, dt));
   PetscCall(StageJaumann(sim, dt));
@@ -114,14 +129,15 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
     PetscCall(vp.Restore());
     PetscCall(v.Restore());
   }
-  sim->counters.pair_evaluations += (PetscLogDouble)(sim->geom_n.active + (sim->scheme.predicted_geometry ? sim->geom_star.active : 0));
+  {
+    // Pair evaluations as one rank counts them: a pair with a ghost end is held by both ranks, half each.
+    PetscInt cross = 0;
+    for (size_t k = 0; k < sim->geom_n.j.size(); k++) cross += sim->geom_n.j[k] >= n || sim->geom_n.i[k] >= n;
+    const PetscLogDouble per_pass = (PetscLogDouble)sim->geom_n.active - 0.5 * (PetscLogDouble)cross;
+    sim->counters.pair_evaluations += per_pass * (sim->scheme.predicted_geometry ? 2.0 : 1.0);
+  }
   PetscCall(StageCheckFinite(sim, t + dt, ok));
   if (!*ok) PetscFunctionReturn(0);
-  PetscCall(SwarmMigrate(sim, &reordered));
-  if (reordered) {
-    s.rate.clear(); // indexed by the old order
-    PetscCall(SimBuildNeighbours(sim));
-  }
   sim->counters.steps++;
   PetscFunctionReturn(0);
 }

@@ -10,10 +10,16 @@ PetscErrorCode SwarmCreate(_p_Sim *sim)
 {
   const Domain &dom = sim->domain;
 
+  PetscInt procs[2] = {PETSC_DECIDE, PETSC_DECIDE};
+
   PetscFunctionBeginUser;
+  // The rank layout is the DMDA's, or -da_processors_x/y (read here: the cell DM takes no other DMDA option, as its
+  // grid is the neighbour-cell grid).
+  PetscCall(PetscOptionsGetInt(NULL, NULL, "-da_processors_x", &procs[0], NULL));
+  PetscCall(PetscOptionsGetInt(NULL, NULL, "-da_processors_y", &procs[1], NULL));
   // The cell DM's elements are the neighbour cells: ncell elements need ncell + 1 vertices; stencil width 1 so the
   // ghost layer of a rank is one cell, the reach of a kernel support plus skin.
-  PetscCall(DMDACreate2d(sim->comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, dom.ncell[0] + 1, dom.ncell[1] + 1, PETSC_DECIDE, PETSC_DECIDE, 1, 1, NULL, NULL, &sim->celldm));
+  PetscCall(DMDACreate2d(sim->comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, dom.ncell[0] + 1, dom.ncell[1] + 1, procs[0], procs[1], 1, 1, NULL, NULL, &sim->celldm));
   PetscCall(DMSetUp(sim->celldm));
   PetscCall(DMDASetUniformCoordinates(sim->celldm, dom.lo[0], dom.hi[0], dom.lo[1], dom.hi[1], 0.0, 0.0));
   PetscCall(DMDASetElementType(sim->celldm, DMDA_ELEMENT_Q1));
@@ -55,7 +61,7 @@ PetscErrorCode SwarmGetSize(_p_Sim *sim, PetscInt *n)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode SwarmAddParticles(_p_Sim *sim, PetscInt b, PetscInt n, const Vec2 *xin, const PetscReal *dx, PetscInt64 *next_id)
+PetscErrorCode SwarmAddParticles(_p_Sim *sim, PetscInt b, PetscInt n, const Vec2 *xin, const PetscReal *dx, PetscInt64 *next_id, const PetscInt64 *ids)
 {
   PetscInt          n0;
   Field<Vec2>       x, v, vp, vs, xs;
@@ -93,7 +99,7 @@ PetscErrorCode SwarmAddParticles(_p_Sim *sim, PetscInt b, PetscInt n, const Vec2
     h[q]                 = sim->scheme.hdx * dx[k];
     S[q]                 = {0.0, 0.0, 0.0, 0.0};
     body[q]              = b;
-    pid[q]               = (*next_id)++;
+    pid[q]               = ids ? ids[k] : (*next_id)++;
   }
   PetscCall(pid.Restore());
   PetscCall(body.Restore());

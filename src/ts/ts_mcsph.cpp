@@ -75,11 +75,7 @@ PetscErrorCode TSCreateMCSPH(Sim sim, TS *ts)
   PetscReal        dt;
   TSType           type;
 
-  PetscMPIInt size;
-
   PetscFunctionBeginUser;
-  PetscCallMPI(MPI_Comm_size(sim->comm, &size));
-  PetscCheck(size == 1, sim->comm, PETSC_ERR_SUP, "mcsph runs on one rank for now: pair sums across ranks need the particle halo exchange, which is not written yet (got %d ranks)", (int)size);
   if (!registered) PetscCall(TSRegister("mcsph", TSCreate_MCSPH));
   registered = PETSC_TRUE;
   PetscCall(TSCreate(sim->comm, ts));

@@ -1,0 +1,104 @@
+#pragma once
+// The particle halo (src/parallel/halo.cpp): ghost copies of other ranks' particles that lie within one kernel
+// support of the largest h plus the pair-list skin of this rank's cell region, exchanged with a PetscSF whose roots
+// are the owned particles and whose leaves are the ghost slots. Ghost values live in extended arrays outside the
+// DMSwarm (index i < n: owned particle i of the swarm; n <= i < n + ng: ghost i - n), so they are never counted,
+// written or migrated.
+//
+// Ghost positions are not shifted by a period: every distance in mcsph goes through Domain::Separation (minimum
+// image), so a ghost keeps the coordinates of its owner and a pair across a periodic boundary sees bit for bit the
+// separation it has on one rank. With the pair list in particle-id order (PairListOrder) every sum over neighbours
+// is then taken in the same order on any number of ranks.
+#include <vector>
+#include <petscsf.h>
+#include "mcsph/vec2.hpp"
+
+namespace mcsph {
+struct _p_Sim;
+
+// The rectangle of cells one rank owns in the DMDA cell DM: the region DMSwarmMigrate places its particles in.
+struct Region {
+  PetscReal lo[2], hi[2];
+};
+
+struct Halo {
+  PetscSF               sf = nullptr; // roots: owned particles [0, n); leaves: ghost slots [0, ng) (extended n + k)
+  PetscInt              n = 0, ng = 0;
+  PetscMPIInt           rank = 0, size = 1;
+  PetscInt              nproc[2] = {1, 1}; // DMDA process grid; rank = px + py nproc[0]
+  std::vector<PetscInt> estart[2];         // first cell of each process column/row, and the cell count at the end
+  std::vector<Region>   regions;           // by rank
+  PetscReal             reach = 0.0;       // kernel support of the largest h plus the pair-list skin
+  std::vector<PetscInt> sends_per_rank;    // ghosts this rank provides to each rank (the last build)
+  MPI_Datatype          vec2 = MPI_DATATYPE_NULL, stress = MPI_DATATYPE_NULL;
+};
+
+// Extended per-particle arrays: [0, n) the owned values, [n, n + ng) the ghosts. m, h, body and pid are refreshed
+// when the halo is built (they do not change between builds); the rest when a stage needs them (SimStep).
+struct Ghosted {
+  std::vector<Vec2>       x, x_star, v, v_prev, v_star;
+  std::vector<PetscReal>  m, h, rho, p;
+  std::vector<Stress>     S;
+  std::vector<PetscInt>   body;
+  std::vector<PetscInt64> pid;
+};
+
+// Rank regions from the DMDA ownership ranges; checks every rank owns at least one cell in each direction (a cell is
+// at least one kernel support plus skin wide, so a ghost never has to come from beyond a neighbouring rank).
+PetscErrorCode HaloSetUp(_p_Sim *sim, PetscReal reach);
+// The rank whose region contains x (cells clamped to the domain, as the cell list does).
+PetscMPIInt    HaloOwnerOf(const _p_Sim *sim, Vec2 x);
+// Collective. After migration: selects the owned particles within reach of another rank's region (periodic images
+// and corners included), builds the SF and fills the constant extended fields (m, h, body, pid) and x.
+PetscErrorCode HaloBuild(_p_Sim *sim);
+PetscErrorCode HaloDestroy(Halo *halo);
+
+// Collective. Fills the ghost slots ext[n .. n + ng) from the owners' ext[0 .. n); bs items of type unit each.
+PetscErrorCode HaloBcast(const Halo &halo, MPI_Datatype unit, size_t itemsize, void *ext);
+
+template <class T>
+MPI_Datatype HaloUnit(const Halo &halo);
+template <>
+inline MPI_Datatype HaloUnit<PetscReal>(const Halo &)
+{
+  return MPIU_REAL;
+}
+template <>
+inline MPI_Datatype HaloUnit<Vec2>(const Halo &h)
+{
+  return h.vec2;
+}
+template <>
+inline MPI_Datatype HaloUnit<Stress>(const Halo &h)
+{
+  return h.stress;
+}
+template <>
+inline MPI_Datatype HaloUnit<PetscInt>(const Halo &)
+{
+  return MPIU_INT;
+}
+template <>
+inline MPI_Datatype HaloUnit<PetscInt64>(const Halo &)
+{
+  return MPIU_INT64;
+}
+
+// Collective. ext (resized to n + ng) gets the owned values of a per-particle array in [0, n) already; fills the
+// ghosts.
+template <class T>
+PetscErrorCode HaloUpdateArray(const Halo &halo, std::vector<T> &ext)
+{
+  PetscFunctionBeginUser;
+  PetscCheck((PetscInt)ext.size() >= halo.n + halo.ng, PETSC_COMM_SELF, PETSC_ERR_PLIB, "Extended array of %zu entries for %" PetscInt_FMT " owned and %" PetscInt_FMT " ghost particles", ext.size(), halo.n, halo.ng);
+  PetscCall(HaloBcast(halo, HaloUnit<T>(halo), sizeof(T), ext.data()));
+  PetscFunctionReturn(0);
+}
+
+// Collective. Copies swarm field fname into ext[0, n) and fills the ghosts: the halo refresh a stage asks for.
+PetscErrorCode HaloUpdateField(_p_Sim *sim, const char fname[], std::vector<Vec2> &ext);
+PetscErrorCode HaloUpdateField(_p_Sim *sim, const char fname[], std::vector<PetscReal> &ext);
+PetscErrorCode HaloUpdateField(_p_Sim *sim, const char fname[], std::vector<Stress> &ext);
+PetscErrorCode HaloUpdateField(_p_Sim *sim, const char fname[], std::vector<PetscInt> &ext);
+PetscErrorCode HaloUpdateField(_p_Sim *sim, const char fname[], std::vector<PetscInt64> &ext);
+} // namespace mcsph

@@ -1,0 +1,212 @@
+// Particle halo over PetscSF (see halo.hpp).
+#include <algorithm>
+#include <cmath>
+#include <petscdmda.h>
+#include "mcsph/halo.hpp"
+#include "mcsph/log.hpp"
+#include "mcsph/sim.hpp"
+#include "mcsph/swarm.hpp"
+
+namespace mcsph {
+PetscErrorCode HaloSetUp(_p_Sim *sim, PetscReal reach)
+{
+  Halo           &halo = sim->halo;
+  const Domain   &dom  = sim->domain;
+  const PetscInt *lv[2];
+  PetscInt        m, n;
+
+  PetscFunctionBeginUser;
+  halo.reach = reach;
+  PetscCallMPI(MPI_Comm_rank(sim->comm, &halo.rank));
+  PetscCallMPI(MPI_Comm_size(sim->comm, &halo.size));
+  PetscCall(DMDAGetInfo(sim->celldm, NULL, NULL, NULL, NULL, &m, &n, NULL, NULL, NULL, NULL, NULL, NULL, NULL));
+  PetscCall(DMDAGetOwnershipRanges(sim->celldm, &lv[0], &lv[1], NULL));
+  halo.nproc[0] = m;
+  halo.nproc[1] = n;
+  // The cell DM has ncell + 1 vertices per direction. A process column owning vertices [vs, ve) places the particles
+  // of cells [vs - 1, ve - 1) (cells [0, ve - 1) for the first), as DMDA's point location does.
+  for (int d = 0; d < 2; d++) {
+    PetscInt vs = 0;
+    halo.estart[d].assign(halo.nproc[d] + 1, 0);
+    for (PetscInt k = 0; k < halo.nproc[d]; k++) {
+      halo.estart[d][k] = k == 0 ? 0 : vs - 1;
+      vs += lv[d][k];
+    }
+    halo.estart[d][halo.nproc[d]] = dom.ncell[d];
+    for (PetscInt k = 0; k < halo.nproc[d]; k++) {
+      const PetscInt cells = halo.estart[d][k + 1] - halo.estart[d][k];
+      PetscCheck(cells >= 1, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "Rank region thinner than one kernel support: process %s %" PetscInt_FMT " of %" PetscInt_FMT " owns %" PetscInt_FMT " of the %" PetscInt_FMT " neighbour cells (each %g m, one kernel support plus skin) in %s; use fewer ranks in that direction (-da_processors_%s)", d ? "row" : "column", k,
+                 halo.nproc[d], cells, dom.ncell[d], (double)dom.cell[d], d ? "y" : "x", d ? "y" : "x");
+    }
+    PetscCheck(dom.cell[d] >= reach * (1.0 - 1e-12), sim->comm, PETSC_ERR_PLIB, "Neighbour cell %g m narrower than the halo reach %g m", (double)dom.cell[d], (double)reach);
+  }
+  halo.regions.resize(halo.size);
+  for (PetscInt py = 0; py < halo.nproc[1]; py++)
+    for (PetscInt px = 0; px < halo.nproc[0]; px++) {
+      Region &r = halo.regions[px + py * halo.nproc[0]];
+      r.lo[0]   = dom.lo[0] + halo.estart[0][px] * dom.cell[0];
+      r.hi[0]   = dom.lo[0] + halo.estart[0][px + 1] * dom.cell[0];
+      r.lo[1]   = dom.lo[1] + halo.estart[1][py] * dom.cell[1];
+      r.hi[1]   = dom.lo[1] + halo.estart[1][py + 1] * dom.cell[1];
+    }
+  if (halo.vec2 == MPI_DATATYPE_NULL) {
+    PetscCallMPI(MPI_Type_contiguous(2, MPIU_REAL, &halo.vec2));
+    PetscCallMPI(MPI_Type_commit(&halo.vec2));
+    PetscCallMPI(MPI_Type_contiguous(4, MPIU_REAL, &halo.stress));
+    PetscCallMPI(MPI_Type_commit(&halo.stress));
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscMPIInt HaloOwnerOf(const _p_Sim *sim, Vec2 x)
+{
+  const Halo   &halo = sim->halo;
+  const Domain &dom  = sim->domain;
+  PetscInt      p[2];
+  for (int d = 0; d < 2; d++) {
+    const PetscReal c = d ? x.y : x.x;
+    PetscInt        e = (PetscInt)std::floor((c - dom.lo[d]) / dom.cell[d]);
+    e                 = std::min(std::max(e, (PetscInt)0), dom.ncell[d] - 1);
+    p[d]              = (PetscInt)(std::upper_bound(halo.estart[d].begin(), halo.estart[d].end() - 1, e) - halo.estart[d].begin()) - 1;
+  }
+  return (PetscMPIInt)(p[0] + p[1] * halo.nproc[0]);
+}
+
+// Distance from x to a rectangle along one direction, the nearest periodic image in a periodic one.
+static inline PetscReal AxisGap(const Domain &dom, int d, PetscReal c, const Region &r)
+{
+  PetscReal g = std::max({r.lo[d] - c, (PetscReal)0.0, c - r.hi[d]});
+  if (dom.periodic[d]) {
+    const PetscReal L = dom.Length(d);
+    for (PetscReal s : {-L, L}) g = std::min(g, std::max({r.lo[d] - (c + s), (PetscReal)0.0, (c + s) - r.hi[d]}));
+  }
+  return g;
+}
+
+PetscErrorCode HaloBuild(_p_Sim *sim)
+{
+  Halo                              &halo = sim->halo;
+  const Domain                      &dom  = sim->domain;
+  const PetscReal                    r2   = halo.reach * halo.reach * (1.0 + 1e-9); // slack for the region edges' round-off
+  PetscInt                           n;
+  std::vector<std::vector<PetscInt>> sends(halo.size);
+  std::vector<PetscMPIInt>           scount(halo.size), rcount(halo.size), sdispl(halo.size + 1, 0), rdispl(halo.size + 1, 0);
+  std::vector<PetscInt>              sbuf, rbuf;
+  Field<Vec2>                        x;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(MCSPH_HaloBuild, 0, 0, 0, 0));
+  PetscCall(SwarmGetLocalSize(sim, &n));
+  PetscCall(x.Get(sim->swarm, field::x));
+  {
+    const Region &own = halo.regions[halo.rank];
+    for (PetscInt i = 0; i < n && halo.size > 1; i++) {
+      const PetscReal c[2] = {x[i].x, x[i].y};
+      // Every other region is at least as far as the nearest edge of this one (the regions tile the domain).
+      PetscReal       edge = PETSC_MAX_REAL;
+      for (int d = 0; d < 2; d++) {
+        const bool whole = halo.nproc[d] == 1; // no other rank across this direction, periodic or not
+        if (!whole) edge = std::min({edge, c[d] - own.lo[d], own.hi[d] - c[d]});
+      }
+      if (edge * edge >= r2) continue;
+      for (PetscMPIInt q = 0; q < halo.size; q++) {
+        if (q == halo.rank) continue;
+        const PetscReal gx = AxisGap(dom, 0, c[0], halo.regions[q]), gy = AxisGap(dom, 1, c[1], halo.regions[q]);
+        if (gx * gx + gy * gy < r2) sends[q].push_back(i);
+      }
+    }
+  }
+  PetscCall(x.Restore());
+  halo.sends_per_rank.assign(halo.size, 0);
+  for (PetscMPIInt q = 0; q < halo.size; q++) {
+    scount[q]              = (PetscMPIInt)sends[q].size();
+    sdispl[q + 1]          = sdispl[q] + scount[q];
+    halo.sends_per_rank[q] = scount[q];
+  }
+  PetscCallMPI(MPI_Alltoall(scount.data(), 1, MPI_INT, rcount.data(), 1, MPI_INT, sim->comm));
+  for (PetscMPIInt q = 0; q < halo.size; q++) rdispl[q + 1] = rdispl[q] + rcount[q];
+  sbuf.resize(sdispl[halo.size]);
+  rbuf.resize(rdispl[halo.size]);
+  for (PetscMPIInt q = 0; q < halo.size; q++) std::copy(sends[q].begin(), sends[q].end(), sbuf.begin() + sdispl[q]);
+  PetscCallMPI(MPI_Alltoallv(sbuf.data(), scount.data(), sdispl.data(), MPIU_INT, rbuf.data(), rcount.data(), rdispl.data(), MPIU_INT, sim->comm));
+
+  // Leaves in order of source rank, then of the source's particle index.
+  const PetscInt           ng = rdispl[halo.size];
+  std::vector<PetscSFNode> remote(ng);
+  for (PetscMPIInt q = 0; q < halo.size; q++)
+    for (PetscMPIInt k = rdispl[q]; k < rdispl[q + 1]; k++) {
+      remote[k].rank  = q;
+      remote[k].index = rbuf[k];
+    }
+  PetscCall(PetscSFDestroy(&halo.sf));
+  PetscCall(PetscSFCreate(sim->comm, &halo.sf));
+  PetscCall(PetscSFSetGraph(halo.sf, n, ng, NULL, PETSC_COPY_VALUES, remote.data(), PETSC_COPY_VALUES));
+  PetscCall(PetscSFSetUp(halo.sf));
+  halo.n  = n;
+  halo.ng = ng;
+
+  Ghosted &g = sim->ghost;
+  PetscCall(HaloUpdateField(sim, field::x, g.x));
+  PetscCall(HaloUpdateField(sim, field::m, g.m));
+  PetscCall(HaloUpdateField(sim, field::h, g.h));
+  PetscCall(HaloUpdateField(sim, field::body, g.body));
+  PetscCall(HaloUpdateField(sim, field::pid, g.pid));
+  PetscCall(PetscLogEventEnd(MCSPH_HaloBuild, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode HaloDestroy(Halo *halo)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscSFDestroy(&halo->sf));
+  if (halo->vec2 != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&halo->vec2));
+  if (halo->stress != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&halo->stress));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode HaloBcast(const Halo &halo, MPI_Datatype unit, size_t itemsize, void *ext)
+{
+  PetscFunctionBeginUser;
+  PetscCheck(halo.sf, PETSC_COMM_SELF, PETSC_ERR_ORDER, "HaloBuild() must come before a halo update");
+  PetscCall(PetscLogEventBegin(MCSPH_HaloUpdate, 0, 0, 0, 0));
+  char *base = (char *)ext;
+  PetscCall(PetscSFBcastBegin(halo.sf, unit, base, base + halo.n * itemsize, MPI_REPLACE));
+  PetscCall(PetscSFBcastEnd(halo.sf, unit, base, base + halo.n * itemsize, MPI_REPLACE));
+  PetscCall(PetscLogEventEnd(MCSPH_HaloUpdate, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+template <class T>
+static PetscErrorCode UpdateField(_p_Sim *sim, const char fname[], std::vector<T> &ext)
+{
+  Field<T> f;
+  PetscFunctionBeginUser;
+  ext.resize(sim->halo.n + sim->halo.ng);
+  PetscCall(f.Get(sim->swarm, fname));
+  std::copy(f.data, f.data + sim->halo.n, ext.begin());
+  PetscCall(f.Restore());
+  PetscCall(HaloUpdateArray(sim->halo, ext));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode HaloUpdateField(_p_Sim *sim, const char fname[], std::vector<Vec2> &ext)
+{
+  return UpdateField(sim, fname, ext);
+}
+PetscErrorCode HaloUpdateField(_p_Sim *sim, const char fname[], std::vector<PetscReal> &ext)
+{
+  return UpdateField(sim, fname, ext);
+}
+PetscErrorCode HaloUpdateField(_p_Sim *sim, const char fname[], std::vector<Stress> &ext)
+{
+  return UpdateField(sim, fname, ext);
+}
+PetscErrorCode HaloUpdateField(_p_Sim *sim, const char fname[], std::vector<PetscInt> &ext)
+{
+  return UpdateField(sim, fname, ext);
+}
+PetscErrorCode HaloUpdateField(_p_Sim *sim, const char fname[], std::vector<PetscInt64> &ext)
+{
+  return UpdateField(sim, fname, ext);
+}
+} // namespace mcsph
