@@ -2,7 +2,7 @@
 # tests/harness/petsc_test.py turns into CTest entries compared with PETSc's petscdiff.
 include(${CMAKE_SOURCE_DIR}/tests/harness/PetscTests.cmake)
 
-foreach(t kernel eos strength neighbours migrate)
+foreach(t kernel eos strength neighbours migrate halo)
   add_executable(test_${t} unit/test_${t}.cpp)
   target_link_libraries(test_${t} PRIVATE mcsph_core)
   mcsph_add_petsc_tests(EXE test_${t} FILES unit/test_${t}.cpp LABELS unit TIMEOUT 120)

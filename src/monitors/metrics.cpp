@@ -2,8 +2,10 @@
 // README. Every measurement is a reduction over all ranks.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include "mcsph/case.hpp"
 #include "mcsph/monitor.hpp"
+#include "mcsph/reduce.hpp"
 #include "mcsph/sampling.hpp"
 #include "mcsph/swarm.hpp"
 
@@ -21,7 +23,8 @@ struct HighVelocityMetrics final : Metrics {
   PetscErrorCode CentrePressure(Sim sim, PetscReal *pc)
   {
     PetscInt          n;
-    PetscReal         loc[2] = {0, 0}, glob[2];
+    PetscReal         glob[2];
+    ExactSum          sum(2);
     Field<PetscReal>  p;
     Field<PetscInt64> pid;
     PetscFunctionBeginUser;
@@ -30,12 +33,12 @@ struct HighVelocityMetrics final : Metrics {
     PetscCall(pid.Get(sim->swarm, field::pid));
     for (PetscInt i = 0; i < n; i++)
       if (centre[pid[i]]) {
-        loc[0] += p[i];
-        loc[1] += 1.0;
+        sum.Add(0, p[i]);
+        sum.Add(1, 1.0);
       }
     PetscCall(pid.Restore());
     PetscCall(p.Restore());
-    PetscCall(MPIU_Allreduce(loc, glob, 2, MPIU_REAL, MPI_SUM, sim->comm));
+    PetscCall(sum.Reduce(sim->comm, glob));
     *pc = glob[1] > 0 ? glob[0] / glob[1] : NAN;
     PetscFunctionReturn(0);
   }
@@ -84,6 +87,7 @@ struct HighVelocityMetrics final : Metrics {
     // Maxima: [4] -min x, [5] max x over all projectile particles, [6] -min x, [7] max x over bulk particles on the
     // axis band, [8] -min x, [9] max x over all particles on the axis band. Minima: [10] hole top, [11] -hole bottom.
     PetscReal              loc[12] = {0, 0, 0, 0, PETSC_MIN_REAL, PETSC_MIN_REAL, PETSC_MIN_REAL, PETSC_MIN_REAL, PETSC_MIN_REAL, PETSC_MIN_REAL, PETSC_MAX_REAL, PETSC_MAX_REAL}, glob[12];
+    ExactSum               sum(4); // the sums [0-3], the same on any number of ranks
     PetscFunctionBeginUser;
     // The projectile's body is its particles with at least half a kernel neighbourhood of projectile material; a
     // free-flying fragment (support below 1/2) is debris, not the projectile (the same rule as for P2).
@@ -96,13 +100,13 @@ struct HighVelocityMetrics final : Metrics {
     for (PetscInt i = 0; i < n; i++) {
       if (body[i] == kProjectile) {
         const bool bulk = support[i] >= 0.5, axis = std::abs(x[i].y) < 0.05 * D;
-        loc[0] += m[i];
-        loc[1] += m[i] * x[i].x;
+        sum.Add(0, m[i]);
+        sum.Add(1, m[i] * x[i].x);
         loc[4] = std::max(loc[4], -x[i].x);
         loc[5] = std::max(loc[5], x[i].x);
         if (bulk) {
-          loc[2] += m[i];
-          loc[3] += m[i] * x[i].x;
+          sum.Add(2, m[i]);
+          sum.Add(3, m[i] * x[i].x);
         }
         if (axis) {
           loc[8] = std::max(loc[8], -x[i].x);
@@ -122,7 +126,7 @@ struct HighVelocityMetrics final : Metrics {
     PetscCall(m.Restore());
     PetscCall(v.Restore());
     PetscCall(x.Restore());
-    PetscCall(MPIU_Allreduce(loc, glob, 4, MPIU_REAL, MPI_SUM, sim->comm));
+    PetscCall(sum.Reduce(sim->comm, glob));
     PetscCall(MPIU_Allreduce(loc + 4, glob + 4, 6, MPIU_REAL, MPI_MAX, sim->comm));
     PetscCall(MPIU_Allreduce(loc + 10, glob + 10, 2, MPIU_REAL, MPI_MIN, sim->comm));
     out.push_back({"P1_GPa", P1 * 1e-9});
@@ -148,30 +152,34 @@ struct LowVelocityMetrics final : Metrics {
     PetscInt               n;
     Field<PetscInt>        body;
     Field<Vec2>            x;
-    struct {
-      double v;
-      int    r;
-    } loc{PETSC_MIN_REAL, 0}, glob;
-    PetscReal lx = 0, gx;
+    Field<PetscInt64>      pid;
+    PetscReal              lv = PETSC_MIN_REAL, gv, lx = PETSC_MAX_REAL, gx;
+    PetscInt64             lp = INT64_MAX, gp;
     PetscFunctionBeginUser;
     if (t < t_from) PetscFunctionReturn(0);
     PetscCall(SmoothOverBody(sim, kTarget, SmoothedQuantity::SigmaXX, sxx));
     PetscCall(SwarmGetLocalSize(sim, &n));
     PetscCall(body.Get(sim->swarm, field::body));
     PetscCall(x.Get(sim->swarm, field::x));
+    PetscCall(pid.Get(sim->swarm, field::pid));
+    // The peak particle, ties to the smallest id: the same particle whatever the rank layout.
     for (PetscInt i = 0; i < n; i++)
-      if (body[i] == kTarget && sxx[i] > loc.v) {
-        loc.v = sxx[i];
-        lx    = x[i].x;
+      if (body[i] == kTarget && (sxx[i] > lv || (sxx[i] == lv && pid[i] < lp))) {
+        lv = sxx[i];
+        lp = pid[i];
       }
+    PetscCall(MPIU_Allreduce(&lv, &gv, 1, MPIU_REAL, MPI_MAX, sim->comm));
+    if (lv != gv) lp = INT64_MAX;
+    PetscCallMPI(MPI_Allreduce(&lp, &gp, 1, MPIU_INT64, MPI_MIN, sim->comm));
+    for (PetscInt i = 0; i < n; i++)
+      if (pid[i] == gp) lx = x[i].x;
+    PetscCall(MPIU_Allreduce(&lx, &gx, 1, MPIU_REAL, MPI_MIN, sim->comm));
+    PetscCall(pid.Restore());
     PetscCall(x.Restore());
     PetscCall(body.Restore());
-    PetscMPIInt rank;
-    PetscCallMPI(MPI_Comm_rank(sim->comm, &rank));
-    loc.r = rank;
-    PetscCallMPI(MPI_Allreduce(&loc, &glob, 1, MPI_DOUBLE_INT, MPI_MAXLOC, sim->comm));
-    gx = lx;
-    PetscCallMPI(MPI_Bcast(&gx, 1, MPIU_REAL, (PetscMPIInt)glob.r, sim->comm));
+    struct {
+      PetscReal v;
+    } glob{gv};
     if (glob.v > peak) {
       peak   = glob.v;
       t_peak = t;
@@ -201,7 +209,8 @@ struct PlateImpactMetrics final : Metrics {
   PetscErrorCode Profile(Sim sim)
   {
     PetscInt               n;
-    std::vector<PetscReal> loc(5 * ncol, 0.0), glob(5 * ncol);
+    std::vector<PetscReal> glob(5 * ncol);
+    ExactSum               sum(5 * ncol); // column sums, the same on any number of ranks
     Field<Vec2>            x, v;
     Field<PetscReal>       p, r;
     Field<Stress>          S;
@@ -217,11 +226,11 @@ struct PlateImpactMetrics final : Metrics {
     for (PetscInt i = 0; i < n; i++) {
       const PetscInt c = col[pid[i]];
       if (c < 0) continue;
-      loc[5 * c + 0] += p[i] - S[i].xx; // compression positive
-      loc[5 * c + 1] += x[i].x;
-      loc[5 * c + 2] += r[i];
-      loc[5 * c + 3] += v[i].x;
-      loc[5 * c + 4] += 1.0;
+      sum.Add(5 * c + 0, p[i] - S[i].xx); // compression positive
+      sum.Add(5 * c + 1, x[i].x);
+      sum.Add(5 * c + 2, r[i]);
+      sum.Add(5 * c + 3, v[i].x);
+      sum.Add(5 * c + 4, 1.0);
     }
     PetscCall(pid.Restore());
     PetscCall(S.Restore());
@@ -229,7 +238,7 @@ struct PlateImpactMetrics final : Metrics {
     PetscCall(p.Restore());
     PetscCall(v.Restore());
     PetscCall(x.Restore());
-    PetscCall(MPIU_Allreduce(loc.data(), glob.data(), 5 * ncol, MPIU_REAL, MPI_SUM, sim->comm));
+    PetscCall(sum.Reduce(sim->comm, glob.data()));
     sig.resize(ncol);
     xc.resize(ncol);
     rho.resize(ncol);

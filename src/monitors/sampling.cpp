@@ -2,6 +2,7 @@
 // at every particle of one body over its pair list.
 #include <cmath>
 #include "mcsph/monitor.hpp"
+#include "mcsph/reduce.hpp"
 #include "mcsph/sampling.hpp"
 #include "mcsph/swarm.hpp"
 #include "mcsph/kernels/kernel.hpp"
@@ -10,7 +11,8 @@ namespace mcsph {
 PetscErrorCode SampleAtPoint(Sim sim, Vec2 xs, PetscInt b, PointSample *out)
 {
   PetscInt         n;
-  PetscReal        loc[6] = {0, 0, 0, 0, 0, 0}, glob[6];
+  PetscReal        glob[6];
+  ExactSum         sum(6); // the same sample on any number of ranks (reduce.hpp)
   Field<Vec2>      x, v;
   Field<PetscReal> m, rho, p, h;
   Field<Stress>    S;
@@ -31,12 +33,12 @@ PetscErrorCode SampleAtPoint(Sim sim, Vec2 xs, PetscInt b, PointSample *out)
     const PetscReal r = std::sqrt(Norm2(sim->domain.Separation(xs, x[j])));
     if (r >= kernel::kSupport * h[j]) continue;
     const PetscReal w = m[j] / rho[j] * KernelW(sim->scheme.kernel, r, h[j]);
-    loc[0] += w * p[j];
-    loc[1] += w * rho[j];
-    loc[2] += w * v[j].x;
-    loc[3] += w * v[j].y;
-    loc[4] += w * (S[j].xx - p[j]);
-    loc[5] += w;
+    sum.Add(0, w * p[j]);
+    sum.Add(1, w * rho[j]);
+    sum.Add(2, w * v[j].x);
+    sum.Add(3, w * v[j].y);
+    sum.Add(4, w * (S[j].xx - p[j]));
+    sum.Add(5, w);
   }
   PetscCall(body.Restore());
   PetscCall(S.Restore());
@@ -46,7 +48,7 @@ PetscErrorCode SampleAtPoint(Sim sim, Vec2 xs, PetscInt b, PointSample *out)
   PetscCall(m.Restore());
   PetscCall(v.Restore());
   PetscCall(x.Restore());
-  PetscCall(MPIU_Allreduce(loc, glob, 6, MPIU_REAL, MPI_SUM, sim->comm));
+  PetscCall(sum.Reduce(sim->comm, glob));
   const PetscReal wsum = glob[5] > 0.0 ? glob[5] : 1.0;
   *out                 = {glob[0] / wsum, glob[1] / wsum, glob[2] / wsum, glob[3] / wsum, glob[4] / wsum, glob[5]};
   PetscFunctionReturn(0);

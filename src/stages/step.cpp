@@ -7,6 +7,7 @@
 #include "mcsph/swarm.hpp"
 #include "mcsph/halo.hpp"
 #include "mcsph/log.hpp"
+#include "mcsph/reduce.hpp"
 
 namespace mcsph {
 // The halo, cell list and pair list on the current positions, over the owned and ghost particles.
@@ -227,26 +228,33 @@ PetscErrorCode SimComputeStableStep(Sim sim, PetscReal *dt)
 PetscErrorCode SimComputeTotals(Sim sim, Totals *tot)
 {
   PetscInt         n;
-  PetscReal        loc[9] = {sim->counters.escaped_mass, sim->counters.escaped_px, sim->counters.escaped_py, 0, 0, 0, 0, 0, sim->counters.escaped_energy}, glob[9];
+  PetscReal        glob[9];
   Field<Vec2>      v;
   Field<PetscReal> m, e;
+  ExactSum         sum(9); // the same totals on any number of ranks (reduce.hpp)
 
   PetscFunctionBeginUser;
   PetscCall(SwarmGetLocalSize(sim, &n));
   PetscCall(v.Get(sim->swarm, field::v));
   PetscCall(m.Get(sim->swarm, field::m));
   PetscCall(e.Get(sim->swarm, field::e));
+  if (sim->counters.escaped_mass != 0.0) {
+    sum.Add(0, sim->counters.escaped_mass);
+    sum.Add(1, sim->counters.escaped_px);
+    sum.Add(2, sim->counters.escaped_py);
+    sum.Add(8, sim->counters.escaped_energy);
+  }
   for (PetscInt i = 0; i < n; i++) {
-    loc[3] += m[i];
-    loc[4] += m[i] * v[i].x;
-    loc[5] += m[i] * v[i].y;
-    loc[6] += 0.5 * m[i] * Norm2(v[i]);
-    loc[7] += m[i] * e[i];
+    sum.Add(3, m[i]);
+    sum.Add(4, m[i] * v[i].x);
+    sum.Add(5, m[i] * v[i].y);
+    sum.Add(6, 0.5 * m[i] * Norm2(v[i]));
+    sum.Add(7, m[i] * e[i]);
   }
   PetscCall(e.Restore());
   PetscCall(m.Restore());
   PetscCall(v.Restore());
-  PetscCall(MPIU_Allreduce(loc, glob, 9, MPIU_REAL, MPI_SUM, sim->comm));
+  PetscCall(sum.Reduce(sim->comm, glob));
   // Particles removed outside the domain (each rank books its own) keep their share in the totals.
   tot->mass     = glob[3] + glob[0];
   tot->px       = glob[4] + glob[1];
