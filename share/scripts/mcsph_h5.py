@@ -25,6 +25,11 @@ HDF5 snapshot layout (written by the solver through PETSc's HDF5 viewer)::
         S (N,4) Pa [Sxx Sxy Syy Szz], sigma_xx (N,) Pa, h (N,) m,
         m (N,) kg/m, body (N,) float, pid (N,) float
 
+Particle order: a run on N ranks writes each frame rank by rank, so the rows of
+a frame are in no particular order.  Frame puts every per-particle dataset in
+particle-id (pid) order when it reads it, so a frame reads the same whatever the
+number of ranks that wrote it.
+
 PETSc may store 1-D vectors as (N,) or (N,1), blocked vectors as (N,bs) or
 flattened (N*bs,), and with a leading time-step axis of length 1; all of
 these are reshaped to (N,) resp. (N,bs) using the known block sizes below.
@@ -185,6 +190,7 @@ class Frame(Mapping):
                       "time_us": time * 1e6, "name": group}
         self._datasets = list(datasets)
         self._cache = {}
+        self._perm = None
 
     # -- dict interface ---------------------------------------------------
     def _derivable(self):
@@ -231,17 +237,30 @@ class Frame(Mapping):
             self["step"], self["time_us"], self.group)
 
     # -- loading ----------------------------------------------------------
+    def _order(self, g):
+        """Permutation putting the rows in pid order (None without pid)."""
+        if self._perm is None:
+            self._perm = False
+            if "pid" in g:
+                pid = reshape_field("pid", g["pid"][()])
+                self._perm = np.argsort(pid, kind="stable")
+        return None if self._perm is False else self._perm
+
     def _read(self, names):
         out = {}
         with _open_h5(self.path) as f:
             g = f[self.group]
+            perm = self._order(g)
             for name in names:
                 try:
                     raw = g[name][()]
                 except Exception as exc:  # corrupt/truncated dataset
                     raise McsphInputError("cannot read %s/%s in %s (%s)"
                                           % (self.group, name, self.path, exc))
-                out[name] = reshape_field(name, raw)
+                val = reshape_field(name, raw)
+                if perm is not None and val.ndim >= 1 and val.shape[0] == perm.shape[0]:
+                    val = val[perm]
+                out[name] = val
         for name, val in out.items():
             self._cache[name] = val
         return out
