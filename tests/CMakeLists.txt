@@ -35,6 +35,9 @@ set_tests_properties(cli_unknown_case cli_unknown_material cli_unused_option_str
 
 add_test(NAME output_hdf5_xdmf COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_output.py $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/output_check)
 set_tests_properties(output_hdf5_xdmf PROPERTIES SKIP_RETURN_CODE 77 LABELS cli)
+# A rank region thinner than one kernel support (here 4 process rows over 3 neighbour cells) stops with a clear message.
+add_test(NAME cli_rank_region_too_thin COMMAND ${expect_error} "Rank region thinner than one kernel support: process row 0 of 4 owns 0 of the 3 neighbour cells" ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -n 4 $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_dx 0.4e-3 -mcsph_plate_impact_rows 9 -da_processors_x 1 -da_processors_y 4 -ts_max_steps 1)
+set_tests_properties(cli_rank_region_too_thin PROPERTIES LABELS cli PROCESSORS 4 TIMEOUT 60)
 # One HDF5 file written collectively on 3 ranks holds what one rank writes (read in particle-id order).
 add_test(NAME output_parallel_hdf5 COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_parallel_output.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/output_parallel_check)
 set_tests_properties(output_parallel_hdf5 PROPERTIES SKIP_RETURN_CODE 77 LABELS cli PROCESSORS 3 TIMEOUT 120)

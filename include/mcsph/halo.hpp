@@ -9,6 +9,8 @@
 // image), so a ghost keeps the coordinates of its owner and a pair across a periodic boundary sees bit for bit the
 // separation it has on one rank. With the pair list in particle-id order (PairListOrder) every sum over neighbours
 // is then taken in the same order on any number of ranks.
+#include <initializer_list>
+#include <utility>
 #include <vector>
 #include <petscsf.h>
 #include "mcsph/vec2.hpp"
@@ -22,15 +24,18 @@ struct Region {
 };
 
 struct Halo {
-  PetscSF               sf = nullptr; // roots: owned particles [0, n); leaves: ghost slots [0, ng) (extended n + k)
-  PetscInt              n = 0, ng = 0;
-  PetscMPIInt           rank = 0, size = 1;
-  PetscInt              nproc[2] = {1, 1}; // DMDA process grid; rank = px + py nproc[0]
-  std::vector<PetscInt> estart[2];         // first cell of each process column/row, and the cell count at the end
-  std::vector<Region>   regions;           // by rank
-  PetscReal             reach = 0.0;       // kernel support of the largest h plus the pair-list skin
-  std::vector<PetscInt> sends_per_rank;    // ghosts this rank provides to each rank (the last build)
-  MPI_Datatype          vec2 = MPI_DATATYPE_NULL, stress = MPI_DATATYPE_NULL;
+  PetscSF                                        sf = nullptr; // roots: owned particles [0, n); leaves: ghost slots [0, ng) (extended n + k)
+  PetscInt                                       n = 0, ng = 0;
+  PetscMPIInt                                    rank = 0, size = 1;
+  PetscInt                                       nproc[2] = {1, 1};   // DMDA process grid; rank = px + py nproc[0]
+  std::vector<PetscInt>                          estart[2];           // first cell of each process column/row, and the cell count at the end
+  std::vector<Region>                            regions;             // by rank
+  PetscReal                                      reach = 0.0;         // kernel support of the largest h plus the pair-list skin
+  std::vector<PetscInt>                          sends_per_rank;      // ghosts this rank provides to each rank (the last build)
+  PetscBool                                      stale = PETSC_FALSE; // some particle on some rank moved more than half the skin (StageCheckFinite)
+  MPI_Datatype                                   vec2 = MPI_DATATYPE_NULL, stress = MPI_DATATYPE_NULL;
+  std::vector<std::pair<PetscInt, MPI_Datatype>> packed; // contiguous reals of each width used by HaloUpdateFields
+  std::vector<PetscReal>                         buf;    // packed owned + ghost values
 };
 
 // Extended per-particle arrays: [0, n) the owned values, [n, n + ng) the ghosts. m, h, body and pid are refreshed
@@ -101,4 +106,19 @@ PetscErrorCode HaloUpdateField(_p_Sim *sim, const char fname[], std::vector<Pets
 PetscErrorCode HaloUpdateField(_p_Sim *sim, const char fname[], std::vector<Stress> &ext);
 PetscErrorCode HaloUpdateField(_p_Sim *sim, const char fname[], std::vector<PetscInt> &ext);
 PetscErrorCode HaloUpdateField(_p_Sim *sim, const char fname[], std::vector<PetscInt64> &ext);
+
+// One real-valued swarm field and its extended array, for HaloUpdateFields.
+struct HaloItem {
+  const char             *field;
+  PetscInt                bs; // reals per particle
+  std::vector<PetscReal> *ext_real   = nullptr;
+  std::vector<Vec2>      *ext_vec2   = nullptr;
+  std::vector<Stress>    *ext_stress = nullptr;
+  HaloItem(const char *f, std::vector<PetscReal> &e) : field(f), bs(1), ext_real(&e) { }
+  HaloItem(const char *f, std::vector<Vec2> &e) : field(f), bs(2), ext_vec2(&e) { }
+  HaloItem(const char *f, std::vector<Stress> &e) : field(f), bs(4), ext_stress(&e) { }
+};
+// Collective. HaloUpdateField for several real-valued fields at once, packed into one message per neighbouring
+// rank: a stage's refresh costs one exchange, whatever the number of fields it needs.
+PetscErrorCode HaloUpdateFields(_p_Sim *sim, std::initializer_list<HaloItem> items);
 } // namespace mcsph

@@ -64,10 +64,13 @@ PetscErrorCode SmoothOverBody(Sim sim, PetscInt b, SmoothedQuantity q, std::vect
   PetscCall(SwarmGetLocalSize(sim, &n));
   // The sums run over the pair list, owned and ghost particles (halo.hpp), with the current state (m, h, body are
   // refreshed at every halo build).
-  PetscCall(HaloUpdateField(sim, field::x, gh.x));
-  PetscCall(HaloUpdateField(sim, field::rho, gh.rho));
-  PetscCall(HaloUpdateField(sim, field::p, gh.p));
-  PetscCall(HaloUpdateField(sim, field::S, gh.S));
+  PetscCall(HaloUpdateFields(sim,
+                             {
+                               {field::x,   gh.x  },
+                               {field::rho, gh.rho},
+                               {field::p,   gh.p  },
+                               {field::S,   gh.S  }
+  }));
   const PetscInt nx = n + sim->halo.ng;
   const auto    &x  = gh.x;
   const auto    &S  = gh.S;

@@ -161,6 +161,8 @@ PetscErrorCode HaloDestroy(Halo *halo)
   PetscCall(PetscSFDestroy(&halo->sf));
   if (halo->vec2 != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&halo->vec2));
   if (halo->stress != MPI_DATATYPE_NULL) PetscCallMPI(MPI_Type_free(&halo->stress));
+  for (auto &p : halo->packed) PetscCallMPI(MPI_Type_free(&p.second));
+  halo->packed.clear();
   PetscFunctionReturn(0);
 }
 
@@ -186,6 +188,52 @@ static PetscErrorCode UpdateField(_p_Sim *sim, const char fname[], std::vector<T
   std::copy(f.data, f.data + sim->halo.n, ext.begin());
   PetscCall(f.Restore());
   PetscCall(HaloUpdateArray(sim->halo, ext));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode HaloUpdateFields(_p_Sim *sim, std::initializer_list<HaloItem> items)
+{
+  Halo          &halo = sim->halo;
+  const PetscInt n = halo.n, nx = halo.n + halo.ng;
+  PetscInt       w = 0, off = 0;
+  MPI_Datatype   unit = MPI_DATATYPE_NULL;
+
+  PetscFunctionBeginUser;
+  for (const HaloItem &it : items) w += it.bs;
+  for (auto &p : halo.packed)
+    if (p.first == w) unit = p.second;
+  if (unit == MPI_DATATYPE_NULL) {
+    PetscCallMPI(MPI_Type_contiguous((PetscMPIInt)w, MPIU_REAL, &unit));
+    PetscCallMPI(MPI_Type_commit(&unit));
+    halo.packed.push_back({w, unit});
+  }
+  halo.buf.resize((size_t)nx * w);
+  for (const HaloItem &it : items) {
+    Field<PetscReal> f;
+    PetscCall(f.Get(sim->swarm, it.field));
+    for (PetscInt i = 0; i < n; i++)
+      for (PetscInt c = 0; c < it.bs; c++) halo.buf[(size_t)i * w + off + c] = f.data[i * it.bs + c];
+    PetscCall(f.Restore());
+    off += it.bs;
+  }
+  PetscCall(HaloBcast(halo, unit, w * sizeof(PetscReal), halo.buf.data()));
+  off = 0;
+  for (const HaloItem &it : items) {
+    PetscReal *e = nullptr;
+    if (it.ext_real) {
+      it.ext_real->resize(nx);
+      e = it.ext_real->data();
+    } else if (it.ext_vec2) {
+      it.ext_vec2->resize(nx);
+      e = &(*it.ext_vec2)[0].x;
+    } else {
+      it.ext_stress->resize(nx);
+      e = &(*it.ext_stress)[0].xx;
+    }
+    for (PetscInt i = 0; i < nx; i++)
+      for (PetscInt c = 0; c < it.bs; c++) e[i * it.bs + c] = halo.buf[(size_t)i * w + off + c];
+    off += it.bs;
+  }
   PetscFunctionReturn(0);
 }
 

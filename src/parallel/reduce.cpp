@@ -32,7 +32,9 @@ PetscErrorCode ExactSum::Reduce(MPI_Comm comm, PetscReal *out) const
     limbs[3 * t.slot + 2] += (int64_t)l2;
   }
   PetscCallMPI(MPI_Allreduce(limbs.data(), glimbs.data(), 3 * (int)nslots_, MPI_INT64_T, MPI_SUM, comm));
-  PetscCall(MPIU_Allreduce(plain.data(), gplain.data(), nslots_, MPIU_REAL, MPI_SUM, comm));
+  bool finite = true;
+  for (PetscInt s = 0; s < nslots_; s++) finite = finite && std::isfinite(gmx[s]);
+  if (!finite) PetscCall(MPIU_Allreduce(plain.data(), gplain.data(), nslots_, MPIU_REAL, MPI_SUM, comm)); // gmx is global: all ranks agree
   for (PetscInt s = 0; s < nslots_; s++) {
     if (!std::isfinite(gmx[s])) {
       out[s] = gplain[s];

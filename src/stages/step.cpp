@@ -17,6 +17,7 @@ PetscErrorCode SimBuildNeighbours(Sim sim)
 
   PetscFunctionBeginUser;
   PetscCall(HaloBuild(sim));
+  sim->halo.stale = PETSC_FALSE;
   PetscCall(PetscLogEventBegin(MCSPH_Neighbours, 0, 0, 0, 0));
   const PetscInt nx = sim->halo.n + sim->halo.ng;
   PetscCall(CellListBuild(sim->domain, nx, g.x.data(), sim->cells));
@@ -33,17 +34,10 @@ PetscErrorCode SimBuildNeighbours(Sim sim)
 // schedule depends only on the particle motion, not on the rank layout.
 static PetscErrorCode UpdateNeighbours(Sim sim)
 {
-  PetscInt    n;
-  PetscBool   stale, stale_any, reordered;
-  Field<Vec2> x;
+  PetscBool reordered;
 
   PetscFunctionBeginUser;
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(x.Get(sim->swarm, field::x));
-  stale = PairListStale(sim->domain, sim->pairs, n, x.data) ? PETSC_TRUE : PETSC_FALSE;
-  PetscCall(x.Restore());
-  PetscCall(MPIU_Allreduce(&stale, &stale_any, 1, MPIU_BOOL, MPI_LOR, sim->comm));
-  if (!stale_any) PetscFunctionReturn(0);
+  if (!sim->halo.stale) PetscFunctionReturn(0); // decided by the last step's StageCheckFinite, for all ranks
   PetscCall(SwarmMigrate(sim, &reordered));
   PetscCall(SimBuildNeighbours(sim));
   PetscFunctionReturn(0);
@@ -69,10 +63,13 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
   s.pr.resize(nx);
   s.Sr_n.resize(nx);
   // Halo refresh for the geometry and the deviatoric step: r, v (as v(t - dt)), rho and S at t - dt.
-  PetscCall(HaloUpdateField(sim, field::x, g.x));
-  PetscCall(HaloUpdateField(sim, field::v, g.v_prev));
-  PetscCall(HaloUpdateField(sim, field::rho, g.rho));
-  PetscCall(HaloUpdateField(sim, field::S, g.S));
+  PetscCall(HaloUpdateFields(sim,
+                             {
+                               {field::x,   g.x     },
+                               {field::v,   g.v_prev},
+                               {field::rho, g.rho   },
+                               {field::S,   g.S     }
+  }));
   {
     Field<Vec2>      x, v, vp;
     Field<PetscReal> rho;
@@ -96,8 +93,11 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
   PetscCall(StageBodyForce(sim, dt));
   PetscCall(StageDeviatoric(sim, dt));
   // Halo refresh for r* and the continuity step: v** and r* of Eq. 23.
-  PetscCall(HaloUpdateField(sim, field::v_star, g.v_star));
-  PetscCall(HaloUpdateField(sim, field::x_star, g.x_star));
+  PetscCall(HaloUpdateFields(sim,
+                             {
+                               {field::v_star, g.v_star},
+                               {field::x_star, g.x_star}
+  }));
   if (sim->scheme.predicted_geometry) {
     // r* is one step's motion from r(t - dt): the pairs interacting there are those of r(t - dt) up to pairs
     // entering the support within the step, whose kernel gradient is negligible (PairGeometryUpdate).
@@ -108,8 +108,11 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
   PetscCall(StageContinuity(sim, dt));
   PetscCall(StageEOS(sim));
   // Halo refresh for the pressure correction and the Jaumann rate: rho* (Eq. 24) and P (Eqs. 30-32).
-  PetscCall(HaloUpdateField(sim, field::rho, g.rho));
-  PetscCall(HaloUpdateField(sim, field::p, g.p));
+  PetscCall(HaloUpdateFields(sim,
+                             {
+                               {field::rho, g.rho},
+                               {field::p,   g.p  }
+  }));
   PetscCall(StagePressureCorrection(sim, dt));
   // Halo refresh for the energy and the Jaumann rate: v(t) of Eq. 25.2.
   PetscCall(HaloUpdateField(sim, field::v, g.v));
@@ -180,9 +183,13 @@ PetscErrorCode StageCheckFinite(Sim sim, PetscReal t, PetscBool *ok)
   PetscCall(e.Restore());
   PetscCall(rho.Restore());
   PetscCall(v.Restore());
+  // The same reduction tells every rank whether the pair list is stale for the next step (UpdateNeighbours).
+  PetscInt red[2] = {bad, PairListStale(sim->domain, sim->pairs, n, x.data) ? 1 : 0}, gred[2];
   PetscCall(x.Restore());
-  PetscCall(MPIU_Allreduce(&bad, &badg, 1, MPIU_INT, MPI_MAX, sim->comm));
-  *ok = badg < 0 ? PETSC_TRUE : PETSC_FALSE;
+  PetscCall(MPIU_Allreduce(red, gred, 2, MPIU_INT, MPI_MAX, sim->comm));
+  badg            = gred[0];
+  sim->halo.stale = gred[1] ? PETSC_TRUE : PETSC_FALSE;
+  *ok             = badg < 0 ? PETSC_TRUE : PETSC_FALSE;
   PetscCall(PetscLogEventEnd(MCSPH_FiniteCheck, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
