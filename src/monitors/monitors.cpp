@@ -152,7 +152,9 @@ PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal wall)
   ml.push_back({"time_us", t * 1e6});
   ml.push_back({"wall_s", wall});
   ml.push_back({"particle_steps_per_s", wall > 0 ? sim->N0 * (PetscReal)steps / wall : 0.0});
-  ml.push_back({"pair_evaluations_per_s", wall > 0 ? sim->counters.pair_evaluations / wall : 0.0});
+  PetscLogDouble pairs; // counted as on one rank (SimStep), summed over the ranks
+  PetscCallMPI(MPI_Allreduce(&sim->counters.pair_evaluations, &pairs, 1, MPI_DOUBLE, MPI_SUM, sim->comm));
+  ml.push_back({"pair_evaluations_per_s", wall > 0 ? pairs / wall : 0.0});
   ml.push_back({"momentum_error_rel", std::sqrt((tot.px - sim->P0x) * (tot.px - sim->P0x) + (tot.py - sim->P0y) * (tot.py - sim->P0y)) / sim->Pscale});
   ml.push_back({"energy_error_rel", (tot.total - sim->E0) / sim->E0});
   ml.push_back({"escaped_particles", (PetscReal)sim->counters.escaped});
