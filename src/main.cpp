@@ -36,6 +36,14 @@ int main(int argc, char **argv)
   PetscCall(SimCreate(PETSC_COMM_WORLD, &sim));
   PetscCall(SimSetFromOptions(sim));
   PetscCall(SimSetUp(sim));
+  // The pipeline the scene called for, always printed; -mcsph_view_pipeline prints it and stops before the run.
+  PetscCall(PipelineView(sim, PETSC_VIEWER_STDOUT_WORLD));
+  if (sim->view_pipeline_only) {
+    PetscCall(CheckUnusedOptions(sim));
+    PetscCall(SimDestroy(&sim));
+    PetscCall(PetscFinalize());
+    return 0;
+  }
   PetscCall(TSCreateMCSPH(sim, &ts));
   PetscCall(MonitorsSetFromOptions(sim, ts));
   PetscCall(SwarmGetSize(sim, &N));

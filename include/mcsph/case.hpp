@@ -9,6 +9,7 @@ namespace mcsph {
 struct BodyParticles {
   std::vector<Vec2>      x;
   std::vector<PetscReal> dx;
+  std::vector<Vec2>      v; // per-particle initial velocity; empty: the body's v0
 };
 
 struct Scene {

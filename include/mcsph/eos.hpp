@@ -1,5 +1,6 @@
 #pragma once
-// Mie-Grueneisen equation of state, paper Eqs. 30-32, as pure functions of one material's constants.
+// Equations of state as pure functions of one material's constants: Mie-Grueneisen (paper Eqs. 30-32), linear or
+// stiffened (p = c0^2 (rho - rho0) + Gamma rho0 e) and ideal gas (p = (gamma - 1) rho e), chosen per material.
 #include <cmath>
 #include <petscsys.h>
 
@@ -72,5 +73,54 @@ struct HugoniotCoefficients {
   const PetscReal dpdrho = (HugoniotFactor(m, eta) * HugoniotSlope(a, eta) + HugoniotFactorSlope(m, eta) * ph) / m.rho0 + dgr * e;
   const PetscReal p      = Pressure(m, a, rho, e);
   return dpdrho + p * GammaRho(m, rho) / (rho * rho);
+}
+
+// The EOS of one material. Every type is affine in e at fixed rho: p = f(rho) + g(rho) e.
+enum class Type {
+  MieGruneisen = 0, // paper Eqs. 30-32 with mg and a
+  Linear       = 1, // p = c0^2 (rho - rho0) + Gamma rho0 e (Gamma = 0: the weakly compressible solid of Gray et al.)
+  IdealGas     = 2  // p = (gas_gamma - 1) rho e
+};
+
+struct Model {
+  Type                 type = Type::MieGruneisen;
+  MieGruneisen         mg{0.0, 0.0, 0.0, 0.0}; // rho0, c0, s, Gamma (Linear reads rho0, c0, Gamma)
+  HugoniotCoefficients a{0.0, 0.0, 0.0};       // Eq. 32, from mg
+  PetscReal            gas_gamma = 1.4;        // ratio of specific heats (IdealGas)
+};
+
+[[nodiscard]] inline PetscReal Pressure(const Model &m, PetscReal rho, PetscReal e) noexcept
+{
+  switch (m.type) {
+  case Type::Linear: return m.mg.c0 * m.mg.c0 * (rho - m.mg.rho0) + m.mg.gamma * m.mg.rho0 * e;
+  case Type::IdealGas: return (m.gas_gamma - 1.0) * rho * e;
+  default: return Pressure(m.mg, m.a, rho, e);
+  }
+}
+
+// Squared adiabatic sound speed c^2 = dp/drho|_e + (p/rho^2) dp/de|_rho.
+[[nodiscard]] inline PetscReal SoundSpeed2(const Model &m, PetscReal rho, PetscReal e) noexcept
+{
+  switch (m.type) {
+  case Type::Linear: return m.mg.c0 * m.mg.c0 + Pressure(m, rho, e) * m.mg.gamma * m.mg.rho0 / (rho * rho);
+  case Type::IdealGas: return m.gas_gamma * (m.gas_gamma - 1.0) * e;
+  default: return SoundSpeed2(m.mg, m.a, rho, e);
+  }
+}
+
+// A floor for the step's sound speed: the reference sound speed of the solids' EOS, zero for a gas (whose sound speed
+// is then set by its state alone).
+[[nodiscard]] inline PetscReal ReferenceSoundSpeed2(const Model &m) noexcept
+{
+  return m.type == Type::IdealGas ? 0.0 : m.mg.c0 * m.mg.c0;
+}
+
+// Whether p depends on e (then the energy equation, Eq. 19, is part of the scene's physics).
+[[nodiscard]] inline bool DependsOnEnergy(const Model &m) noexcept
+{
+  switch (m.type) {
+  case Type::IdealGas: return true;
+  default: return m.mg.gamma != 0.0;
+  }
 }
 } // namespace mcsph::eos

@@ -1,24 +1,42 @@
 #pragma once
-// Materials: constants of one solid read from the data file in share/ and overridable per body by options.
+// Materials: the constants of one material read from the data file in share/ (README "Materials"), overridable per
+// body by options: an equation of state (eos.hpp) and a strength model.
 #include <string>
 #include <vector>
 #include <petscsys.h>
 #include "mcsph/eos.hpp"
 
 namespace mcsph {
+// Strength model: None is a fluid (no deviatoric stress), Elastic a hypoelastic solid (Eqs. 27-29) and
+// ElasticPlastic adds the von Mises limit (Eqs. 33-35).
+enum class StrengthModel {
+  None           = 0,
+  Elastic        = 1,
+  ElasticPlastic = 2
+};
+extern const char *const EOSTypeNames[];       // mie_gruneisen, linear, ideal_gas (PETSc EList order)
+extern const char *const StrengthModelNames[]; // none, elastic, elastic_plastic
+
 struct Material {
-  std::string               name;
-  eos::MieGruneisen         mg;       // rho0, c0, s, Gamma (Eqs. 30-32)
-  eos::HugoniotCoefficients a;        // derived in MaterialFinish
-  PetscReal                 mu = 0.0; // shear modulus (Eq. 27)
-  PetscReal                 Y0 = 0.0; // yield stress (Eq. 34)
+  std::string   name;
+  eos::Model    eos; // type and constants; eos.mg.rho0 is the reference density of every type
+  StrengthModel strength = StrengthModel::None;
+  PetscReal     mu       = 0.0; // shear modulus (Eq. 27)
+  PetscReal     Y0       = 0.0; // yield stress (Eq. 34)
+
+  [[nodiscard]] PetscReal rho0() const noexcept { return eos.mg.rho0; }
+  [[nodiscard]] bool      HasStrength() const noexcept { return strength != StrengthModel::None; }
+  [[nodiscard]] bool      HasPlasticity() const noexcept { return strength == StrengthModel::ElasticPlastic; }
 };
 
-// Reads every material of a whitespace table (one material a line: name rho0 c0 s Gamma mu Y0, '#' comments).
+// Reads every material of the table: one material a line, `name key=value ...` ('#' comments); keys eos, rho0, c0, s,
+// Gamma, gas_gamma, strength, mu, Y0 (share/materials.dat documents them). Each material is validated.
 PetscErrorCode MaterialTableLoad(MPI_Comm comm, const char path[], std::vector<Material> &table);
 // Finds a material by name; an unknown name is an error listing the valid names.
 PetscErrorCode MaterialTableFind(const std::vector<Material> &table, const char name[], Material &m);
-// Reads -<prefix>rho0, c0, s, gamma, mu, Y0 overrides and validates the result (positive density, sound speed ...).
+// Reads -<prefix>eos, rho0, c0, s, gamma, gas_gamma, strength, mu, Y0 overrides and validates the result.
 PetscErrorCode MaterialSetFromOptions(PetscOptionItems *PetscOptionsObject, const char prefix[], Material &m);
-void           MaterialFinish(Material &m);
+// Checks the constants the material's EOS and strength model need (positive density, sound speed ...) and derives
+// the Mie-Grueneisen coefficients. where starts every message: an option prefix (-mcsph_target_) or "file:line (name): ".
+PetscErrorCode MaterialFinish(const char where[], Material &m);
 } // namespace mcsph

@@ -7,6 +7,7 @@
 #include <petscts.h>
 #include "mcsph/material.hpp"
 #include "mcsph/neighbours.hpp"
+#include "mcsph/pipeline.hpp"
 #include "mcsph/strength.hpp"
 
 namespace mcsph {
@@ -19,7 +20,9 @@ struct Body {
   std::string name; // option prefix: -mcsph_<name>_...
   Material    material;
   Vec2        v0{0.0, 0.0};
-  PetscReal   dx = 0.0; // particle spacing of the body (finest if graded)
+  PetscReal   dx     = 0.0;   // particle spacing of the body (finest if graded)
+  PetscReal   e_init = 0.0;   // initial specific internal energy (-mcsph_<body>_e0); the density starts at rho0
+  bool        hold   = false; // velocity held at v0 (fixed when at rest): the Hold effect
 };
 
 struct Scheme {
@@ -31,7 +34,6 @@ struct Scheme {
   EnergyVelocity    energy_velocity    = EnergyVelocity::New;
   PetscBool         predicted_geometry = PETSC_TRUE; // Eq. 24-25.1 evaluated on r* of Eq. 23.3
   PetscBool         keep_szz           = PETSC_TRUE;
-  PetscBool         strength           = PETSC_TRUE;
   Vec2              g{0.0, 0.0};
 };
 
@@ -66,6 +68,7 @@ struct _p_Sim {
   std::vector<Body>      bodies;
   std::vector<Material>  materials; // the table read from share/
   Scheme                 scheme;
+  Pipeline               pipeline;
   Domain                 domain;
   CellList               cells;
   PairList               pairs; // pairs on the geometry at the start of the step
@@ -83,6 +86,7 @@ struct _p_Sim {
   std::vector<Vec2>      gauges; // current (Lagrangian) gauge positions
   std::vector<PetscReal> gauge_depth;
   PetscBool              strict             = PETSC_FALSE;
+  PetscBool              view_pipeline_only = PETSC_FALSE; // -mcsph_view_pipeline: set up, print, stop
   char                   diverged_msg[1024] = {0};
 };
 typedef _p_Sim *Sim;

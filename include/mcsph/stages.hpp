@@ -1,17 +1,20 @@
 #pragma once
-// The MCSPH stages (paper section 5), each a swarm field operation with its own log event. They run in the
-// paper's order from SimStep (src/stages/step.cpp); the pure pair math is in stages/pair_terms.hpp.
+// The MCSPH stages (paper section 5), each a swarm field operation with its own log event. The pipeline
+// (pipeline.hpp) lists those the scene calls for in the paper's order and SimStep (src/stages/step.cpp) runs them; the pure pair math is in stages/pair_terms.hpp.
 #include "mcsph/sim.hpp"
 
 namespace mcsph {
+// Every stage has the signature of StageFn (pipeline.hpp) so that the pipeline lists them.
 PetscErrorCode StageBodyForce(Sim sim, PetscReal dt);          // Eq. 22: v* = v(t - dt) + g dt
-PetscErrorCode StageDeviatoric(Sim sim, PetscReal dt);         // Eq. 23: v** = v* + (1/rho) div S dt, r* = r + v** dt
+PetscErrorCode StageDeviatoric(Sim sim, PetscReal dt);         // Eq. 23.2: v** = v* + (1/rho) div S dt
+PetscErrorCode StageHold(Sim sim, PetscReal dt);               // held bodies: v* and v(t) = v_hold
+PetscErrorCode StagePredictedGeometry(Sim sim, PetscReal dt);  // Eq. 23.3: r* = r + v** dt, kernel gradients on r*
 PetscErrorCode StageContinuity(Sim sim, PetscReal dt);         // Eq. 24: rho* = rho - rho div v** dt
-PetscErrorCode StageEOS(Sim sim);                              // Eqs. 30-32: P = P(rho*, e)
+PetscErrorCode StageEOS(Sim sim, PetscReal dt);                // Eqs. 30-32 (or the material's EOS): P = P(rho*, e)
 PetscErrorCode StagePressureCorrection(Sim sim, PetscReal dt); // Eq. 25.1-25.2: v(t) = v** - (1/rho) grad P dt
 PetscErrorCode StagePositionUpdate(Sim sim, PetscReal dt);     // Eq. 25.3: r(t) = r(t - dt) + dt/2 (v(t) + v(t - dt))
 PetscErrorCode StageEnergy(Sim sim, PetscReal dt);             // Eqs. 19, 26 with Eq. 16: e += dt (1/rho) sigma : grad v
 PetscErrorCode StageJaumann(Sim sim, PetscReal dt);            // Eqs. 27-29 (plane strain: S_zz with eps_zz = 0)
-PetscErrorCode StagePlasticity(Sim sim);                       // Eqs. 33-35 von Mises limit
+PetscErrorCode StagePlasticity(Sim sim, PetscReal dt);         // Eqs. 33-35 von Mises limit
 PetscErrorCode StageCheckFinite(Sim sim, PetscReal t, PetscBool *ok);
 } // namespace mcsph

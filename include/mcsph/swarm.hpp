@@ -41,6 +41,14 @@ struct Field {
     PetscCall(DMSwarmGetField(dm, name, &bs, &type, (void **)&data));
     PetscFunctionReturn(0);
   }
+  // A field the pipeline may leave unregistered (S without strength, e without the energy equation): when absent,
+  // data stays null and Value() reads zero.
+  PetscErrorCode GetOptional(DM swarm, const char *fname, bool present)
+  {
+    PetscFunctionBeginUser;
+    if (present) PetscCall(Get(swarm, fname));
+    PetscFunctionReturn(0);
+  }
   PetscErrorCode Restore()
   {
     PetscFunctionBeginUser;
@@ -48,15 +56,18 @@ struct Field {
     data = nullptr;
     PetscFunctionReturn(0);
   }
-  T       &operator[](PetscInt i) noexcept { return data[i]; }
-  const T &operator[](PetscInt i) const noexcept { return data[i]; }
+  T                 &operator[](PetscInt i) noexcept { return data[i]; }
+  const T           &operator[](PetscInt i) const noexcept { return data[i]; }
+  [[nodiscard]] T    Value(PetscInt i) const noexcept { return data ? data[i] : T{}; }
+  [[nodiscard]] bool Present() const noexcept { return data != nullptr; }
 };
 
-// Creates the DMDA cell DM over sim->domain and the PIC swarm with every field registered.
+// Creates the DMDA cell DM over sim->domain and the PIC swarm with the fields the pipeline needs (sim->pipeline).
 PetscErrorCode SwarmCreate(_p_Sim *sim);
-// Appends n particles of one body with positions x and spacing dx (mass rho0 dx^2), state at rest in body
-// velocity; ids continue from *next_id.
-PetscErrorCode SwarmAddParticles(_p_Sim *sim, PetscInt body, PetscInt n, const Vec2 *x, const PetscReal *dx, PetscInt64 *next_id);
+// Appends n particles of one body with positions x and spacing dx (mass rho dx^2 with the body's initial density),
+// velocity v (null: the body's velocity), the body's initial internal energy and its EOS pressure; ids continue from
+// *next_id.
+PetscErrorCode SwarmAddParticles(_p_Sim *sim, PetscInt body, PetscInt n, const Vec2 *x, const PetscReal *dx, const Vec2 *v, PetscInt64 *next_id);
 PetscErrorCode SwarmGetLocalSize(_p_Sim *sim, PetscInt *n);
 PetscErrorCode SwarmGetSize(_p_Sim *sim, PetscInt *n);
 // Wraps periodic coordinates, removes (counting and reporting each, with its mass, momentum and energy) particles

@@ -91,12 +91,18 @@ PetscErrorCode BodySetFromOptions(Sim sim, Body &b, const char default_material[
   for (const auto &m : sim->materials) names += (names.empty() ? "" : ", ") + m.name;
   char title[160];
   PetscCall(PetscSNPrintf(title, sizeof(title), "Body %s: material and constant overrides", b.name.c_str()));
+  PetscBool hold = b.hold ? PETSC_TRUE : PETSC_FALSE;
   PetscOptionsBegin(sim->comm, NULL, title, "mcsph");
   PetscCall(PetscSNPrintf(opt, sizeof(opt), "-%smaterial", prefix));
   PetscCall(PetscOptionsString(opt, names.c_str(), "BodySetFromOptions", matname, matname, sizeof(matname), NULL));
   PetscCall(MaterialTableFind(sim->materials, matname, b.material));
   PetscCall(MaterialSetFromOptions(PetscOptionsObject, prefix, b.material));
+  PetscCall(PetscSNPrintf(opt, sizeof(opt), "-%se0", prefix));
+  PetscCall(PetscOptionsReal(opt, "Initial specific internal energy (J/kg)", "BodySetFromOptions", b.e_init, &b.e_init, NULL));
+  PetscCall(PetscSNPrintf(opt, sizeof(opt), "-%shold", prefix));
+  PetscCall(PetscOptionsBool(opt, "Hold the body's velocity at its initial value (fixed when at rest): a boundary", "BodySetFromOptions", hold, &hold, NULL));
   PetscOptionsEnd();
+  b.hold = hold ? true : false;
   PetscFunctionReturn(0);
 }
 

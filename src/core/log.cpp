@@ -2,7 +2,7 @@
 
 namespace mcsph {
 PetscClassId  MCSPH_CLASSID;
-PetscLogEvent MCSPH_Neighbours, MCSPH_Geometry, MCSPH_BodyForce, MCSPH_Deviatoric, MCSPH_Continuity, MCSPH_EOS, MCSPH_PressureCorrection, MCSPH_PositionUpdate, MCSPH_Energy, MCSPH_Jaumann, MCSPH_Plasticity, MCSPH_Migrate, MCSPH_StableStep, MCSPH_FiniteCheck, MCSPH_Monitor, MCSPH_Output;
+PetscLogEvent MCSPH_Neighbours, MCSPH_Geometry, MCSPH_BodyForce, MCSPH_Deviatoric, MCSPH_Continuity, MCSPH_EOS, MCSPH_PressureCorrection, MCSPH_PositionUpdate, MCSPH_Energy, MCSPH_Jaumann, MCSPH_Plasticity, MCSPH_Hold, MCSPH_Migrate, MCSPH_StableStep, MCSPH_FiniteCheck, MCSPH_Monitor, MCSPH_Output;
 
 PetscErrorCode LogRegisterAll()
 {
@@ -22,6 +22,7 @@ PetscErrorCode LogRegisterAll()
   PetscCall(PetscLogEventRegister("MCSPHEnergy", MCSPH_CLASSID, &MCSPH_Energy));
   PetscCall(PetscLogEventRegister("MCSPHJaumann", MCSPH_CLASSID, &MCSPH_Jaumann));
   PetscCall(PetscLogEventRegister("MCSPHPlasticity", MCSPH_CLASSID, &MCSPH_Plasticity));
+  PetscCall(PetscLogEventRegister("MCSPHHold", MCSPH_CLASSID, &MCSPH_Hold));
   PetscCall(PetscLogEventRegister("MCSPHMigrate", MCSPH_CLASSID, &MCSPH_Migrate));
   PetscCall(PetscLogEventRegister("MCSPHStableStep", MCSPH_CLASSID, &MCSPH_StableStep));
   PetscCall(PetscLogEventRegister("MCSPHFiniteCheck", MCSPH_CLASSID, &MCSPH_FiniteCheck));

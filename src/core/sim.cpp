@@ -57,8 +57,8 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   PetscCall(PetscOptionsEList("-mcsph_energy_velocity", "Velocity in the energy equation: new v(t) (paper) or centred (v(t) + v(t - dt))/2", "SimSetFromOptions", EnergyVelocityTypes, 2, EnergyVelocityTypes[ev], &ev, NULL));
   PetscCall(PetscOptionsBool("-mcsph_predicted_geometry", "Evaluate continuity and pressure correction on r* of Eq. 23.3 (else on r(t - dt))", "SimSetFromOptions", sim->scheme.predicted_geometry, &sim->scheme.predicted_geometry, NULL));
   PetscCall(PetscOptionsBool("-mcsph_plane_strain_szz", "Track S_zz (plane strain); false is the paper's 2D J2 without S_zz", "SimSetFromOptions", sim->scheme.keep_szz, &sim->scheme.keep_szz, NULL));
-  PetscCall(PetscOptionsBool("-mcsph_strength", "Deviatoric strength (Eqs. 23, 27-29, 33-35)", "SimSetFromOptions", sim->scheme.strength, &sim->scheme.strength, NULL));
   PetscCall(PetscOptionsRealArray("-mcsph_gravity", "Body force g (gx,gy) in m/s^2 (Eq. 22)", "SimSetFromOptions", g, &ng, NULL));
+  PetscCall(PetscOptionsBool("-mcsph_view_pipeline", "Print the pipeline the scene calls for (effects, stages, fields, bodies) and stop before the run", "SimSetFromOptions", sim->view_pipeline_only, &sim->view_pipeline_only, NULL));
   PetscCall(PetscOptionsBool("-mcsph_strict", "Error on any option nobody used (tests pass it)", "SimSetFromOptions", sim->strict, &sim->strict, NULL));
   PetscOptionsEnd();
   PetscCheck(sim->scheme.hdx >= 1.0 && sim->scheme.hdx <= 2.5, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_hdx must lie in [1, 2.5], got %g", (double)sim->scheme.hdx);
@@ -71,7 +71,7 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   sim->scheme.g                              = {g[0], g[1]};
   sim->case_name                             = casename;
   PetscCall(MaterialTableLoad(sim->comm, matfile, sim->materials));
-  for (auto &m : sim->materials) m.mg.form = (eos::GruneisenForm)gf;
+  for (auto &m : sim->materials) m.eos.mg.form = (eos::GruneisenForm)gf;
   PetscFunctionReturn(0);
 }
 
@@ -89,6 +89,7 @@ PetscErrorCode SimSetUp(Sim sim)
   sim->t_contact   = scene.t_contact;
   sim->gauges      = scene.gauges;
   sim->gauge_depth = scene.gauge_depth;
+  PetscCall(PipelineSetUp(sim));
   for (size_t b = 0; b < scene.bodies.size(); b++) {
     for (size_t k = 0; k < scene.particles[b].x.size(); k++) {
       const Vec2 p = scene.particles[b].x[k];
@@ -127,7 +128,8 @@ PetscErrorCode SimSetUp(Sim sim)
   PetscCallMPI(MPI_Comm_rank(sim->comm, &rank));
   for (size_t b = 0; b < scene.bodies.size(); b++) {
     const PetscInt n = (PetscInt)scene.particles[b].x.size();
-    if (!rank) PetscCall(SwarmAddParticles(sim, (PetscInt)b, n, scene.particles[b].x.data(), scene.particles[b].dx.data(), &next_id));
+    const Vec2    *v = scene.particles[b].v.empty() ? nullptr : scene.particles[b].v.data();
+    if (!rank) PetscCall(SwarmAddParticles(sim, (PetscInt)b, n, scene.particles[b].x.data(), scene.particles[b].dx.data(), v, &next_id));
     else next_id += n;
   }
   PetscBool reordered;
@@ -142,10 +144,10 @@ PetscErrorCode SimSetUp(Sim sim)
   sim->P0x    = tot.px;
   sim->P0y    = tot.py;
   sim->Pscale = 0.0;
+  // Momentum scale sum m |v| of the initial state, for the relative momentum error.
   for (size_t b = 0; b < scene.bodies.size(); b++) {
-    PetscReal mb = 0.0;
-    for (size_t k = 0; k < scene.particles[b].x.size(); k++) mb += scene.bodies[b].material.mg.rho0 * scene.particles[b].dx[k] * scene.particles[b].dx[k];
-    sim->Pscale += mb * std::sqrt(Norm2(scene.bodies[b].v0));
+    const BodyParticles &bp = scene.particles[b];
+    for (size_t k = 0; k < bp.x.size(); k++) sim->Pscale += scene.bodies[b].material.rho0() * bp.dx[k] * bp.dx[k] * std::sqrt(Norm2(bp.v.empty() ? scene.bodies[b].v0 : bp.v[k]));
   }
   PetscFunctionReturn(0);
 }

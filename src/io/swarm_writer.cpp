@@ -80,9 +80,11 @@ static PetscErrorCode WriteXdmf(Sim sim, SwarmWriter *w)
     for (int c = 0; c < 2; c++)
       fprintf(f, "<DataItem ItemType=\"HyperSlab\" Dimensions=\"%d 1\"><DataItem Dimensions=\"3 2\" Format=\"XML\">0 %d 1 1 %d 1</DataItem><DataItem Dimensions=\"%d 2\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:%s/v</DataItem></DataItem>", (int)N, c, (int)N, (int)N, h5.c_str(), grp);
     fprintf(f, "</DataItem></Attribute>\n");
-    for (const char *s : scalars)
+    for (const char *s : scalars) {
+      if (!std::strcmp(s, "e") && !sim->pipeline.has_e) continue; // not a field of this pipeline
       fprintf(f, "<Attribute Name=\"%s\" AttributeType=\"Scalar\" Center=\"Node\"><DataItem Dimensions=\"%d\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:%s/%s</DataItem></Attribute>\n", s, (int)N, h5.c_str(), grp, s);
-    fprintf(f, "<Attribute Name=\"S\" AttributeType=\"Tensor6\" Center=\"Node\"><DataItem Dimensions=\"%d 4\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:%s/S</DataItem></Attribute>\n", (int)N, h5.c_str(), grp);
+    }
+    if (sim->pipeline.has_S) fprintf(f, "<Attribute Name=\"S\" AttributeType=\"Tensor6\" Center=\"Node\"><DataItem Dimensions=\"%d 4\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:%s/S</DataItem></Attribute>\n", (int)N, h5.c_str(), grp);
     fprintf(f, "</Grid>\n");
   }
   fprintf(f, "</Grid>\n</Domain>\n</Xdmf>\n");
@@ -114,24 +116,24 @@ PetscErrorCode SwarmWriterWrite(Sim sim, SwarmWriter *w, PetscInt step, PetscRea
     PetscCall(v.Get(sim->swarm, field::v));
     PetscCall(vp.Get(sim->swarm, field::v_prev));
     PetscCall(rho.Get(sim->swarm, field::rho));
-    PetscCall(e.Get(sim->swarm, field::e));
+    PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
     PetscCall(p.Get(sim->swarm, field::p));
     PetscCall(h.Get(sim->swarm, field::h));
     PetscCall(m.Get(sim->swarm, field::m));
-    PetscCall(S.Get(sim->swarm, field::S));
+    PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
     PetscCall(body.Get(sim->swarm, field::body));
     PetscCall(pid.Get(sim->swarm, field::pid));
     PetscCall(WriteArray(sim, w->viewer, "x", n, 2, &x.data[0].x));
     PetscCall(WriteArray(sim, w->viewer, "v", n, 2, &v.data[0].x));
     PetscCall(WriteArray(sim, w->viewer, "v_prev", n, 2, &vp.data[0].x)); // v(t - dt) of the trapezoidal Eq. 25.3
     PetscCall(WriteArray(sim, w->viewer, "rho", n, 1, rho.data));
-    PetscCall(WriteArray(sim, w->viewer, "e", n, 1, e.data));
+    if (e.Present()) PetscCall(WriteArray(sim, w->viewer, "e", n, 1, e.data)); // fields the pipeline registered
     PetscCall(WriteArray(sim, w->viewer, "p", n, 1, p.data));
     PetscCall(WriteArray(sim, w->viewer, "h", n, 1, h.data));
     PetscCall(WriteArray(sim, w->viewer, "m", n, 1, m.data));
-    PetscCall(WriteArray(sim, w->viewer, "S", n, 4, &S.data[0].xx));
+    if (S.Present()) PetscCall(WriteArray(sim, w->viewer, "S", n, 4, &S.data[0].xx));
     buf.resize(n);
-    for (PetscInt i = 0; i < n; i++) buf[i] = S[i].xx - p[i];
+    for (PetscInt i = 0; i < n; i++) buf[i] = S.Value(i).xx - p[i];
     PetscCall(WriteArray(sim, w->viewer, "sigma_xx", n, 1, buf.data()));
     for (PetscInt i = 0; i < n; i++) buf[i] = (PetscReal)body[i];
     PetscCall(WriteArray(sim, w->viewer, "body", n, 1, buf.data()));

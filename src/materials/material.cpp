@@ -1,14 +1,44 @@
 // Material table (share/materials.dat) and per-body overrides.
-#include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include "mcsph/material.hpp"
 
 namespace mcsph {
-void MaterialFinish(Material &m)
+const char *const EOSTypeNames[]       = {"mie_gruneisen", "linear", "ideal_gas", "EOSType", "MCSPH_EOS_", NULL};
+const char *const StrengthModelNames[] = {"none", "elastic", "elastic_plastic", "StrengthModel", "MCSPH_STRENGTH_", NULL};
+
+static PetscErrorCode ParseName(const char *const names[], PetscInt count, const std::string &value, const char what[], const char where[], PetscInt *index)
 {
-  m.a = eos::Coefficients(m.mg);
+  std::string valid;
+  PetscFunctionBeginUser;
+  for (PetscInt k = 0; k < count; k++) {
+    if (value == names[k]) {
+      *index = k;
+      PetscFunctionReturn(0);
+    }
+    valid += std::string(k ? ", " : "") + names[k];
+  }
+  SETERRQ(PETSC_COMM_SELF, PETSC_ERR_ARG_UNKNOWN_TYPE, "%sunknown %s '%s'; valid: %s", where, what, value.c_str(), valid.c_str());
+}
+
+PetscErrorCode MaterialFinish(const char where[], Material &m)
+{
+  const eos::MieGruneisen &g = m.eos.mg;
+  PetscFunctionBeginUser;
+  PetscCheck(g.rho0 > 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "%srho0 must be positive, got %g", where, (double)g.rho0);
+  if (m.eos.type == eos::Type::IdealGas) {
+    PetscCheck(m.eos.gas_gamma > 1.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "%sgas_gamma of an ideal gas must exceed 1, got %g", where, (double)m.eos.gas_gamma);
+  } else {
+    PetscCheck(g.c0 > 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "%sc0 must be positive, got %g", where, (double)g.c0);
+    PetscCheck(g.gamma >= 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "%sgamma (Grueneisen) must be non-negative, got %g", where, (double)g.gamma);
+    PetscCheck(g.s >= 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "%ss must be non-negative, got %g", where, (double)g.s);
+  }
+  if (m.HasStrength()) PetscCheck(m.mu > 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "%smu must be positive for strength model %s, got %g (strength none makes a fluid)", where, StrengthModelNames[(int)m.strength], (double)m.mu);
+  if (m.HasPlasticity()) PetscCheck(m.Y0 > 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "%sY0 must be positive for strength elastic_plastic, got %g (strength elastic has no yield)", where, (double)m.Y0);
+  m.eos.a = eos::Coefficients(g);
+  PetscFunctionReturn(0);
 }
 
 PetscErrorCode MaterialTableLoad(MPI_Comm comm, const char path[], std::vector<Material> &table)
@@ -26,11 +56,43 @@ PetscErrorCode MaterialTableLoad(MPI_Comm comm, const char path[], std::vector<M
     if (hash != std::string::npos) line.erase(hash);
     std::istringstream ss(line);
     Material           m;
+    std::string        kv;
+    char               where[PETSC_MAX_PATH_LEN + 64];
     if (!(ss >> m.name)) continue;
-    PetscCheck((bool)(ss >> m.mg.rho0 >> m.mg.c0 >> m.mg.s >> m.mg.gamma >> m.mu >> m.Y0), comm, PETSC_ERR_FILE_UNEXPECTED, "%s:%" PetscInt_FMT ": expected 'name rho0 c0 s Gamma mu Y0', got '%s'", path, lineno, line.c_str());
-    std::string extra;
-    PetscCheck(!(ss >> extra), comm, PETSC_ERR_FILE_UNEXPECTED, "%s:%" PetscInt_FMT ": unexpected trailing field '%s'", path, lineno, extra.c_str());
-    MaterialFinish(m);
+    PetscCall(PetscSNPrintf(where, sizeof(where), "%s:%" PetscInt_FMT " (%s): ", path, lineno, m.name.c_str()));
+    std::map<std::string, PetscReal *> reals = {
+      {"rho0",      &m.eos.mg.rho0  },
+      {"c0",        &m.eos.mg.c0    },
+      {"s",         &m.eos.mg.s     },
+      {"Gamma",     &m.eos.mg.gamma },
+      {"gas_gamma", &m.eos.gas_gamma},
+      {"mu",        &m.mu           },
+      {"Y0",        &m.Y0           }
+    };
+    bool has_eos = false, has_strength = false;
+    while (ss >> kv) {
+      const auto eq = kv.find('=');
+      PetscCheck(eq != std::string::npos && eq > 0, comm, PETSC_ERR_FILE_UNEXPECTED, "%sexpected key=value, got '%s'", where, kv.c_str());
+      const std::string key = kv.substr(0, eq), val = kv.substr(eq + 1);
+      PetscInt          idx;
+      if (key == "eos") {
+        PetscCall(ParseName(EOSTypeNames, 3, val, "eos", where, &idx));
+        m.eos.type = (eos::Type)idx;
+        has_eos    = true;
+      } else if (key == "strength") {
+        PetscCall(ParseName(StrengthModelNames, 3, val, "strength model", where, &idx));
+        m.strength   = (StrengthModel)idx;
+        has_strength = true;
+      } else {
+        const auto it = reals.find(key);
+        PetscCheck(it != reals.end(), comm, PETSC_ERR_FILE_UNEXPECTED, "%sunknown key '%s' (keys: eos rho0 c0 s Gamma gas_gamma strength mu Y0)", where, key.c_str());
+        char *end   = nullptr;
+        *it->second = std::strtod(val.c_str(), &end);
+        PetscCheck(!val.empty() && end && *end == '\0', comm, PETSC_ERR_FILE_UNEXPECTED, "%s%s=%s is not a number", where, key.c_str(), val.c_str());
+      }
+    }
+    PetscCheck(has_eos && has_strength, comm, PETSC_ERR_FILE_UNEXPECTED, "%severy material names its eos= and strength=", where);
+    PetscCall(MaterialFinish(where, m));
     table.push_back(m);
   }
   PetscCheck(!table.empty(), comm, PETSC_ERR_FILE_UNEXPECTED, "Material table %s holds no material", path);
@@ -54,7 +116,8 @@ PetscErrorCode MaterialTableFind(const std::vector<Material> &table, const char 
 
 PetscErrorCode MaterialSetFromOptions(PetscOptionItems *PetscOptionsObject, const char prefix[], Material &m)
 {
-  char opt[256];
+  char     opt[256], where[256];
+  PetscInt et = (PetscInt)m.eos.type, st = (PetscInt)m.strength;
 
   PetscFunctionBeginUser;
   auto real = [&](const char *key, const char *help, PetscReal *val) -> PetscErrorCode {
@@ -63,19 +126,21 @@ PetscErrorCode MaterialSetFromOptions(PetscOptionItems *PetscOptionsObject, cons
     PetscCall(PetscOptionsReal(opt, help, "MaterialSetFromOptions", *val, val, NULL));
     PetscFunctionReturn(0);
   };
-  PetscCall(real("rho0", "Reference density (kg/m^3)", &m.mg.rho0));
-  PetscCall(real("c0", "Bulk sound speed, Us = c0 + s up (m/s)", &m.mg.c0));
-  PetscCall(real("s", "Slope s of Us = c0 + s up (-)", &m.mg.s));
-  PetscCall(real("gamma", "Grueneisen constant Gamma (-)", &m.mg.gamma));
-  PetscCall(real("mu", "Shear modulus (Pa); 0 makes the body a fluid", &m.mu));
+  PetscCall(PetscSNPrintf(opt, sizeof(opt), "-%seos", prefix));
+  PetscCall(PetscOptionsEList(opt, "Equation of state: mie_gruneisen (Eqs. 30-32), linear (c0^2 (rho - rho0) + Gamma rho0 e) or ideal_gas", "MaterialSetFromOptions", EOSTypeNames, 3, EOSTypeNames[et], &et, NULL));
+  PetscCall(PetscSNPrintf(opt, sizeof(opt), "-%sstrength", prefix));
+  PetscCall(PetscOptionsEList(opt, "Strength model: none (fluid), elastic (Eqs. 27-29) or elastic_plastic (with Eqs. 33-35)", "MaterialSetFromOptions", StrengthModelNames, 3, StrengthModelNames[st], &st, NULL));
+  m.eos.type = (eos::Type)et;
+  m.strength = (StrengthModel)st;
+  PetscCall(real("rho0", "Reference density (kg/m^3)", &m.eos.mg.rho0));
+  PetscCall(real("c0", "Bulk sound speed (m/s): Us = c0 + s up (mie_gruneisen), dp/drho (linear)", &m.eos.mg.c0));
+  PetscCall(real("s", "Slope s of Us = c0 + s up (-)", &m.eos.mg.s));
+  PetscCall(real("gamma", "Grueneisen constant Gamma (-)", &m.eos.mg.gamma));
+  PetscCall(real("gas_gamma", "Ratio of specific heats of an ideal gas (-)", &m.eos.gas_gamma));
+  PetscCall(real("mu", "Shear modulus (Pa)", &m.mu));
   PetscCall(real("Y0", "Yield stress (Pa)", &m.Y0));
-  PetscCheck(m.mg.rho0 > 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "-%srho0 must be positive, got %g", prefix, (double)m.mg.rho0);
-  PetscCheck(m.mg.c0 > 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "-%sc0 must be positive, got %g", prefix, (double)m.mg.c0);
-  PetscCheck(m.mg.s >= 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "-%ss must be non-negative, got %g", prefix, (double)m.mg.s);
-  PetscCheck(m.mg.gamma >= 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "-%sgamma must be non-negative, got %g", prefix, (double)m.mg.gamma);
-  PetscCheck(m.mu >= 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "-%smu must be non-negative, got %g", prefix, (double)m.mu);
-  PetscCheck(m.Y0 > 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "-%sY0 must be positive (use a large value for a purely elastic body), got %g", prefix, (double)m.Y0);
-  MaterialFinish(m);
+  PetscCall(PetscSNPrintf(where, sizeof(where), "-%s", prefix));
+  PetscCall(MaterialFinish(where, m));
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

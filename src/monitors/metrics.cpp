@@ -212,12 +212,12 @@ struct PlateImpactMetrics final : Metrics {
     PetscCall(v.Get(sim->swarm, field::v));
     PetscCall(p.Get(sim->swarm, field::p));
     PetscCall(r.Get(sim->swarm, field::rho));
-    PetscCall(S.Get(sim->swarm, field::S));
+    PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
     PetscCall(pid.Get(sim->swarm, field::pid));
     for (PetscInt i = 0; i < n; i++) {
       const PetscInt c = col[pid[i]];
       if (c < 0) continue;
-      loc[5 * c + 0] += p[i] - S[i].xx; // compression positive
+      loc[5 * c + 0] += p[i] - S.Value(i).xx; // compression positive
       loc[5 * c + 1] += x[i].x;
       loc[5 * c + 2] += r[i];
       loc[5 * c + 3] += v[i].x;
@@ -346,7 +346,7 @@ PetscErrorCode MetricsCreate(Sim sim, const Scene &sc, Metrics **m)
   } else if (sim->case_name == "plate_impact") {
     auto           *pm = new PlateImpactMetrics;
     const Material &mt = sc.bodies[kTarget].material;
-    const PetscReal K  = mt.mg.rho0 * mt.mg.c0 * mt.mg.c0;
+    const PetscReal K  = mt.rho0() * mt.eos.mg.c0 * mt.eos.mg.c0;
     pm->dx             = sc.bodies[kTarget].dx;
     pm->h              = sim->scheme.hdx * pm->dx;
     pm->hel            = mt.mu > 0 ? (K + 4.0 * mt.mu / 3.0) * mt.Y0 / (2.0 * mt.mu) : 0.0;

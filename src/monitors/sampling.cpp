@@ -24,7 +24,7 @@ PetscErrorCode SampleAtPoint(Sim sim, Vec2 xs, PetscInt b, PointSample *out)
   PetscCall(rho.Get(sim->swarm, field::rho));
   PetscCall(p.Get(sim->swarm, field::p));
   PetscCall(h.Get(sim->swarm, field::h));
-  PetscCall(S.Get(sim->swarm, field::S));
+  PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
   PetscCall(body.Get(sim->swarm, field::body));
   for (PetscInt j = 0; j < n; j++) {
     if (b >= 0 && body[j] != b) continue;
@@ -35,7 +35,7 @@ PetscErrorCode SampleAtPoint(Sim sim, Vec2 xs, PetscInt b, PointSample *out)
     loc[1] += w * rho[j];
     loc[2] += w * v[j].x;
     loc[3] += w * v[j].y;
-    loc[4] += w * (S[j].xx - p[j]);
+    loc[4] += w * (S.Value(j).xx - p[j]);
     loc[5] += w;
   }
   PetscCall(body.Restore());
@@ -68,9 +68,9 @@ PetscErrorCode SmoothOverBody(Sim sim, PetscInt b, SmoothedQuantity q, std::vect
   PetscCall(rho.Get(sim->swarm, field::rho));
   PetscCall(p.Get(sim->swarm, field::p));
   PetscCall(h.Get(sim->swarm, field::h));
-  PetscCall(S.Get(sim->swarm, field::S));
+  PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
   PetscCall(body.Get(sim->swarm, field::body));
-  auto value = [&](PetscInt i) { return q == SmoothedQuantity::Pressure ? p[i] : S[i].xx - p[i]; };
+  auto value = [&](PetscInt i) { return q == SmoothedQuantity::Pressure ? p[i] : S.Value(i).xx - p[i]; };
   num.assign(n, 0.0);
   den.assign(n, 0.0);
   for (PetscInt i = 0; i < n; i++) {

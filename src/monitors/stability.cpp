@@ -38,7 +38,7 @@ PetscErrorCode StabilityEvaluate(Sim sim, PetscInt *full_neighbours, StabilitySa
   }
   for (PetscInt i = 0; i < n; i++) {
     cmax = std::max(cmax, count[i]);
-    rmax = std::max(rmax, rho[i] / sim->bodies[body[i]].material.mg.rho0);
+    rmax = std::max(rmax, rho[i] / sim->bodies[body[i]].material.rho0());
   }
   PetscCallMPI(MPI_Allreduce(&cmax, &gred[0], 1, MPIU_INT, MPI_MAX, sim->comm));
   // The first evaluation (the initial lattice) fixes the full interior neighbourhood.

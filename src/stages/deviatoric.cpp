@@ -1,5 +1,5 @@
-// Deviatoric-stress step, paper Eq. 23: v** = v* + (1/rho) div S dt (Eq. 23.2, in the symmetric SPH form of
-// Eq. 15 so that linear momentum is conserved pair by pair) and the temporary positions r* = r + v** dt (Eq. 23.3).
+// Deviatoric-stress step, paper Eq. 23.2: v** = v* + (1/rho) div S dt, in the symmetric SPH form of Eq. 15 so that
+// linear momentum is conserved pair by pair (the strength effect; r* of Eq. 23.3 is StagePredictedGeometry's).
 #include "mcsph/stages.hpp"
 #include "mcsph/swarm.hpp"
 #include "mcsph/log.hpp"
@@ -9,7 +9,7 @@ namespace mcsph {
 PetscErrorCode StageDeviatoric(Sim sim, PetscReal dt)
 {
   PetscInt            n;
-  Field<Vec2>         x, vs, xs;
+  Field<Vec2>         vs;
   Field<PetscReal>    m, rho;
   Field<Stress>       S;
   std::vector<Vec2>  &acc   = sim->scratch.acc;
@@ -19,33 +19,24 @@ PetscErrorCode StageDeviatoric(Sim sim, PetscReal dt)
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_Deviatoric, 0, 0, 0, 0));
   PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(x.Get(sim->swarm, field::x));
   PetscCall(vs.Get(sim->swarm, field::v_star));
-  PetscCall(xs.Get(sim->swarm, field::x_star));
   PetscCall(m.Get(sim->swarm, field::m));
   PetscCall(rho.Get(sim->swarm, field::rho));
   PetscCall(S.Get(sim->swarm, field::S));
   std::fill(acc.begin(), acc.begin() + n, Vec2{0.0, 0.0});
   std::vector<Stress> &A = sim->scratch.Sr_n;
   for (PetscInt i = 0; i < n; i++) A[i] = pair::ScaledStress(S[i], rho[i]);
-  if (sim->scheme.strength) {
-    for (size_t k = 0; k < pairs.i.size(); k++) {
-      const PetscInt i = pairs.i[k], j = pairs.j[k];
-      const Vec2     b = pair::StressBracket(A[i], A[j], g.gradW[k]);
-      acc[i]           = acc[i] + m[j] * b;
-      acc[j]           = acc[j] - m[i] * b;
-    }
+  for (size_t k = 0; k < pairs.i.size(); k++) {
+    const PetscInt i = pairs.i[k], j = pairs.j[k];
+    const Vec2     b = pair::StressBracket(A[i], A[j], g.gradW[k]);
+    acc[i]           = acc[i] + m[j] * b;
+    acc[j]           = acc[j] - m[i] * b;
   }
-  for (PetscInt i = 0; i < n; i++) {
-    vs[i] = vs[i] + dt * acc[i];
-    xs[i] = x[i] + dt * vs[i];
-  }
+  for (PetscInt i = 0; i < n; i++) vs[i] = vs[i] + dt * acc[i];
   PetscCall(S.Restore());
   PetscCall(rho.Restore());
   PetscCall(m.Restore());
-  PetscCall(xs.Restore());
   PetscCall(vs.Restore());
-  PetscCall(x.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_Deviatoric, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

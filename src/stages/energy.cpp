@@ -37,7 +37,7 @@ PetscErrorCode StageEnergy(Sim sim, PetscReal dt)
   // left them: each work term is the work of the force that was applied.
   const std::vector<Stress>    &A  = sim->scratch.Sr_n;
   const std::vector<PetscReal> &pr = sim->scratch.pr;
-  if (sim->scheme.strength) {
+  if (sim->pipeline.has_S) {
     for (size_t k = 0; k < gn.i.size(); k++) {
       const PetscInt  i = gn.i[k], j = gn.j[k];
       const PetscReal w = pair::EnergyTerm(vbar[i], vbar[j], pair::StressBracket(A[i], A[j], gn.gradW[k]));

@@ -1,10 +1,11 @@
-// Equation-of-state step (paper section 5, final step): P = P(rho*, e) by the Mie-Grueneisen EOS, Eqs. 30-32.
+// Equation-of-state step (paper section 5, final step): P = P(rho*, e) by each body's EOS (Mie-Grueneisen, Eqs.
+// 30-32, linear or ideal gas; eos.hpp). Without the energy effect e is not a field and reads zero.
 #include "mcsph/stages.hpp"
 #include "mcsph/swarm.hpp"
 #include "mcsph/log.hpp"
 
 namespace mcsph {
-PetscErrorCode StageEOS(Sim sim)
+PetscErrorCode StageEOS(Sim sim, PetscReal)
 {
   PetscInt         n;
   Field<PetscReal> rho, e, p;
@@ -14,12 +15,12 @@ PetscErrorCode StageEOS(Sim sim)
   PetscCall(PetscLogEventBegin(MCSPH_EOS, 0, 0, 0, 0));
   PetscCall(SwarmGetLocalSize(sim, &n));
   PetscCall(rho.Get(sim->swarm, field::rho));
-  PetscCall(e.Get(sim->swarm, field::e));
+  PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
   PetscCall(p.Get(sim->swarm, field::p));
   PetscCall(body.Get(sim->swarm, field::body));
   for (PetscInt i = 0; i < n; i++) {
     const Material &mat = sim->bodies[body[i]].material;
-    p[i]                = eos::Pressure(mat.mg, mat.a, rho[i], e[i]);
+    p[i]                = eos::Pressure(mat.eos, rho[i], e.Value(i));
   }
   PetscCall(body.Restore());
   PetscCall(p.Restore());

@@ -18,7 +18,6 @@ PetscErrorCode StageJaumann(Sim sim, PetscReal dt)
   const PairGeometry &pairs = sim->geom_n; // the interacting pairs (both geometries share them)
 
   PetscFunctionBeginUser;
-  if (!sim->scheme.strength) PetscFunctionReturn(0);
   PetscCall(PetscLogEventBegin(MCSPH_Jaumann, 0, 0, 0, 0));
   PetscCall(SwarmGetLocalSize(sim, &n));
   PetscCall(v.Get(sim->swarm, field::v));
@@ -36,9 +35,10 @@ PetscErrorCode StageJaumann(Sim sim, PetscReal dt)
     pair::AddGradient(L[j], V[i], dv, g.gradW[k]);
   }
   for (PetscInt i = 0; i < n; i++) {
-    const PetscReal mu = sim->bodies[body[i]].material.mu;
-    const Stress    r  = strength::JaumannRate(S[i], L[i], mu, sim->scheme.keep_szz);
-    S[i]               = {S[i].xx + dt * r.xx, S[i].xy + dt * r.xy, S[i].yy + dt * r.yy, S[i].zz + dt * r.zz};
+    const Material &mat = sim->bodies[body[i]].material;
+    if (!mat.HasStrength()) continue; // a fluid body keeps S = 0
+    const Stress r = strength::JaumannRate(S[i], L[i], mat.mu, sim->scheme.keep_szz);
+    S[i]           = {S[i].xx + dt * r.xx, S[i].xy + dt * r.xy, S[i].yy + dt * r.yy, S[i].zz + dt * r.zz};
   }
   PetscCall(body.Restore());
   PetscCall(S.Restore());

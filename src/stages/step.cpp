@@ -1,7 +1,7 @@
-// One MCSPH step in the paper's order (section 5): neighbours and geometry, body force (Eq. 22), deviatoric
-// stress and r* (Eq. 23), continuity (Eq. 24), EOS (Eqs. 30-32), pressure correction (Eq. 25.1-25.2), trapezoidal
-// positions (Eq. 25.3), energy with sigma = S - P I (Eqs. 19, 26), Jaumann update (Eqs. 27-29), von Mises limit
-// (Eqs. 33-35), finiteness check, migration.
+// One MCSPH step in the paper's order (section 5): neighbours and geometry, then the stages of the pipeline the scene
+// called for (pipeline.cpp: body force Eq. 22, deviatoric stress Eq. 23.2, holds, r* Eq. 23.3, continuity Eq. 24, EOS,
+// pressure correction Eqs. 25.1-25.2, trapezoidal positions Eq. 25.3, energy Eqs. 19 and 26, Jaumann Eqs. 27-29, von
+// Mises Eqs. 33-35), the finiteness check and migration.
 #include <cmath>
 #include "mcsph/stages.hpp"
 #include "mcsph/swarm.hpp"
@@ -57,11 +57,12 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
   s.pr.resize(n);
   s.Sr_n.resize(n);
   {
-    Field<Vec2>      x, v, vp;
+    Field<Vec2>      x, v, vp, vs;
     Field<PetscReal> h, rho;
     PetscCall(x.Get(sim->swarm, field::x));
     PetscCall(v.Get(sim->swarm, field::v));
     PetscCall(vp.Get(sim->swarm, field::v_prev));
+    PetscCall(vs.Get(sim->swarm, field::v_star));
     PetscCall(h.Get(sim->swarm, field::h));
     PetscCall(rho.Get(sim->swarm, field::rho));
     PetscCall(UpdateNeighbours(sim, n, x.data, h.data, PETSC_FALSE, &rebuilt));
@@ -71,36 +72,17 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
     for (PetscInt i = 0; i < n; i++) {
       s.xstart[i] = x[i];
       vp[i]       = v[i];
+      vs[i]       = v[i]; // v* of Eq. 22 without a body force
       s.rho_n[i]  = rho[i];
     }
     PetscCall(rho.Restore());
     PetscCall(h.Restore());
+    PetscCall(vs.Restore());
     PetscCall(vp.Restore());
     PetscCall(v.Restore());
     PetscCall(x.Restore());
   }
-  PetscCall(StageBodyForce(sim, dt));
-  PetscCall(StageDeviatoric(sim, dt));
-  if (sim->scheme.predicted_geometry) {
-    Field<Vec2>      xs;
-    Field<PetscReal> h;
-    PetscCall(xs.Get(sim->swarm, field::x_star));
-    PetscCall(h.Get(sim->swarm, field::h));
-    // r* is one step's motion from r(t - dt): the pairs interacting there are those of r(t - dt) up to pairs
-    // entering the support within the step, whose kernel gradient is negligible (PairGeometryUpdate).
-    PetscCall(PetscLogEventBegin(MCSPH_Geometry, 0, 0, 0, 0));
-    PetscCall(PairGeometryUpdate(sim->domain, sim->geom_n, xs.data, h.data, sim->geom_star));
-    PetscCall(PetscLogEventEnd(MCSPH_Geometry, 0, 0, 0, 0));
-    PetscCall(h.Restore());
-    PetscCall(xs.Restore());
-  }
-  PetscCall(StageContinuity(sim, dt));
-  PetscCall(StageEOS(sim));
-  PetscCall(StagePressureCorrection(sim, dt));
-  PetscCall(StagePositionUpdate(sim, dt));
-  PetscCall(StageEnergy(sim, dt));
-  PetscCall(StageJaumann(sim, dt));
-  PetscCall(StagePlasticity(sim));
+  PetscCall(PipelineApply(sim, dt));
   {
     // Rates of the step just taken for the next step's size: |a| / h and (div v)^2, both 1/time^2.
     Field<Vec2>      v, vp;
@@ -141,17 +123,17 @@ PetscErrorCode StageCheckFinite(Sim sim, PetscReal t, PetscBool *ok)
   PetscCall(x.Get(sim->swarm, field::x));
   PetscCall(v.Get(sim->swarm, field::v));
   PetscCall(rho.Get(sim->swarm, field::rho));
-  PetscCall(e.Get(sim->swarm, field::e));
+  PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
   PetscCall(p.Get(sim->swarm, field::p));
-  PetscCall(S.Get(sim->swarm, field::S));
+  PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
   PetscCall(pid.Get(sim->swarm, field::pid));
   for (PetscInt i = 0; i < n && bad < 0; i++) {
     if (!std::isfinite(x[i].x) || !std::isfinite(x[i].y)) what = "position";
     else if (!std::isfinite(v[i].x) || !std::isfinite(v[i].y)) what = "velocity";
     else if (!std::isfinite(rho[i]) || !(rho[i] > 0.0)) what = "density";
-    else if (!std::isfinite(e[i])) what = "internal energy";
+    else if (!std::isfinite(e.Value(i))) what = "internal energy";
     else if (!std::isfinite(p[i])) what = "pressure";
-    else if (!std::isfinite(S[i].xx) || !std::isfinite(S[i].xy) || !std::isfinite(S[i].yy) || !std::isfinite(S[i].zz)) what = "deviatoric stress";
+    else if (S.Present() && (!std::isfinite(S[i].xx) || !std::isfinite(S[i].xy) || !std::isfinite(S[i].yy) || !std::isfinite(S[i].zz))) what = "deviatoric stress";
     else continue;
     bad = i;
     PetscCall(PetscSNPrintf(sim->diverged_msg, sizeof(sim->diverged_msg), "non-finite or non-positive %s at particle id %" PetscInt64_FMT " (x, y) = (%g, %g) m, t = %g s (rho %g, p %g, v (%g, %g))", what, (PetscInt64)pid[i], (double)x[i].x,
@@ -183,15 +165,15 @@ PetscErrorCode SimComputeStableStep(Sim sim, PetscReal *dt)
   PetscCall(SwarmGetLocalSize(sim, &n));
   PetscCall(v.Get(sim->swarm, field::v));
   PetscCall(rho.Get(sim->swarm, field::rho));
-  PetscCall(e.Get(sim->swarm, field::e));
+  PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
   PetscCall(h.Get(sim->swarm, field::h));
   PetscCall(body.Get(sim->swarm, field::body));
   for (PetscInt i = 0; i < n; i++) {
     const Material &mat = sim->bodies[body[i]].material;
-    // Longitudinal wave speed: EOS sound speed (floored at 10% of the reference bulk modulus, so a state in deep
-    // tension cannot make the step unbounded) plus the shear stiffness 4 mu / (3 rho).
-    const PetscReal c2  = std::max(eos::SoundSpeed2(mat.mg, mat.a, rho[i], e[i]), 0.01 * mat.mg.c0 * mat.mg.c0);
-    const PetscReal c   = std::sqrt(c2 + (sim->scheme.strength ? 4.0 * mat.mu / (3.0 * rho[i]) : 0.0));
+    // Longitudinal wave speed: EOS sound speed (floored at 10% of the reference sound speed, so a state in deep
+    // tension cannot make the step unbounded) plus the shear stiffness 4 mu / (3 rho) of a body with strength.
+    const PetscReal c2  = std::max(eos::SoundSpeed2(mat.eos, rho[i], e.Value(i)), 0.01 * eos::ReferenceSoundSpeed2(mat.eos));
+    const PetscReal c   = std::sqrt(c2 + (sim->pipeline.has_S && mat.HasStrength() ? 4.0 * mat.mu / (3.0 * rho[i]) : 0.0));
     dtmin               = std::min(dtmin, h[i] / (c + std::sqrt(Norm2(v[i]))));
     // Acceleration and compression limits (Monaghan's sqrt(h/|a|); |div v| dt bounds the density change per step)
     // from the last step's rates: the sound-speed limit alone misses a particle whose state stiffens within a step.
@@ -219,13 +201,13 @@ PetscErrorCode SimComputeTotals(Sim sim, Totals *tot)
   PetscCall(SwarmGetLocalSize(sim, &n));
   PetscCall(v.Get(sim->swarm, field::v));
   PetscCall(m.Get(sim->swarm, field::m));
-  PetscCall(e.Get(sim->swarm, field::e));
+  PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
   for (PetscInt i = 0; i < n; i++) {
     loc[3] += m[i];
     loc[4] += m[i] * v[i].x;
     loc[5] += m[i] * v[i].y;
     loc[6] += 0.5 * m[i] * Norm2(v[i]);
-    loc[7] += m[i] * e[i];
+    loc[7] += m[i] * e.Value(i);
   }
   PetscCall(e.Restore());
   PetscCall(m.Restore());

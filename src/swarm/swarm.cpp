@@ -25,17 +25,27 @@ PetscErrorCode SwarmCreate(_p_Sim *sim)
   PetscCall(DMSwarmSetType(sim->swarm, DMSWARM_PIC));
   PetscCall(DMSwarmSetCellDM(sim->swarm, sim->celldm));
   PetscCall(DMSwarmInitializeFieldRegister(sim->swarm));
-  PetscCall(DMSwarmRegisterPetscDatatypeField(sim->swarm, field::v, 2, PETSC_REAL));
-  PetscCall(DMSwarmRegisterPetscDatatypeField(sim->swarm, field::v_prev, 2, PETSC_REAL));
-  PetscCall(DMSwarmRegisterPetscDatatypeField(sim->swarm, field::v_star, 2, PETSC_REAL));
-  PetscCall(DMSwarmRegisterPetscDatatypeField(sim->swarm, field::x_star, 2, PETSC_REAL));
-  PetscCall(DMSwarmRegisterPetscDatatypeField(sim->swarm, field::m, 1, PETSC_REAL));
-  PetscCall(DMSwarmRegisterPetscDatatypeField(sim->swarm, field::rho, 1, PETSC_REAL));
-  PetscCall(DMSwarmRegisterPetscDatatypeField(sim->swarm, field::e, 1, PETSC_REAL));
-  PetscCall(DMSwarmRegisterPetscDatatypeField(sim->swarm, field::p, 1, PETSC_REAL));
-  PetscCall(DMSwarmRegisterPetscDatatypeField(sim->swarm, field::S, 4, PETSC_REAL));
-  PetscCall(DMSwarmRegisterPetscDatatypeField(sim->swarm, field::h, 1, PETSC_REAL));
-  PetscCall(DMSwarmRegisterPetscDatatypeField(sim->swarm, field::body, 1, PETSC_INT));
+  // DMSwarm's own fields (PIC coordinates, pid, rank, cell id) and ours, recorded as registered.
+  std::vector<std::string> &reg = sim->pipeline.fields;
+  reg                           = {"DMSwarm_pid", "DMSwarm_rank", "DMSwarmPIC_coor", "DMSwarm_cellid"};
+  auto add                      = [&](const char *name, PetscInt bs, PetscDataType type) -> PetscErrorCode {
+    PetscFunctionBeginUser;
+    PetscCall(DMSwarmRegisterPetscDatatypeField(sim->swarm, name, bs, type));
+    reg.push_back(name);
+    PetscFunctionReturn(0);
+  };
+  PetscCall(add(field::v, 2, PETSC_REAL));
+  PetscCall(add(field::v_prev, 2, PETSC_REAL));
+  PetscCall(add(field::v_star, 2, PETSC_REAL));
+  PetscCall(add(field::x_star, 2, PETSC_REAL));
+  PetscCall(add(field::m, 1, PETSC_REAL));
+  PetscCall(add(field::rho, 1, PETSC_REAL));
+  // e only with the energy equation, S only with strength (README "Effects and the pipeline").
+  if (sim->pipeline.has_e) PetscCall(add(field::e, 1, PETSC_REAL));
+  PetscCall(add(field::p, 1, PETSC_REAL));
+  if (sim->pipeline.has_S) PetscCall(add(field::S, 4, PETSC_REAL));
+  PetscCall(add(field::h, 1, PETSC_REAL));
+  PetscCall(add(field::body, 1, PETSC_INT));
   PetscCall(DMSwarmFinalizeFieldRegister(sim->swarm));
   PetscCall(DMSwarmSetLocalSizes(sim->swarm, 0, 1024));
   PetscFunctionReturn(0);
@@ -55,7 +65,7 @@ PetscErrorCode SwarmGetSize(_p_Sim *sim, PetscInt *n)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode SwarmAddParticles(_p_Sim *sim, PetscInt b, PetscInt n, const Vec2 *xin, const PetscReal *dx, PetscInt64 *next_id)
+PetscErrorCode SwarmAddParticles(_p_Sim *sim, PetscInt b, PetscInt n, const Vec2 *xin, const PetscReal *dx, const Vec2 *vin, PetscInt64 *next_id)
 {
   PetscInt          n0;
   Field<Vec2>       x, v, vp, vs, xs;
@@ -75,25 +85,26 @@ PetscErrorCode SwarmAddParticles(_p_Sim *sim, PetscInt b, PetscInt n, const Vec2
   PetscCall(xs.Get(sim->swarm, field::x_star));
   PetscCall(m.Get(sim->swarm, field::m));
   PetscCall(rho.Get(sim->swarm, field::rho));
-  PetscCall(e.Get(sim->swarm, field::e));
+  PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
   PetscCall(p.Get(sim->swarm, field::p));
   PetscCall(h.Get(sim->swarm, field::h));
-  PetscCall(S.Get(sim->swarm, field::S));
+  PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
   PetscCall(body.Get(sim->swarm, field::body));
   PetscCall(pid.Get(sim->swarm, field::pid));
+  const Body &bd = sim->bodies[b];
   for (PetscInt k = 0; k < n; k++) {
     const PetscInt q = n0 + k;
     x[q]             = xin[k];
     xs[q]            = xin[k];
-    v[q] = vp[q] = vs[q] = sim->bodies[b].v0;
-    m[q]                 = mat.mg.rho0 * dx[k] * dx[k];
-    rho[q]               = mat.mg.rho0;
-    e[q]                 = 0.0;
-    p[q]                 = 0.0;
-    h[q]                 = sim->scheme.hdx * dx[k];
-    S[q]                 = {0.0, 0.0, 0.0, 0.0};
-    body[q]              = b;
-    pid[q]               = (*next_id)++;
+    v[q] = vp[q] = vs[q] = vin ? vin[k] : bd.v0;
+    m[q]                 = mat.rho0() * dx[k] * dx[k];
+    rho[q]               = mat.rho0();
+    if (e.Present()) e[q] = bd.e_init;
+    p[q] = eos::Pressure(mat.eos, mat.rho0(), bd.e_init);
+    h[q] = sim->scheme.hdx * dx[k];
+    if (S.Present()) S[q] = {0.0, 0.0, 0.0, 0.0};
+    body[q] = b;
+    pid[q]  = (*next_id)++;
   }
   PetscCall(pid.Restore());
   PetscCall(body.Restore());
@@ -149,14 +160,14 @@ PetscErrorCode SwarmMigrate(_p_Sim *sim, PetscBool *reordered)
     PetscCall(x.Get(sim->swarm, field::x));
     PetscCall(v.Get(sim->swarm, field::v));
     PetscCall(m.Get(sim->swarm, field::m));
-    PetscCall(e.Get(sim->swarm, field::e));
+    PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
     PetscCall(pid.Get(sim->swarm, field::pid));
     for (PetscInt q : out) {
       PetscCall(PetscPrintf(PETSC_COMM_SELF, "mcsph: particle %" PetscInt64_FMT " left the domain at (%g, %g) m with velocity (%g, %g) m/s; removed and accounted\n", (PetscInt64)pid[q], (double)x[q].x, (double)x[q].y, (double)v[q].x, (double)v[q].y));
       sim->counters.escaped_mass += m[q];
       sim->counters.escaped_px += m[q] * v[q].x;
       sim->counters.escaped_py += m[q] * v[q].y;
-      sim->counters.escaped_energy += m[q] * (0.5 * Norm2(v[q]) + e[q]);
+      sim->counters.escaped_energy += m[q] * (0.5 * Norm2(v[q]) + e.Value(q));
     }
     PetscCall(pid.Restore());
     PetscCall(e.Restore());
