@@ -43,3 +43,16 @@ set_tests_properties(lint_clang_format PROPERTIES SKIP_RETURN_CODE 77 LABELS lin
 add_test(NAME cli_unwritable_metrics_path COMMAND ${expect_error} "Cannot open PetscViewer file: /nonexistent_dir/m.txt" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_metrics_view ascii:/nonexistent_dir/m.txt)
 add_test(NAME cli_unwritable_output_path COMMAND ${expect_error} "Cannot write the -mcsph_view_swarm file /nonexistent_dir/o.h5: No such file or directory" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_view_swarm hdf5:/nonexistent_dir/o.h5)
 set_tests_properties(cli_unwritable_metrics_path cli_unwritable_output_path PROPERTIES LABELS cli TIMEOUT 20)
+
+# Scenes and the effects pipeline (README "Scenes"): a paper case written as a scene gives the same particles and
+# results as the named case; forcing off an effect the scene needs, a bad region and overlapping bodies are errors.
+add_test(NAME scene_high_velocity_same_as_case COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/same_metrics.py $<TARGET_FILE:mcsph> particles,steps,energy_error_rel,momentum_error_rel,min_pair_distance_rel,max_density_ratio,low_neighbour_fraction_max
+  -mcsph_case high_velocity -mcsph_dx 0.4e-3 -ts_max_time 0.5e-6 -- -options_file ${CMAKE_SOURCE_DIR}/options/scenes/high_velocity_as_scene.opts -mcsph_projectile_dx 0.4e-3 -mcsph_target_dx 0.4e-3 -mcsph_scene_end_time 0.5e-6)
+set(scene_sod -options_file ${CMAKE_SOURCE_DIR}/options/scenes/sod.opts)
+add_test(NAME cli_effect_off_needed COMMAND ${expect_error} "-mcsph_effect_energy off: the scene needs it \\(bodies: left, right, wall_left, wall_right\\); their EOS depends on e" $<TARGET_FILE:mcsph> ${scene_sod} -mcsph_effect_energy off)
+add_test(NAME cli_effect_strength_off_needed COMMAND ${expect_error} "-mcsph_effect_strength off: the scene needs it \\(bodies: projectile, target\\); make those bodies fluids" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_effect_strength off)
+add_test(NAME cli_scene_bad_shape COMMAND ${expect_error} "-mcsph_left_shape 'rectangle 0 1 0': rectangle needs 4 numbers" $<TARGET_FILE:mcsph> ${scene_sod} -mcsph_left_shape "rectangle 0 1 0")
+add_test(NAME cli_scene_overlap COMMAND ${expect_error} "Scene bodies left and right overlap" $<TARGET_FILE:mcsph> ${scene_sod} -mcsph_left_shape "rectangle -0.5 0.1 0 0.05")
+add_test(NAME cli_scene_no_bodies COMMAND ${expect_error} "-mcsph_case scene needs -mcsph_scene_bodies" $<TARGET_FILE:mcsph> -mcsph_case scene)
+add_test(NAME cli_unknown_eos COMMAND ${expect_error} "Unknown option nope for -mcsph_target_eos. Available options: mie_gruneisen linear ideal_gas" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_target_eos nope)
+set_tests_properties(scene_high_velocity_same_as_case cli_effect_off_needed cli_effect_strength_off_needed cli_scene_bad_shape cli_scene_overlap cli_scene_no_bodies cli_unknown_eos PROPERTIES LABELS cli TIMEOUT 120)

@@ -24,7 +24,9 @@ struct Scene {
   Vec2                       projectile_centre{0, 0};
   PetscReal                  projectile_diameter = 0.0;
   PetscReal                  plate_thickness = 0.0, plate_front = 0.0;
-  PetscReal                  contact_face = 0.0; // x of the contact face at first contact
+  PetscReal                  contact_face    = 0.0;                          // x of the contact face at first contact
+  std::string                measure         = "";                           // scene measurement (-mcsph_scene_measure), "" for the named cases
+  PetscReal                  cantilever_root = 0.0, cantilever_length = 0.0; // velocity_profile cantilever
 };
 
 typedef PetscErrorCode (*CaseCreateFn)(Sim, Scene *);

@@ -6,9 +6,10 @@ namespace mcsph {
 PetscErrorCode CaseCreate_LowVelocity(Sim, Scene *);
 PetscErrorCode CaseCreate_HighVelocity(Sim, Scene *);
 PetscErrorCode CaseCreate_PlateImpact(Sim, Scene *);
+PetscErrorCode CaseCreate_Scene(Sim, Scene *);
 
 static PetscFunctionList CaseList    = nullptr;
-static const char *const CaseNames[] = {"low_velocity", "high_velocity", "plate_impact"};
+static const char *const CaseNames[] = {"low_velocity", "high_velocity", "plate_impact", "scene"};
 
 static PetscErrorCode CaseFinalizePackage()
 {
@@ -25,6 +26,7 @@ PetscErrorCode CaseRegisterAll()
   PetscCall(PetscFunctionListAdd(&CaseList, CaseNames[0], CaseCreate_LowVelocity));
   PetscCall(PetscFunctionListAdd(&CaseList, CaseNames[1], CaseCreate_HighVelocity));
   PetscCall(PetscFunctionListAdd(&CaseList, CaseNames[2], CaseCreate_PlateImpact));
+  PetscCall(PetscFunctionListAdd(&CaseList, CaseNames[3], CaseCreate_Scene));
   PetscFunctionReturn(0);
 }
 

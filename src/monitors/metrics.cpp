@@ -320,11 +320,16 @@ struct NoMetrics final : Metrics {
 };
 } // namespace
 
+PetscErrorCode SceneMetricsCreate(Sim sim, const Scene &sc, Metrics **m); // scene_metrics.cpp
+
 PetscErrorCode MetricsCreate(Sim sim, const Scene &sc, Metrics **m)
 {
   PetscFunctionBeginUser;
   const PetscInt N = sim->N0;
-  if (sim->case_name == "high_velocity") {
+  if (sim->case_name == "scene") {
+    PetscCall(SceneMetricsCreate(sim, sc, m));
+    if (!*m) *m = new NoMetrics;
+  } else if (sim->case_name == "high_velocity") {
     auto *hv  = new HighVelocityMetrics;
     hv->v0    = std::sqrt(Norm2(sc.bodies[kProjectile].v0));
     hv->dx    = sc.bodies[kProjectile].dx;

@@ -154,7 +154,7 @@ PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal wall)
   ml.push_back({"particle_steps_per_s", wall > 0 ? sim->N0 * (PetscReal)steps / wall : 0.0});
   ml.push_back({"pair_evaluations_per_s", wall > 0 ? sim->counters.pair_evaluations / wall : 0.0});
   ml.push_back({"momentum_error_rel", std::sqrt((tot.px - sim->P0x) * (tot.px - sim->P0x) + (tot.py - sim->P0y) * (tot.py - sim->P0y)) / sim->Pscale});
-  ml.push_back({"energy_error_rel", (tot.total - sim->E0) / sim->E0});
+  ml.push_back({"energy_error_rel", sim->E0 != 0.0 ? (tot.total - sim->E0) / sim->E0 : NAN}); // NAN: no initial energy to compare with
   ml.push_back({"escaped_particles", (PetscReal)sim->counters.escaped});
   {
     StabilitySample st;

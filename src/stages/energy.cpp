@@ -14,7 +14,6 @@ PetscErrorCode StageEnergy(Sim sim, PetscReal dt)
   PetscInt                n;
   Field<Vec2>             v, vp;
   Field<PetscReal>        m, rho, p, e;
-  Field<Stress>           S;
   std::vector<PetscReal> &dedt    = sim->scratch.dedt;
   std::vector<Vec2>      &vbar    = sim->scratch.acc; // free after the pressure correction
   const PairGeometry     &gn      = sim->geom_n;
@@ -30,7 +29,6 @@ PetscErrorCode StageEnergy(Sim sim, PetscReal dt)
   PetscCall(rho.Get(sim->swarm, field::rho));
   PetscCall(p.Get(sim->swarm, field::p));
   PetscCall(e.Get(sim->swarm, field::e));
-  PetscCall(S.Get(sim->swarm, field::S));
   for (PetscInt i = 0; i < n; i++) vbar[i] = centred ? 0.5 * (v[i] + vp[i]) : v[i];
   std::fill(dedt.begin(), dedt.begin() + n, 0.0);
   // S/rho^2 of the deviatoric force (S and rho at t - dt) and p/rho^2 of the pressure correction, as those stages
@@ -52,7 +50,6 @@ PetscErrorCode StageEnergy(Sim sim, PetscReal dt)
     dedt[j] += m[i] * w;
   }
   for (PetscInt i = 0; i < n; i++) e[i] += dt * dedt[i];
-  PetscCall(S.Restore());
   PetscCall(e.Restore());
   PetscCall(p.Restore());
   PetscCall(rho.Restore());
