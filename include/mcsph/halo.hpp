@@ -19,7 +19,7 @@ namespace mcsph {
 struct _p_Sim;
 
 // The rectangle of cells one rank owns in the DMDA cell DM: the region DMSwarmMigrate places its particles in.
-struct Region {
+struct RankRegion {
   PetscReal lo[2], hi[2];
 };
 
@@ -27,12 +27,13 @@ struct Halo {
   PetscSF                                        sf = nullptr; // roots: owned particles [0, n); leaves: ghost slots [0, ng) (extended n + k)
   PetscInt                                       n = 0, ng = 0;
   PetscMPIInt                                    rank = 0, size = 1;
-  PetscInt                                       nproc[2] = {1, 1};   // DMDA process grid; rank = px + py nproc[0]
-  std::vector<PetscInt>                          estart[2];           // first cell of each process column/row, and the cell count at the end
-  std::vector<Region>                            regions;             // by rank
-  PetscReal                                      reach = 0.0;         // kernel support of the largest h plus the pair-list skin
-  std::vector<PetscInt>                          sends_per_rank;      // ghosts this rank provides to each rank (the last build)
-  PetscBool                                      stale = PETSC_FALSE; // some particle on some rank moved more than half the skin (StageCheckFinite)
+  PetscInt                                       nproc[2] = {1, 1};                                                          // DMDA process grid; rank = px + py nproc[0]
+  std::vector<PetscInt>                          estart[2];                                                                  // first cell of each process column/row, and the cell count at the end
+  std::vector<RankRegion>                        regions;                                                                    // by rank
+  PetscReal                                      reach = 0.0;                                                                // kernel support of the largest h plus the pair-list skin
+  std::vector<PetscInt>                          sends_per_rank;                                                             // ghosts this rank provides to each rank (the last build)
+  PetscBool                                      stale       = PETSC_FALSE;                                                  // some particle on some rank moved more than half the skin (StageCheckFinite)
+  PetscBool                                      fresh_vstar = PETSC_FALSE, fresh_rhop = PETSC_FALSE, fresh_v = PETSC_FALSE; // refreshed this step (StageHaloRefresh)
   MPI_Datatype                                   vec2 = MPI_DATATYPE_NULL, stress = MPI_DATATYPE_NULL;
   std::vector<std::pair<PetscInt, MPI_Datatype>> packed; // contiguous reals of each width used by HaloUpdateFields
   std::vector<PetscReal>                         buf;    // packed owned + ghost values

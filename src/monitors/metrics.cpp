@@ -221,12 +221,12 @@ struct PlateImpactMetrics final : Metrics {
     PetscCall(v.Get(sim->swarm, field::v));
     PetscCall(p.Get(sim->swarm, field::p));
     PetscCall(r.Get(sim->swarm, field::rho));
-    PetscCall(S.Get(sim->swarm, field::S));
+    PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
     PetscCall(pid.Get(sim->swarm, field::pid));
     for (PetscInt i = 0; i < n; i++) {
       const PetscInt c = col[pid[i]];
       if (c < 0) continue;
-      sum.Add(5 * c + 0, p[i] - S[i].xx); // compression positive
+      sum.Add(5 * c + 0, p[i] - S.Value(i).xx); // compression positive
       sum.Add(5 * c + 1, x[i].x);
       sum.Add(5 * c + 2, r[i]);
       sum.Add(5 * c + 3, v[i].x);
@@ -329,11 +329,16 @@ struct NoMetrics final : Metrics {
 };
 } // namespace
 
+PetscErrorCode SceneMetricsCreate(Sim sim, const Scene &sc, Metrics **m); // scene_metrics.cpp
+
 PetscErrorCode MetricsCreate(Sim sim, const Scene &sc, Metrics **m)
 {
   PetscFunctionBeginUser;
   const PetscInt N = sim->N0;
-  if (sim->case_name == "high_velocity") {
+  if (sim->case_name == "scene") {
+    PetscCall(SceneMetricsCreate(sim, sc, m));
+    if (!*m) *m = new NoMetrics;
+  } else if (sim->case_name == "high_velocity") {
     auto *hv  = new HighVelocityMetrics;
     hv->v0    = std::sqrt(Norm2(sc.bodies[kProjectile].v0));
     hv->dx    = sc.bodies[kProjectile].dx;
@@ -355,7 +360,7 @@ PetscErrorCode MetricsCreate(Sim sim, const Scene &sc, Metrics **m)
   } else if (sim->case_name == "plate_impact") {
     auto           *pm = new PlateImpactMetrics;
     const Material &mt = sc.bodies[kTarget].material;
-    const PetscReal K  = mt.mg.rho0 * mt.mg.c0 * mt.mg.c0;
+    const PetscReal K  = mt.rho0() * mt.eos.mg.c0 * mt.eos.mg.c0;
     pm->dx             = sc.bodies[kTarget].dx;
     pm->h              = sim->scheme.hdx * pm->dx;
     pm->hel            = mt.mu > 0 ? (K + 4.0 * mt.mu / 3.0) * mt.Y0 / (2.0 * mt.mu) : 0.0;

@@ -26,7 +26,7 @@ PetscErrorCode SampleAtPoint(Sim sim, Vec2 xs, PetscInt b, PointSample *out)
   PetscCall(rho.Get(sim->swarm, field::rho));
   PetscCall(p.Get(sim->swarm, field::p));
   PetscCall(h.Get(sim->swarm, field::h));
-  PetscCall(S.Get(sim->swarm, field::S));
+  PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
   PetscCall(body.Get(sim->swarm, field::body));
   for (PetscInt j = 0; j < n; j++) {
     if (b >= 0 && body[j] != b) continue;
@@ -37,7 +37,7 @@ PetscErrorCode SampleAtPoint(Sim sim, Vec2 xs, PetscInt b, PointSample *out)
     sum.Add(1, w * rho[j]);
     sum.Add(2, w * v[j].x);
     sum.Add(3, w * v[j].y);
-    sum.Add(4, w * (S[j].xx - p[j]));
+    sum.Add(4, w * (S.Value(j).xx - p[j]));
     sum.Add(5, w);
   }
   PetscCall(body.Restore());
@@ -64,19 +64,28 @@ PetscErrorCode SmoothOverBody(Sim sim, PetscInt b, SmoothedQuantity q, std::vect
   PetscCall(SwarmGetLocalSize(sim, &n));
   // The sums run over the pair list, owned and ghost particles (halo.hpp), with the current state (m, h, body are
   // refreshed at every halo build).
-  PetscCall(HaloUpdateFields(sim,
-                             {
-                               {field::x,   gh.x  },
-                               {field::rho, gh.rho},
-                               {field::p,   gh.p  },
-                               {field::S,   gh.S  }
-  }));
+  const bool has_S = sim->pipeline.has_S;
+  if (has_S)
+    PetscCall(HaloUpdateFields(sim,
+                               {
+                                 {field::x,   gh.x  },
+                                 {field::rho, gh.rho},
+                                 {field::p,   gh.p  },
+                                 {field::S,   gh.S  }
+    }));
+  else
+    PetscCall(HaloUpdateFields(sim,
+                               {
+                                 {field::x,   gh.x  },
+                                 {field::rho, gh.rho},
+                                 {field::p,   gh.p  }
+    }));
   const PetscInt nx = n + sim->halo.ng;
   const auto    &x  = gh.x;
   const auto    &S  = gh.S;
   const auto    &m = gh.m, &rho = gh.rho, &p = gh.p, &h = gh.h;
   const auto    &body  = gh.body;
-  auto           value = [&](PetscInt i) { return q == SmoothedQuantity::Pressure ? p[i] : S[i].xx - p[i]; };
+  auto           value = [&](PetscInt i) { return q == SmoothedQuantity::Pressure ? p[i] : (has_S ? S[i].xx : 0.0) - p[i]; };
   num.assign(nx, 0.0);
   den.assign(nx, 0.0);
   for (PetscInt i = 0; i < nx; i++) {

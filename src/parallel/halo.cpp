@@ -43,11 +43,11 @@ PetscErrorCode HaloSetUp(_p_Sim *sim, PetscReal reach)
   halo.regions.resize(halo.size);
   for (PetscInt py = 0; py < halo.nproc[1]; py++)
     for (PetscInt px = 0; px < halo.nproc[0]; px++) {
-      Region &r = halo.regions[px + py * halo.nproc[0]];
-      r.lo[0]   = dom.lo[0] + halo.estart[0][px] * dom.cell[0];
-      r.hi[0]   = dom.lo[0] + halo.estart[0][px + 1] * dom.cell[0];
-      r.lo[1]   = dom.lo[1] + halo.estart[1][py] * dom.cell[1];
-      r.hi[1]   = dom.lo[1] + halo.estart[1][py + 1] * dom.cell[1];
+      RankRegion &r = halo.regions[px + py * halo.nproc[0]];
+      r.lo[0]       = dom.lo[0] + halo.estart[0][px] * dom.cell[0];
+      r.hi[0]       = dom.lo[0] + halo.estart[0][px + 1] * dom.cell[0];
+      r.lo[1]       = dom.lo[1] + halo.estart[1][py] * dom.cell[1];
+      r.hi[1]       = dom.lo[1] + halo.estart[1][py + 1] * dom.cell[1];
     }
   if (halo.vec2 == MPI_DATATYPE_NULL) {
     PetscCallMPI(MPI_Type_contiguous(2, MPIU_REAL, &halo.vec2));
@@ -73,7 +73,7 @@ PetscMPIInt HaloOwnerOf(const _p_Sim *sim, Vec2 x)
 }
 
 // Distance from x to a rectangle along one direction, the nearest periodic image in a periodic one.
-static inline PetscReal AxisGap(const Domain &dom, int d, PetscReal c, const Region &r)
+static inline PetscReal AxisGap(const Domain &dom, int d, PetscReal c, const RankRegion &r)
 {
   PetscReal g = std::max({r.lo[d] - c, (PetscReal)0.0, c - r.hi[d]});
   if (dom.periodic[d]) {
@@ -99,7 +99,7 @@ PetscErrorCode HaloBuild(_p_Sim *sim)
   PetscCall(SwarmGetLocalSize(sim, &n));
   PetscCall(x.Get(sim->swarm, field::x));
   {
-    const Region &own = halo.regions[halo.rank];
+    const RankRegion &own = halo.regions[halo.rank];
     for (PetscInt i = 0; i < n && halo.size > 1; i++) {
       const PetscReal c[2] = {x[i].x, x[i].y};
       // Every other region is at least as far as the nearest edge of this one (the regions tile the domain).

@@ -1,12 +1,13 @@
-// One MCSPH step in the paper's order (section 5): neighbours and geometry, body force (Eq. 22), deviatoric
-// stress and r* (Eq. 23), continuity (Eq. 24), EOS (Eqs. 30-32), pressure correction (Eq. 25.1-25.2), trapezoidal
-// positions (Eq. 25.3), energy with sigma = S - P I (Eqs. 19, 26), Jaumann update (Eqs. 27-29), von Mises limit
-// (Eqs. 33-35), finiteness check, migration.
+// One MCSPH step in the paper's order (section 5): neighbours and geometry, then the stages of the pipeline the scene
+// called for (pipeline.cpp: body force Eq. 22, deviatoric stress Eq. 23.2, holds, r* Eq. 23.3, continuity Eq. 24, EOS,
+// pressure correction Eqs. 25.1-25.2, trapezoidal positions Eq. 25.3, energy Eqs. 19 and 26, Jaumann Eqs. 27-29, von
+// Mises Eqs. 33-35) with the halo refreshes they need, the finiteness check; migration with the pair-list rebuild.
 #include <cmath>
 #include "mcsph/stages.hpp"
 #include "mcsph/swarm.hpp"
 #include "mcsph/halo.hpp"
 #include "mcsph/log.hpp"
+#include "mcsph/pipeline.hpp"
 #include "mcsph/reduce.hpp"
 
 namespace mcsph {
@@ -43,6 +44,39 @@ static PetscErrorCode UpdateNeighbours(Sim sim)
   PetscFunctionReturn(0);
 }
 
+// The halo refresh a pipeline stage needs before it runs: the fields it reads at a neighbour that an earlier stage of
+// the step changed (the start-of-step state r, v(t - dt), rho, S is refreshed by SimStep). Each refresh happens once
+// per step, before the first stage that needs it; no stage writes these fields after a stage that reads them.
+PetscErrorCode StageHaloRefresh(Sim sim, StageFn stage)
+{
+  Ghosted &g = sim->ghost;
+
+  PetscFunctionBeginUser;
+  const bool wants_vstar = stage == StagePredictedGeometry || stage == StageContinuity;
+  const bool wants_rhop  = stage == StagePressureCorrection || stage == StageJaumann;
+  const bool wants_v     = stage == StagePositionUpdate || stage == StageEnergy || stage == StageJaumann;
+  if (wants_vstar && !sim->halo.fresh_vstar)
+    PetscCall(HaloUpdateFields(sim,
+                               {
+                                 {field::v_star, g.v_star}
+    })); // v** after the deviatoric step and holds
+  if (wants_rhop && !sim->halo.fresh_rhop)
+    PetscCall(HaloUpdateFields(sim,
+                               {
+                                 {field::rho, g.rho},
+                                 {field::p,   g.p  }
+    })); // rho* (Eq. 24), P (EOS)
+  if (wants_v && !sim->halo.fresh_v)
+    PetscCall(HaloUpdateFields(sim,
+                               {
+                                 {field::v, g.v}
+    })); // v(t) of Eq. 25.2, after holds
+  sim->halo.fresh_vstar = (PetscBool)(sim->halo.fresh_vstar || wants_vstar);
+  sim->halo.fresh_rhop  = (PetscBool)(sim->halo.fresh_rhop || wants_rhop);
+  sim->halo.fresh_v     = (PetscBool)(sim->halo.fresh_v || wants_v);
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
 {
   PetscInt n, nx;
@@ -63,19 +97,29 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
   s.pr.resize(nx);
   s.Sr_n.resize(nx);
   // Halo refresh for the geometry and the deviatoric step: r, v (as v(t - dt)), rho and S at t - dt.
-  PetscCall(HaloUpdateFields(sim,
-                             {
-                               {field::x,   g.x     },
-                               {field::v,   g.v_prev},
-                               {field::rho, g.rho   },
-                               {field::S,   g.S     }
-  }));
+  if (sim->pipeline.has_S)
+    PetscCall(HaloUpdateFields(sim,
+                               {
+                                 {field::x,   g.x     },
+                                 {field::v,   g.v_prev},
+                                 {field::rho, g.rho   },
+                                 {field::S,   g.S     }
+    }));
+  else
+    PetscCall(HaloUpdateFields(sim,
+                               {
+                                 {field::x,   g.x     },
+                                 {field::v,   g.v_prev},
+                                 {field::rho, g.rho   }
+    }));
+  sim->halo.fresh_vstar = sim->halo.fresh_rhop = sim->halo.fresh_v = PETSC_FALSE;
   {
-    Field<Vec2>      x, v, vp;
+    Field<Vec2>      x, v, vp, vs;
     Field<PetscReal> rho;
     PetscCall(x.Get(sim->swarm, field::x));
     PetscCall(v.Get(sim->swarm, field::v));
     PetscCall(vp.Get(sim->swarm, field::v_prev));
+    PetscCall(vs.Get(sim->swarm, field::v_star));
     PetscCall(rho.Get(sim->swarm, field::rho));
     PetscCall(PetscLogEventBegin(MCSPH_Geometry, 0, 0, 0, 0));
     PetscCall(PairGeometryCompute(sim->domain, sim->pairs, g.x.data(), g.h.data(), sim->geom_n));
@@ -83,43 +127,16 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
     for (PetscInt i = 0; i < n; i++) {
       s.xstart[i] = x[i];
       vp[i]       = v[i];
+      vs[i]       = v[i]; // v* of Eq. 22 without a body force
       s.rho_n[i]  = rho[i];
     }
     PetscCall(rho.Restore());
+    PetscCall(vs.Restore());
     PetscCall(vp.Restore());
     PetscCall(v.Restore());
     PetscCall(x.Restore());
   }
-  PetscCall(StageBodyForce(sim, dt));
-  PetscCall(StageDeviatoric(sim, dt));
-  // Halo refresh for r* and the continuity step: v** and r* of Eq. 23.
-  PetscCall(HaloUpdateFields(sim,
-                             {
-                               {field::v_star, g.v_star},
-                               {field::x_star, g.x_star}
-  }));
-  if (sim->scheme.predicted_geometry) {
-    // r* is one step's motion from r(t - dt): the pairs interacting there are those of r(t - dt) up to pairs
-    // entering the support within the step, whose kernel gradient is negligible (PairGeometryUpdate).
-    PetscCall(PetscLogEventBegin(MCSPH_Geometry, 0, 0, 0, 0));
-    PetscCall(PairGeometryUpdate(sim->domain, sim->geom_n, g.x_star.data(), g.h.data(), sim->geom_star));
-    PetscCall(PetscLogEventEnd(MCSPH_Geometry, 0, 0, 0, 0));
-  }
-  PetscCall(StageContinuity(sim, dt));
-  PetscCall(StageEOS(sim));
-  // Halo refresh for the pressure correction and the Jaumann rate: rho* (Eq. 24) and P (Eqs. 30-32).
-  PetscCall(HaloUpdateFields(sim,
-                             {
-                               {field::rho, g.rho},
-                               {field::p,   g.p  }
-  }));
-  PetscCall(StagePressureCorrection(sim, dt));
-  // Halo refresh for the energy and the Jaumann rate: v(t) of Eq. 25.2.
-  PetscCall(HaloUpdateField(sim, field::v, g.v));
-  PetscCall(StagePositionUpdate(sim, dt));
-  PetscCall(StageEnergy(sim, dt));
-  PetscCall(StageJaumann(sim, dt));
-  PetscCall(StagePlasticity(sim));
+  PetscCall(PipelineApply(sim, dt));
   {
     // Rates of the step just taken for the next step's size: |a| / h and (div v)^2, both 1/time^2.
     Field<Vec2>      v, vp;
@@ -161,17 +178,17 @@ PetscErrorCode StageCheckFinite(Sim sim, PetscReal t, PetscBool *ok)
   PetscCall(x.Get(sim->swarm, field::x));
   PetscCall(v.Get(sim->swarm, field::v));
   PetscCall(rho.Get(sim->swarm, field::rho));
-  PetscCall(e.Get(sim->swarm, field::e));
+  PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
   PetscCall(p.Get(sim->swarm, field::p));
-  PetscCall(S.Get(sim->swarm, field::S));
+  PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
   PetscCall(pid.Get(sim->swarm, field::pid));
   for (PetscInt i = 0; i < n && bad < 0; i++) {
     if (!std::isfinite(x[i].x) || !std::isfinite(x[i].y)) what = "position";
     else if (!std::isfinite(v[i].x) || !std::isfinite(v[i].y)) what = "velocity";
     else if (!std::isfinite(rho[i]) || !(rho[i] > 0.0)) what = "density";
-    else if (!std::isfinite(e[i])) what = "internal energy";
+    else if (!std::isfinite(e.Value(i))) what = "internal energy";
     else if (!std::isfinite(p[i])) what = "pressure";
-    else if (!std::isfinite(S[i].xx) || !std::isfinite(S[i].xy) || !std::isfinite(S[i].yy) || !std::isfinite(S[i].zz)) what = "deviatoric stress";
+    else if (S.Present() && (!std::isfinite(S[i].xx) || !std::isfinite(S[i].xy) || !std::isfinite(S[i].yy) || !std::isfinite(S[i].zz))) what = "deviatoric stress";
     else continue;
     bad = i;
     PetscCall(PetscSNPrintf(sim->diverged_msg, sizeof(sim->diverged_msg), "non-finite or non-positive %s at particle id %" PetscInt64_FMT " (x, y) = (%g, %g) m, t = %g s (rho %g, p %g, v (%g, %g))", what, (PetscInt64)pid[i], (double)x[i].x,
@@ -207,15 +224,15 @@ PetscErrorCode SimComputeStableStep(Sim sim, PetscReal *dt)
   PetscCall(SwarmGetLocalSize(sim, &n));
   PetscCall(v.Get(sim->swarm, field::v));
   PetscCall(rho.Get(sim->swarm, field::rho));
-  PetscCall(e.Get(sim->swarm, field::e));
+  PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
   PetscCall(h.Get(sim->swarm, field::h));
   PetscCall(body.Get(sim->swarm, field::body));
   for (PetscInt i = 0; i < n; i++) {
     const Material &mat = sim->bodies[body[i]].material;
-    // Longitudinal wave speed: EOS sound speed (floored at 10% of the reference bulk modulus, so a state in deep
-    // tension cannot make the step unbounded) plus the shear stiffness 4 mu / (3 rho).
-    const PetscReal c2  = std::max(eos::SoundSpeed2(mat.mg, mat.a, rho[i], e[i]), 0.01 * mat.mg.c0 * mat.mg.c0);
-    const PetscReal c   = std::sqrt(c2 + (sim->scheme.strength ? 4.0 * mat.mu / (3.0 * rho[i]) : 0.0));
+    // Longitudinal wave speed: EOS sound speed (floored at 10% of the reference sound speed, so a state in deep
+    // tension cannot make the step unbounded) plus the shear stiffness 4 mu / (3 rho) of a body with strength.
+    const PetscReal c2  = std::max(eos::SoundSpeed2(mat.eos, rho[i], e.Value(i)), 0.01 * eos::ReferenceSoundSpeed2(mat.eos));
+    const PetscReal c   = std::sqrt(c2 + (sim->pipeline.has_S && mat.HasStrength() ? 4.0 * mat.mu / (3.0 * rho[i]) : 0.0));
     dtmin               = std::min(dtmin, h[i] / (c + std::sqrt(Norm2(v[i]))));
     // Acceleration and compression limits (Monaghan's sqrt(h/|a|); |div v| dt bounds the density change per step)
     // from the last step's rates: the sound-speed limit alone misses a particle whose state stiffens within a step.
@@ -244,7 +261,7 @@ PetscErrorCode SimComputeTotals(Sim sim, Totals *tot)
   PetscCall(SwarmGetLocalSize(sim, &n));
   PetscCall(v.Get(sim->swarm, field::v));
   PetscCall(m.Get(sim->swarm, field::m));
-  PetscCall(e.Get(sim->swarm, field::e));
+  PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
   if (sim->counters.escaped_mass != 0.0) {
     sum.Add(0, sim->counters.escaped_mass);
     sum.Add(1, sim->counters.escaped_px);
@@ -256,7 +273,7 @@ PetscErrorCode SimComputeTotals(Sim sim, Totals *tot)
     sum.Add(4, m[i] * v[i].x);
     sum.Add(5, m[i] * v[i].y);
     sum.Add(6, 0.5 * m[i] * Norm2(v[i]));
-    sum.Add(7, m[i] * e[i]);
+    sum.Add(7, m[i] * e.Value(i));
   }
   PetscCall(e.Restore());
   PetscCall(m.Restore());

@@ -50,7 +50,7 @@ int main(int argc, char **argv)
     PetscInt                               n;
     Field<Vec2>                            x;
     Field<PetscInt64>                      pid;
-    const Region                          &r0 = sim->halo.regions[0];
+    const RankRegion                      &r0 = sim->halo.regions[0];
     const Vec2                             corner{r0.hi[0], r0.hi[1]};
     const PetscReal                        s = sim->halo.reach;
     PetscCall(SwarmGetLocalSize(sim, &n));
