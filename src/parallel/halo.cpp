@@ -144,6 +144,7 @@ PetscErrorCode HaloBuild(_p_Sim *sim)
   PetscCall(PetscSFSetUp(halo.sf));
   halo.n  = n;
   halo.ng = ng;
+  PetscCall(PetscInfo(NULL, "mcsph halo: rank %d owns %" PetscInt_FMT " particles, holds %" PetscInt_FMT " ghosts, sends %" PetscInt_FMT " ghost copies\n", (int)halo.rank, n, ng, (PetscInt)sdispl[halo.size]));
 
   Ghosted &g = sim->ghost;
   PetscCall(HaloUpdateField(sim, field::x, g.x));
