@@ -15,8 +15,10 @@ PetscErrorCode SwarmCreate(_p_Sim *sim)
   PetscFunctionBeginUser;
   // The rank layout is the DMDA's, or -da_processors_x/y (read here: the cell DM takes no other DMDA option, as its
   // grid is the neighbour-cell grid).
-  PetscCall(PetscOptionsGetInt(NULL, NULL, "-da_processors_x", &procs[0], NULL));
-  PetscCall(PetscOptionsGetInt(NULL, NULL, "-da_processors_y", &procs[1], NULL));
+  PetscOptionsBegin(sim->comm, NULL, "Rank layout of the cell DM (README \"Running on several ranks\")", "mcsph");
+  PetscCall(PetscOptionsInt("-da_processors_x", "Ranks along x (default: PETSc decides)", "SwarmCreate", procs[0], &procs[0], NULL));
+  PetscCall(PetscOptionsInt("-da_processors_y", "Ranks along y (default: PETSc decides)", "SwarmCreate", procs[1], &procs[1], NULL));
+  PetscOptionsEnd();
   // The cell DM's elements are the neighbour cells: ncell elements need ncell + 1 vertices; stencil width 1 so the
   // ghost layer of a rank is one cell, the reach of a kernel support plus skin.
   PetscCall(DMDACreate2d(sim->comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, dom.ncell[0] + 1, dom.ncell[1] + 1, procs[0], procs[1], 1, 1, NULL, NULL, &sim->celldm));
