@@ -2,6 +2,7 @@ static const char help[] = "mcsph: Modified Compressible SPH (Amanifard & Haghgh
                            "  mcsph -mcsph_case high_velocity|low_velocity|plate_impact [options]; -help lists them.\n\n";
 
 #include <petscts.h>
+#include "mcsph/checkpoint.hpp"
 #include "mcsph/monitor.hpp"
 #include "mcsph/sim.hpp"
 #include "mcsph/ts_mcsph.hpp"
@@ -30,14 +31,17 @@ int main(int argc, char **argv)
   PetscLogDouble    t0, t1;
   TSConvergedReason reason;
   PetscInt          N;
+  PetscBool         interrupted;
   int               status = 0;
 
   PetscCall(PetscInitialize(&argc, &argv, NULL, help));
   PetscCall(SimCreate(PETSC_COMM_WORLD, &sim));
   PetscCall(SimSetFromOptions(sim));
+  PetscCall(CheckpointCreate(sim, argc, argv));
   PetscCall(SimSetUp(sim));
   PetscCall(TSCreateMCSPH(sim, &ts));
   PetscCall(MonitorsSetFromOptions(sim, ts));
+  PetscCall(CheckpointSetUp(sim, ts));
   PetscCall(SwarmGetSize(sim, &N));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "mcsph: case %s, %" PetscInt_FMT " particles, end time %g us after first contact\n", sim->case_name.c_str(), N, (double)(sim->t_end * 1e6)));
   PetscCall(PetscTime(&t0));
@@ -50,8 +54,10 @@ int main(int argc, char **argv)
     PetscCall(PetscSynchronizedFlush(PETSC_COMM_WORLD, PETSC_STDOUT));
     status = 3;
   } else PetscCall(PetscPrintf(PETSC_COMM_WORLD, "mcsph: TS converged (%s)\n", TSConvergedReasons[reason]));
-  PetscCall(MetricsFinish(sim, ts, (PetscReal)(t1 - t0)));
-  PetscCall(MonitorsDestroy(sim, reason >= 0 ? PETSC_TRUE : PETSC_FALSE));
+  // A run stopped by a signal reports no metrics (the run that completes it does) and its outputs stay incomplete.
+  PetscCall(CheckpointFinish(sim, ts, &interrupted));
+  if (!interrupted) PetscCall(MetricsFinish(sim, ts, (PetscReal)(t1 - t0 + sim->checkpoint->wall_before)));
+  PetscCall(MonitorsDestroy(sim, reason >= 0 && !interrupted ? PETSC_TRUE : PETSC_FALSE));
   PetscCall(TSDestroy(&ts));
   PetscCall(CheckUnusedOptions(sim));
   PetscCall(SimDestroy(&sim));

@@ -10,11 +10,20 @@ namespace mcsph {
 struct Scene;
 typedef std::vector<std::pair<std::string, PetscReal>> MetricList;
 
+// Run state of the monitors and metrics that a restart carries on (src/io/checkpoint.cpp stores it): named arrays,
+// the same on every rank (every measurement is a reduction over all ranks).
+typedef std::vector<std::pair<std::string, std::vector<PetscReal>>> StateList;
+// The entry called name, which must hold n values (n < 0: any number); a missing entry is an error.
+PetscErrorCode                                                      StateGet(MPI_Comm comm, const StateList &in, const char name[], PetscInt n, std::vector<PetscReal> &v);
+
 // Case-specific measurements, observed after every step and reported at the end.
 struct Metrics {
   virtual ~Metrics()                                                   = default;
   virtual PetscErrorCode Observe(Sim sim, PetscReal t)                 = 0;
   virtual PetscErrorCode Report(Sim sim, PetscReal t, MetricList &out) = 0;
+  // What Observe has accumulated (extremes, samples), so that a restarted run reports what one run would.
+  virtual PetscErrorCode Save(StateList &out) const                    = 0;
+  virtual PetscErrorCode Load(MPI_Comm comm, const StateList &in)      = 0;
 };
 PetscErrorCode MetricsCreate(Sim sim, const Scene &scene, Metrics **m);
 PetscErrorCode MetricsDestroy(Metrics **m);
@@ -37,4 +46,8 @@ PetscErrorCode StabilityEvaluate(Sim sim, PetscInt *full_neighbours, StabilitySa
 PetscErrorCode MonitorsSetFromOptions(Sim sim, TS ts);
 PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal wall);
 PetscErrorCode MonitorsDestroy(Sim sim, PetscBool complete);
+// The monitors' run state (stability extremes, the reference neighbour count, gauge positions, the last observed
+// time) and the case metrics' state, for a checkpoint and a restart.
+PetscErrorCode MonitorsSaveState(Sim sim, StateList &out);
+PetscErrorCode MonitorsLoadState(Sim sim, const StateList &in);
 } // namespace mcsph

@@ -49,8 +49,9 @@ struct Scratch {
   std::vector<PetscReal> rate;   // max(|a|/h, (div v)^2) of the last step, for the next step's limit
 };
 
-struct Metrics;  // case-specific measurements (monitor.hpp)
-struct Monitors; // monitor and output state (monitor.hpp)
+struct Metrics;    // case-specific measurements (monitor.hpp)
+struct Monitors;   // monitor and output state (monitor.hpp)
+struct Checkpoint; // checkpoint and restart state (checkpoint.hpp)
 
 struct Counters {
   PetscInt       steps        = 0;
@@ -77,9 +78,10 @@ struct _p_Sim {
   PetscReal              dt_fixed  = 0.0; // -ts_dt when the CFL step is switched off
   PetscBool              adaptive  = PETSC_TRUE;
   PetscReal              E0 = 0.0, P0x = 0.0, P0y = 0.0, Pscale = 0.0;
-  PetscInt               N0       = 0;
-  Metrics               *metrics  = nullptr;
-  Monitors              *monitors = nullptr;
+  PetscInt               N0         = 0;
+  Metrics               *metrics    = nullptr;
+  Monitors              *monitors   = nullptr;
+  Checkpoint            *checkpoint = nullptr;
   std::vector<Vec2>      gauges; // current (Lagrangian) gauge positions
   std::vector<PetscReal> gauge_depth;
   PetscBool              strict             = PETSC_FALSE;

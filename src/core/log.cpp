@@ -2,7 +2,7 @@
 
 namespace mcsph {
 PetscClassId  MCSPH_CLASSID;
-PetscLogEvent MCSPH_Neighbours, MCSPH_Geometry, MCSPH_BodyForce, MCSPH_Deviatoric, MCSPH_Continuity, MCSPH_EOS, MCSPH_PressureCorrection, MCSPH_PositionUpdate, MCSPH_Energy, MCSPH_Jaumann, MCSPH_Plasticity, MCSPH_Migrate, MCSPH_StableStep, MCSPH_FiniteCheck, MCSPH_Monitor, MCSPH_Output;
+PetscLogEvent MCSPH_Neighbours, MCSPH_Geometry, MCSPH_BodyForce, MCSPH_Deviatoric, MCSPH_Continuity, MCSPH_EOS, MCSPH_PressureCorrection, MCSPH_PositionUpdate, MCSPH_Energy, MCSPH_Jaumann, MCSPH_Plasticity, MCSPH_Migrate, MCSPH_StableStep, MCSPH_FiniteCheck, MCSPH_Monitor, MCSPH_Output, MCSPH_Checkpoint;
 
 PetscErrorCode LogRegisterAll()
 {
@@ -27,6 +27,7 @@ PetscErrorCode LogRegisterAll()
   PetscCall(PetscLogEventRegister("MCSPHFiniteCheck", MCSPH_CLASSID, &MCSPH_FiniteCheck));
   PetscCall(PetscLogEventRegister("MCSPHMonitor", MCSPH_CLASSID, &MCSPH_Monitor));
   PetscCall(PetscLogEventRegister("MCSPHOutput", MCSPH_CLASSID, &MCSPH_Output));
+  PetscCall(PetscLogEventRegister("MCSPHCheckpoint", MCSPH_CLASSID, &MCSPH_Checkpoint));
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

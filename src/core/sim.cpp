@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include "mcsph/case.hpp"
+#include "mcsph/checkpoint.hpp"
 #include "mcsph/log.hpp"
 #include "mcsph/sim.hpp"
 #include "mcsph/swarm.hpp"
@@ -28,6 +29,7 @@ PetscErrorCode SimDestroy(Sim *sim)
   PetscFunctionBeginUser;
   if (!*sim) PetscFunctionReturn(0);
   PetscCall(MetricsDestroy(&(*sim)->metrics));
+  PetscCall(CheckpointDestroy(*sim));
   PetscCall(DMDestroy(&(*sim)->swarm));
   PetscCall(DMDestroy(&(*sim)->celldm));
   delete *sim;
@@ -121,8 +123,16 @@ PetscErrorCode SimSetUp(Sim sim)
     dom.cell[d]  = dom.Length(d) / dom.ncell[d];
     PetscCheck(!dom.periodic[d] || dom.ncell[d] >= 3, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "A periodic direction needs at least three neighbour cells; widen it or lower -mcsph_hdx/-mcsph_skin");
   }
+  // A restart checks its file against this setup and takes the checkpointed run's domain.
+  PetscCall(CheckpointSetUpScene(sim, scene));
   sim->pairs.skin = sim->scheme.skin * hmax;
   PetscCall(SwarmCreate(sim));
+  if (sim->checkpoint && !sim->checkpoint->restart.empty()) {
+    // The particles, books, reference totals and pair list of the checkpoint instead of the scene's initial state.
+    PetscCall(CheckpointLoadParticles(sim));
+    PetscCall(MetricsCreate(sim, scene, &sim->metrics));
+    PetscFunctionReturn(0);
+  }
   // Rank 0 inserts every particle; the first migration distributes them over the cell DM.
   PetscCallMPI(MPI_Comm_rank(sim->comm, &rank));
   for (size_t b = 0; b < scene.bodies.size(); b++) {

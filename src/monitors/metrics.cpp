@@ -136,6 +136,26 @@ struct HighVelocityMetrics final : Metrics {
     out.push_back({"L_proj_all_cm", (glob[1] / glob[0] - x_com0) * 100.0});
     PetscFunctionReturn(0);
   }
+
+  PetscErrorCode Save(StateList &out) const override
+  {
+    out.push_back({
+      "high_velocity", {t_prev, p_prev, P1, P2, P2_all}
+    });
+    return 0;
+  }
+  PetscErrorCode Load(MPI_Comm comm, const StateList &in) override
+  {
+    std::vector<PetscReal> a;
+    PetscFunctionBeginUser;
+    PetscCall(StateGet(comm, in, "high_velocity", 5, a));
+    t_prev = a[0];
+    p_prev = a[1];
+    P1     = a[2];
+    P2     = a[3];
+    P2_all = a[4];
+    PetscFunctionReturn(0);
+  }
 };
 
 // Peak x-wise tension in the target after the rear rarefaction crosses into it (paper section 7.1).
@@ -186,6 +206,24 @@ struct LowVelocityMetrics final : Metrics {
     out.push_back({"peak_tension_sigma_xx_GPa", peak > PETSC_MIN_REAL ? peak * 1e-9 : NAN});
     out.push_back({"peak_tension_time_us", t_peak * 1e6});
     out.push_back({"peak_tension_x_mm", x_peak * 1e3});
+    PetscFunctionReturn(0);
+  }
+
+  PetscErrorCode Save(StateList &out) const override
+  {
+    out.push_back({
+      "low_velocity", {peak, t_peak, x_peak}
+    });
+    return 0;
+  }
+  PetscErrorCode Load(MPI_Comm comm, const StateList &in) override
+  {
+    std::vector<PetscReal> a;
+    PetscFunctionBeginUser;
+    PetscCall(StateGet(comm, in, "low_velocity", 3, a));
+    peak   = a[0];
+    t_peak = a[1];
+    x_peak = a[2];
     PetscFunctionReturn(0);
   }
 };
@@ -312,11 +350,39 @@ struct PlateImpactMetrics final : Metrics {
     out.push_back({"overshoot_rel", kp > 0 ? peak / (sp / kp) - 1.0 : NAN});
     PetscFunctionReturn(0);
   }
+
+  // The front samples and the last profile (Report reads it; a restart at the end takes no further step).
+  PetscErrorCode Save(StateList &out) const override
+  {
+    out.push_back({"plate_impact_t", t_s});
+    out.push_back({"plate_impact_xe", xe_s});
+    out.push_back({"plate_impact_xp", xp_s});
+    out.push_back({"plate_impact_sig", sig});
+    out.push_back({"plate_impact_xc", xc});
+    out.push_back({"plate_impact_rho", rho});
+    out.push_back({"plate_impact_u", u});
+    return 0;
+  }
+  PetscErrorCode Load(MPI_Comm comm, const StateList &in) override
+  {
+    PetscFunctionBeginUser;
+    PetscCall(StateGet(comm, in, "plate_impact_t", -1, t_s));
+    PetscCall(StateGet(comm, in, "plate_impact_xe", (PetscInt)t_s.size(), xe_s));
+    PetscCall(StateGet(comm, in, "plate_impact_xp", (PetscInt)t_s.size(), xp_s));
+    PetscCall(StateGet(comm, in, "plate_impact_sig", -1, sig));
+    PetscCheck(sig.empty() || (PetscInt)sig.size() == ncol, comm, PETSC_ERR_FILE_UNEXPECTED, "Restart: the checkpoint's plate_impact profile has %d columns, this setup %" PetscInt_FMT, (int)sig.size(), ncol);
+    PetscCall(StateGet(comm, in, "plate_impact_xc", (PetscInt)sig.size(), xc));
+    PetscCall(StateGet(comm, in, "plate_impact_rho", (PetscInt)sig.size(), rho));
+    PetscCall(StateGet(comm, in, "plate_impact_u", (PetscInt)sig.size(), u));
+    PetscFunctionReturn(0);
+  }
 };
 
 struct NoMetrics final : Metrics {
   PetscErrorCode Observe(Sim, PetscReal) override { return 0; }
   PetscErrorCode Report(Sim, PetscReal, MetricList &) override { return 0; }
+  PetscErrorCode Save(StateList &) const override { return 0; }
+  PetscErrorCode Load(MPI_Comm, const StateList &) override { return 0; }
 };
 } // namespace
 
@@ -362,6 +428,18 @@ PetscErrorCode MetricsCreate(Sim sim, const Scene &sc, Metrics **m)
     *m = pm;
   } else *m = new NoMetrics;
   PetscFunctionReturn(0);
+}
+
+PetscErrorCode StateGet(MPI_Comm comm, const StateList &in, const char name[], PetscInt n, std::vector<PetscReal> &v)
+{
+  PetscFunctionBeginUser;
+  for (const auto &e : in)
+    if (e.first == name) {
+      PetscCheck(n < 0 || (PetscInt)e.second.size() == n, comm, PETSC_ERR_FILE_UNEXPECTED, "Restart: monitor state '%s' has %d values, expected %" PetscInt_FMT, name, (int)e.second.size(), n);
+      v = e.second;
+      PetscFunctionReturn(0);
+    }
+  SETERRQ(comm, PETSC_ERR_FILE_UNEXPECTED, "Restart: the checkpoint has no monitor state '%s' (written by another case or version?)", name);
 }
 
 PetscErrorCode MetricsDestroy(Metrics **m)

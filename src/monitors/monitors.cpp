@@ -15,9 +15,10 @@ struct Monitors {
   PetscViewerFormat cons_fmt, gauges_fmt, stability_fmt;
   PetscInt          interval = 1, stability_interval = 10, full_neighbours = 0;
   StabilitySample   worst{PETSC_MAX_REAL, 0.0, 0.0}; // extremes over the run
-  SwarmWriter      *writer = nullptr;
-  PetscReal         t_prev = 0.0;
-  PetscBool         first  = PETSC_TRUE;
+  SwarmWriter      *writer    = nullptr;
+  PetscReal         t_prev    = 0.0;
+  PetscBool         have_prev = PETSC_FALSE; // t_prev holds the last observed time (the gauges move from it)
+  PetscBool         first     = PETSC_TRUE;  // the tables still need their header line
 };
 
 static PetscErrorCode MonitorDriver(TS ts, PetscInt step, PetscReal t, Vec, void *ctx)
@@ -37,7 +38,7 @@ static PetscErrorCode MonitorDriver(TS ts, PetscInt step, PetscReal t, Vec, void
   }
   if (mon->gauges) {
     if (mon->first) PetscCall(PetscViewerASCIIPrintf(mon->gauges, "# t_us gauge x0_mm p_GPa rho_kg_m3 vx_m_s sigma_xx_GPa\n"));
-    const PetscReal dt = mon->first ? 0.0 : t - mon->t_prev;
+    const PetscReal dt = mon->have_prev ? t - mon->t_prev : 0.0;
     for (size_t g = 0; g < sim->gauges.size(); g++) {
       PointSample s;
       PetscCall(SampleAtPoint(sim, sim->gauges[g], 1, &s));
@@ -61,8 +62,9 @@ static PetscErrorCode MonitorDriver(TS ts, PetscInt step, PetscReal t, Vec, void
     }
   }
   if (mon->writer && mon->writer->interval > 0 && step % mon->writer->interval == 0) PetscCall(SwarmWriterWrite(sim, mon->writer, step, t));
-  mon->t_prev = t;
-  mon->first  = PETSC_FALSE;
+  mon->t_prev    = t;
+  mon->have_prev = PETSC_TRUE;
+  mon->first     = PETSC_FALSE;
   PetscCall(PetscLogEventEnd(MCSPH_Monitor, 0, 0, 0, 0));
   (void)ts;
   PetscFunctionReturn(0);
@@ -172,6 +174,45 @@ PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal wall)
   }
   PetscCall(PetscOptionsGetString(NULL, NULL, "-mcsph_metrics_expect", expect, sizeof(expect), &set));
   if (set) PetscCall(CheckExpectations(sim, expect, ml));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode MonitorsSaveState(Sim sim, StateList &out)
+{
+  const Monitors *mon = sim->monitors;
+  PetscFunctionBeginUser;
+  out.push_back({
+    "stability_worst", {mon->worst.min_pair_distance_rel, mon->worst.low_neighbour_fraction, mon->worst.max_density_ratio}
+  });
+  out.push_back({"full_neighbours", {(PetscReal)mon->full_neighbours}});
+  out.push_back({
+    "t_prev", {mon->have_prev ? 1.0 : 0.0, mon->t_prev}
+  });
+  std::vector<PetscReal> g;
+  for (const Vec2 &x : sim->gauges) {
+    g.push_back(x.x);
+    g.push_back(x.y);
+  }
+  out.push_back({"gauges", g});
+  PetscCall(sim->metrics->Save(out));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode MonitorsLoadState(Sim sim, const StateList &in)
+{
+  Monitors              *mon = sim->monitors;
+  std::vector<PetscReal> a;
+  PetscFunctionBeginUser;
+  PetscCall(StateGet(sim->comm, in, "stability_worst", 3, a));
+  mon->worst = {a[0], a[1], a[2]};
+  PetscCall(StateGet(sim->comm, in, "full_neighbours", 1, a));
+  mon->full_neighbours = (PetscInt)a[0];
+  PetscCall(StateGet(sim->comm, in, "t_prev", 2, a));
+  mon->have_prev = a[0] != 0.0 ? PETSC_TRUE : PETSC_FALSE;
+  mon->t_prev    = a[1];
+  PetscCall(StateGet(sim->comm, in, "gauges", 2 * (PetscInt)sim->gauges.size(), a));
+  for (size_t g = 0; g < sim->gauges.size(); g++) sim->gauges[g] = {a[2 * g], a[2 * g + 1]};
+  PetscCall(sim->metrics->Load(sim->comm, in));
   PetscFunctionReturn(0);
 }
 
