@@ -43,6 +43,9 @@ PetscErrorCode CheckpointLoadParticles(Sim sim);
 // After the TS and the monitors exist: on a restart, sets the TS clock (time, step, dt) and the monitors' state;
 // installs the end-of-step hook (periodic checkpoints, SIGINT/SIGTERM) and the signal handlers.
 PetscErrorCode CheckpointSetUp(Sim sim, TS ts);
+// The step and time a restarted run continues from (*step = -1: a fresh run); valid between SimSetUp and
+// CheckpointSetUp, when the outputs open.
+PetscErrorCode CheckpointRestartPoint(Sim sim, PetscInt *step, PetscReal *t);
 // Writes a checkpoint of the state after the TS's current step (FILE.tmp, then renamed over FILE). Collective.
 PetscErrorCode CheckpointWrite(Sim sim, TS ts);
 // After the solve: prints how to resume when a signal stopped the run; *interrupted tells main.

@@ -780,6 +780,18 @@ PetscErrorCode CheckpointWrite(Sim sim, TS ts)
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode CheckpointRestartPoint(Sim sim, PetscInt *step, PetscReal *t)
+{
+  PetscFunctionBeginUser;
+  *step = -1;
+  *t    = 0.0;
+  if (sim->checkpoint && sim->checkpoint->data) {
+    *step = (PetscInt)sim->checkpoint->data->s.step;
+    *t    = sim->checkpoint->data->s.time;
+  }
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode CheckpointFinish(Sim sim, TS ts, PetscBool *interrupted)
 {
   Checkpoint *ck = sim->checkpoint;

@@ -2,6 +2,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <unistd.h>
 #include <hdf5.h>
 #include <petscviewerhdf5.h>
 #include "mcsph/io.hpp"
@@ -9,33 +10,6 @@
 #include "mcsph/swarm.hpp"
 
 namespace mcsph {
-PetscErrorCode SwarmWriterCreate(Sim sim, const char path[], PetscInt interval, SwarmWriter **w)
-{
-  PetscFunctionBeginUser;
-  *w               = new SwarmWriter;
-  (*w)->path       = path;
-  (*w)->interval   = interval;
-  std::string base = path;
-  const auto  dot  = base.rfind('.');
-  (*w)->xdmf       = (dot == std::string::npos ? base : base.substr(0, dot)) + ".xmf";
-  {
-    // A path that cannot be written gets a plain message here, at set-up, rather than an HDF5 error stack.
-    PetscMPIInt rank;
-    int         ok = 1, err = 0;
-    PetscCallMPI(MPI_Comm_rank(sim->comm, &rank));
-    if (!rank) {
-      FILE *f = fopen(path, "w");
-      ok      = f ? 1 : 0;
-      err     = errno;
-      if (f) fclose(f);
-    }
-    PetscCallMPI(MPI_Bcast(&ok, 1, MPI_INT, 0, sim->comm));
-    PetscCheck(ok, sim->comm, PETSC_ERR_FILE_OPEN, "Cannot write the -mcsph_view_swarm file %s: %s", path, strerror(err));
-  }
-  PetscCall(PetscViewerHDF5Open(sim->comm, path, FILE_MODE_WRITE, &(*w)->viewer));
-  PetscFunctionReturn(0);
-}
-
 // One swarm field (or a derived per-particle quantity) as a Vec named after it, viewed into the current group.
 static PetscErrorCode WriteArray(Sim sim, PetscViewer viewer, const char name[], PetscInt n, PetscInt bs, const PetscReal *data)
 {
@@ -88,6 +62,116 @@ static PetscErrorCode WriteXdmf(Sim sim, SwarmWriter *w)
   fprintf(f, "</Grid>\n</Domain>\n</Xdmf>\n");
   PetscCheck(fclose(f) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "Cannot close %s", tmp.c_str());
   PetscCheck(rename(tmp.c_str(), w->xdmf.c_str()) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "Cannot rename %s", tmp.c_str());
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode BcastFrames(MPI_Comm comm, SwarmWriter *w)
+{
+  int n = (int)w->steps.size();
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Bcast(&n, 1, MPI_INT, 0, comm));
+  w->steps.resize(n);
+  w->counts.resize(n);
+  w->times.resize(n);
+  PetscCallMPI(MPI_Bcast(w->steps.data(), n, MPIU_INT, 0, comm));
+  PetscCallMPI(MPI_Bcast(w->counts.data(), n, MPIU_INT, 0, comm));
+  PetscCallMPI(MPI_Bcast(w->times.data(), n, MPIU_REAL, 0, comm));
+  PetscFunctionReturn(0);
+}
+
+// Rank 0 with the file open: the frames of the file (step, particle count, time), those from step continue_from
+// on removed, and the complete flag removed. Returns false if the file does not have the layout of a frame series.
+static bool ContinueFrames(hid_t fid, PetscInt continue_from, SwarmWriter *w)
+{
+  if (H5Lexists(fid, "frames", H5P_DEFAULT) <= 0) return true; // no frame yet
+  hid_t      g = H5Gopen2(fid, "frames", H5P_DEFAULT);
+  H5G_info_t info;
+  if (g < 0 || H5Gget_info(g, &info) < 0) return false;
+  std::vector<std::string> names;
+  for (hsize_t k = 0; k < info.nlinks; k++) {
+    char name[64];
+    if (H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof(name), H5P_DEFAULT) < 0) return false;
+    names.push_back(name);
+  }
+  bool ok = true;
+  for (const std::string &name : names) {
+    int step = -1;
+    if (sscanf(name.c_str(), "step_%d", &step) != 1) continue;
+    if (step >= continue_from) {
+      ok = ok && H5Ldelete(g, name.c_str(), H5P_DEFAULT) >= 0;
+      continue;
+    }
+    double t  = 0;
+    hid_t  fr = H5Gopen2(g, name.c_str(), H5P_DEFAULT), a = fr < 0 ? -1 : H5Aopen(fr, "time", H5P_DEFAULT);
+    ok = ok && a >= 0 && H5Aread(a, H5T_NATIVE_DOUBLE, &t) >= 0;
+    if (a >= 0) H5Aclose(a);
+    hid_t d = fr < 0 ? -1 : H5Dopen2(fr, "rho", H5P_DEFAULT), sp = d < 0 ? -1 : H5Dget_space(d);
+    ok = ok && sp >= 0;
+    if (ok) {
+      w->steps.push_back(step);
+      w->counts.push_back((PetscInt)H5Sget_simple_extent_npoints(sp));
+      w->times.push_back(t);
+    }
+    if (sp >= 0) H5Sclose(sp);
+    if (d >= 0) H5Dclose(d);
+    if (fr >= 0) H5Gclose(fr);
+  }
+  H5Gclose(g);
+  if (ok && H5Aexists(fid, "complete") > 0) ok = H5Adelete(fid, "complete") >= 0;
+  return ok;
+}
+
+PetscErrorCode SwarmWriterCreate(Sim sim, const char path[], PetscInt interval, PetscInt continue_from, SwarmWriter **w)
+{
+  PetscMPIInt rank;
+  PetscBool   append = PETSC_FALSE;
+
+  PetscFunctionBeginUser;
+  *w               = new SwarmWriter;
+  (*w)->path       = path;
+  (*w)->interval   = interval;
+  std::string base = path;
+  const auto  dot  = base.rfind('.');
+  (*w)->xdmf       = (dot == std::string::npos ? base : base.substr(0, dot)) + ".xmf";
+  PetscCallMPI(MPI_Comm_rank(sim->comm, &rank));
+  {
+    // A path that cannot be written gets a plain message here, at set-up, rather than an HDF5 error stack. A
+    // restarted run continues an existing frame series instead of emptying it.
+    int ok = 1, err = 0, ap = 0;
+    if (!rank) {
+      if (continue_from >= 0 && access(path, F_OK) == 0) {
+        ap = 1;
+        ok = access(path, W_OK) == 0 ? 1 : 0;
+      } else {
+        FILE *f = fopen(path, "w");
+        ok      = f ? 1 : 0;
+        if (f) fclose(f);
+      }
+      err = errno;
+    }
+    PetscCallMPI(MPI_Bcast(&ok, 1, MPI_INT, 0, sim->comm));
+    PetscCallMPI(MPI_Bcast(&ap, 1, MPI_INT, 0, sim->comm));
+    PetscCheck(ok, sim->comm, PETSC_ERR_FILE_OPEN, "Cannot write the -mcsph_view_swarm file %s: %s", path, strerror(err));
+    append = ap ? PETSC_TRUE : PETSC_FALSE;
+  }
+  if (append) {
+    int ok = 0;
+    if (!rank) {
+      H5E_auto2_t func;
+      void       *data;
+      H5Eget_auto2(H5E_DEFAULT, &func, &data);
+      H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+      hid_t fid = H5Fis_hdf5(path) > 0 ? H5Fopen(path, H5F_ACC_RDWR, H5P_DEFAULT) : -1;
+      ok        = fid >= 0 && ContinueFrames(fid, continue_from, *w) ? 1 : 0;
+      if (fid >= 0 && H5Fclose(fid) < 0) ok = 0;
+      H5Eset_auto2(H5E_DEFAULT, func, data);
+    }
+    PetscCallMPI(MPI_Bcast(&ok, 1, MPI_INT, 0, sim->comm));
+    PetscCheck(ok, sim->comm, PETSC_ERR_FILE_UNEXPECTED, "Cannot continue the particle output %s (not an mcsph frame series, or damaged when the run stopped): give the restarted run another -mcsph_view_swarm file", path);
+    PetscCall(BcastFrames(sim->comm, *w));
+    PetscCall(PetscViewerHDF5Open(sim->comm, path, FILE_MODE_APPEND, &(*w)->viewer));
+    PetscCall(WriteXdmf(sim, *w));
+  } else PetscCall(PetscViewerHDF5Open(sim->comm, path, FILE_MODE_WRITE, &(*w)->viewer));
   PetscFunctionReturn(0);
 }
 

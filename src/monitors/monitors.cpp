@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include "mcsph/checkpoint.hpp"
 #include "mcsph/io.hpp"
 #include "mcsph/log.hpp"
 #include "mcsph/monitor.hpp"
@@ -11,14 +12,12 @@
 
 namespace mcsph {
 struct Monitors {
-  PetscViewer       cons = nullptr, gauges = nullptr, stability = nullptr, metrics = nullptr;
-  PetscViewerFormat cons_fmt, gauges_fmt, stability_fmt;
-  PetscInt          interval = 1, stability_interval = 10, full_neighbours = 0;
-  StabilitySample   worst{PETSC_MAX_REAL, 0.0, 0.0}; // extremes over the run
-  SwarmWriter      *writer    = nullptr;
-  PetscReal         t_prev    = 0.0;
-  PetscBool         have_prev = PETSC_FALSE; // t_prev holds the last observed time (the gauges move from it)
-  PetscBool         first     = PETSC_TRUE;  // the tables still need their header line
+  AsciiOutput     cons, gauges, stability, metrics; // FILE.tmp until closed (io.hpp)
+  PetscInt        interval = 1, stability_interval = 10, full_neighbours = 0;
+  StabilitySample worst{PETSC_MAX_REAL, 0.0, 0.0}; // extremes over the run
+  SwarmWriter    *writer    = nullptr;
+  PetscReal       t_prev    = 0.0;
+  PetscBool       have_prev = PETSC_FALSE; // t_prev holds the last observed time (the gauges move from it)
 };
 
 static PetscErrorCode MonitorDriver(TS ts, PetscInt step, PetscReal t, Vec, void *ctx)
@@ -30,21 +29,25 @@ static PetscErrorCode MonitorDriver(TS ts, PetscInt step, PetscReal t, Vec, void
   PetscCall(PetscLogEventBegin(MCSPH_Monitor, 0, 0, 0, 0));
   PetscCall(sim->metrics->Observe(sim, t));
   const PetscBool sample = (PetscBool)(step % mon->interval == 0);
-  if (mon->cons && sample) {
+  if (mon->cons.viewer && sample) {
     Totals tot;
     PetscCall(SimComputeTotals(sim, &tot));
-    if (mon->first) PetscCall(PetscViewerASCIIPrintf(mon->cons, "# step t_us mass px py kinetic internal total\n"));
-    PetscCall(PetscViewerASCIIPrintf(mon->cons, "%6" PetscInt_FMT " %12.6f %.12e %.12e %.12e %.12e %.12e %.12e\n", step, (double)(t * 1e6), (double)tot.mass, (double)tot.px, (double)tot.py, (double)tot.kinetic, (double)tot.internal, (double)tot.total));
+    if (mon->cons.need_header) PetscCall(PetscViewerASCIIPrintf(mon->cons.viewer, "# step t_us mass px py kinetic internal total\n"));
+    mon->cons.need_header = PETSC_FALSE;
+    PetscCall(
+      PetscViewerASCIIPrintf(mon->cons.viewer, "%6" PetscInt_FMT " %12.6f %.12e %.12e %.12e %.12e %.12e %.12e\n", step, (double)(t * 1e6), (double)tot.mass, (double)tot.px, (double)tot.py, (double)tot.kinetic, (double)tot.internal, (double)tot.total));
   }
-  if (mon->gauges) {
-    if (mon->first) PetscCall(PetscViewerASCIIPrintf(mon->gauges, "# t_us gauge x0_mm p_GPa rho_kg_m3 vx_m_s sigma_xx_GPa\n"));
-    const PetscReal dt = mon->have_prev ? t - mon->t_prev : 0.0;
+  if (mon->gauges.viewer) {
+    if (mon->gauges.need_header) PetscCall(PetscViewerASCIIPrintf(mon->gauges.viewer, "# t_us gauge x0_mm p_GPa rho_kg_m3 vx_m_s sigma_xx_GPa\n"));
+    mon->gauges.need_header = PETSC_FALSE;
+    const PetscReal dt      = mon->have_prev ? t - mon->t_prev : 0.0;
     for (size_t g = 0; g < sim->gauges.size(); g++) {
       PointSample s;
       PetscCall(SampleAtPoint(sim, sim->gauges[g], 1, &s));
       // Lagrangian gauges: each moves with the interpolated velocity, as a material point.
       sim->gauges[g] = sim->gauges[g] + dt * Vec2{s.vx, s.vy};
-      if (sample) PetscCall(PetscViewerASCIIPrintf(mon->gauges, "%12.6f %d %9.4f %.6e %.6e %.6e %.6e\n", (double)(t * 1e6), (int)g + 1, (double)(sim->gauge_depth[g] * 1e3), (double)(s.p * 1e-9), (double)s.rho, (double)s.vx, (double)(s.sxx * 1e-9)));
+      if (sample)
+        PetscCall(PetscViewerASCIIPrintf(mon->gauges.viewer, "%12.6f %d %9.4f %.6e %.6e %.6e %.6e\n", (double)(t * 1e6), (int)g + 1, (double)(sim->gauge_depth[g] * 1e3), (double)(s.p * 1e-9), (double)s.rho, (double)s.vx, (double)(s.sxx * 1e-9)));
     }
   }
   if (step % mon->stability_interval == 0) {
@@ -53,18 +56,18 @@ static PetscErrorCode MonitorDriver(TS ts, PetscInt step, PetscReal t, Vec, void
     mon->worst.min_pair_distance_rel  = std::min(mon->worst.min_pair_distance_rel, st.min_pair_distance_rel);
     mon->worst.low_neighbour_fraction = std::max(mon->worst.low_neighbour_fraction, st.low_neighbour_fraction);
     mon->worst.max_density_ratio      = std::max(mon->worst.max_density_ratio, st.max_density_ratio);
-    if (mon->stability) {
+    if (mon->stability.viewer) {
       Totals tot;
       PetscCall(SimComputeTotals(sim, &tot));
-      if (mon->first) PetscCall(PetscViewerASCIIPrintf(mon->stability, "# step t_us min_pair_distance_rel low_neighbour_fraction max_density_ratio energy_error_rel escaped\n"));
-      PetscCall(PetscViewerASCIIPrintf(mon->stability, "%6" PetscInt_FMT " %12.6f %.6f %.6f %.6f %.6e %" PetscInt_FMT "\n", step, (double)(t * 1e6), (double)st.min_pair_distance_rel, (double)st.low_neighbour_fraction, (double)st.max_density_ratio,
+      if (mon->stability.need_header) PetscCall(PetscViewerASCIIPrintf(mon->stability.viewer, "# step t_us min_pair_distance_rel low_neighbour_fraction max_density_ratio energy_error_rel escaped\n"));
+      mon->stability.need_header = PETSC_FALSE;
+      PetscCall(PetscViewerASCIIPrintf(mon->stability.viewer, "%6" PetscInt_FMT " %12.6f %.6f %.6f %.6f %.6e %" PetscInt_FMT "\n", step, (double)(t * 1e6), (double)st.min_pair_distance_rel, (double)st.low_neighbour_fraction, (double)st.max_density_ratio,
                                        (double)((tot.total - sim->E0) / sim->E0), sim->counters.escaped));
     }
   }
   if (mon->writer && mon->writer->interval > 0 && step % mon->writer->interval == 0) PetscCall(SwarmWriterWrite(sim, mon->writer, step, t));
   mon->t_prev    = t;
   mon->have_prev = PETSC_TRUE;
-  mon->first     = PETSC_FALSE;
   PetscCall(PetscLogEventEnd(MCSPH_Monitor, 0, 0, 0, 0));
   (void)ts;
   PetscFunctionReturn(0);
@@ -73,35 +76,47 @@ static PetscErrorCode MonitorDriver(TS ts, PetscInt step, PetscReal t, Vec, void
 PetscErrorCode MonitorsSetFromOptions(Sim sim, TS ts)
 {
   Monitors *mon                      = new Monitors;
-  char      path[PETSC_MAX_PATH_LEN] = "", path2[PETSC_MAX_PATH_LEN] = "";
-  PetscBool set;
+  char      path[PETSC_MAX_PATH_LEN] = "", path2[PETSC_MAX_PATH_LEN] = "", spec[4][PETSC_MAX_PATH_LEN];
+  PetscBool set, tset[4];
+  PetscInt  restart_step;
+  PetscReal restart_time;
   PetscInt  view_interval = 0;
 
   PetscFunctionBeginUser;
   sim->monitors = mon;
   PetscOptionsBegin(sim->comm, NULL, "Monitors and output", "mcsph");
-  PetscCall(PetscOptionsViewer("-mcsph_monitor_conservation", "Mass, momentum and energies over time", "MonitorsSetFromOptions", &mon->cons, &mon->cons_fmt, NULL));
-  // Opened now, so that a path that cannot be written fails before the run, not after it.
-  PetscCall(PetscOptionsViewer("-mcsph_metrics_view", "Metrics as 'name value' lines [ascii:FILE]", "MetricsFinish", &mon->metrics, NULL, NULL));
-  PetscCall(PetscOptionsViewer("-mcsph_monitor_stability", "Stability diagnostics: smallest pair distance / dx, low-neighbour fraction, max rho/rho0, energy error, escaped particles", "MonitorsSetFromOptions", &mon->stability, &mon->stability_fmt, NULL));
+  PetscCall(PetscOptionsString("-mcsph_monitor_conservation", "Mass, momentum and energies over time [ascii[:FILE]]", "MonitorsSetFromOptions", "", spec[0], sizeof(spec[0]), &tset[0]));
+  PetscCall(PetscOptionsString("-mcsph_metrics_view", "Metrics as 'name value' lines [ascii[:FILE]]", "MetricsFinish", "", spec[1], sizeof(spec[1]), &tset[1]));
+  PetscCall(PetscOptionsString("-mcsph_monitor_stability", "Stability diagnostics: smallest pair distance / dx, low-neighbour fraction, max rho/rho0, energy error, escaped particles [ascii[:FILE]]", "MonitorsSetFromOptions", "", spec[2], sizeof(spec[2]), &tset[2]));
   PetscCall(PetscOptionsInt("-mcsph_stability_interval", "Steps between stability evaluations (their extremes go to the metrics)", "MonitorsSetFromOptions", mon->stability_interval, &mon->stability_interval, NULL));
-  PetscCall(PetscOptionsViewer("-mcsph_monitor_gauges", "Gauge histories of p, rho, v_x, sigma_xx (low_velocity)", "MonitorsSetFromOptions", &mon->gauges, &mon->gauges_fmt, NULL));
+  PetscCall(PetscOptionsString("-mcsph_monitor_gauges", "Gauge histories of p, rho, v_x, sigma_xx (low_velocity) [ascii[:FILE]]", "MonitorsSetFromOptions", "", spec[3], sizeof(spec[3]), &tset[3]));
   PetscCall(PetscOptionsInt("-mcsph_monitor_interval", "Steps between rows of the conservation and gauge tables", "MonitorsSetFromOptions", mon->interval, &mon->interval, NULL));
   PetscCall(PetscOptionsString("-mcsph_view_swarm", "Particle output hdf5:FILE (all fields, XDMF beside it)", "MonitorsSetFromOptions", path, path, sizeof(path), &set));
   PetscCall(PetscOptionsInt("-mcsph_view_interval", "Steps between particle frames (0: first and last only)", "MonitorsSetFromOptions", view_interval, &view_interval, NULL));
 
   PetscCall(PetscOptionsString("-mcsph_metrics_expect", "File of 'name low high' bounds: print a yes/no check line for each", "MetricsFinish", "", path2, sizeof(path2), NULL));
   PetscOptionsEnd();
-  PetscCheck(!mon->gauges || !sim->gauges.empty(), sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_monitor_gauges: case %s defines no gauge points (low_velocity does)", sim->case_name.c_str());
+  PetscCheck(!tset[3] || !sim->gauges.empty(), sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_monitor_gauges: case %s defines no gauge points (low_velocity does)", sim->case_name.c_str());
   PetscCheck(mon->interval > 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_monitor_interval must be positive");
   PetscCheck(mon->stability_interval > 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_stability_interval must be positive");
   PetscCheck(view_interval >= 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_view_interval must be non-negative");
+  // Every ASCII output goes through FILE.tmp (io.hpp); a restarted run's tables continue those of the run it
+  // continues, from the checkpoint's step (the gauge table from its time: it has no step column).
+  PetscCall(CheckpointRestartPoint(sim, &restart_step, &restart_time));
+  {
+    const PetscReal step_key = (PetscReal)restart_step, time_key = std::round(restart_time * 1e12) * 1e-6 - 0.5e-6;
+    const PetscBool cont = (PetscBool)(restart_step >= 0);
+    if (tset[0]) PetscCall(AsciiOutputOpen(sim->comm, "-mcsph_monitor_conservation", spec[0], cont ? &step_key : nullptr, &mon->cons));
+    if (tset[1]) PetscCall(AsciiOutputOpen(sim->comm, "-mcsph_metrics_view", spec[1], nullptr, &mon->metrics));
+    if (tset[2]) PetscCall(AsciiOutputOpen(sim->comm, "-mcsph_monitor_stability", spec[2], cont ? &step_key : nullptr, &mon->stability));
+    if (tset[3]) PetscCall(AsciiOutputOpen(sim->comm, "-mcsph_monitor_gauges", spec[3], cont ? &time_key : nullptr, &mon->gauges));
+  }
   if (set) {
     const char *file = path;
     PetscCheck(!strncmp(path, "hdf5:", 5), sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_view_swarm takes hdf5:FILE, got '%s'", path);
     file += 5;
     PetscCheck(file[0], sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_view_swarm hdf5: needs a file name");
-    PetscCall(SwarmWriterCreate(sim, file, view_interval, &mon->writer));
+    PetscCall(SwarmWriterCreate(sim, file, view_interval, restart_step, &mon->writer));
   }
   PetscCall(TSMonitorSet(ts, MonitorDriver, sim, NULL));
   PetscFunctionReturn(0);
@@ -168,9 +183,9 @@ PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal wall)
   PetscCall(sim->metrics->Report(sim, t, ml));
   PetscCall(PetscPrintf(sim->comm, "mcsph metrics (%s):\n", sim->case_name.c_str()));
   for (const auto &m : ml) PetscCall(PetscPrintf(sim->comm, "  %-26s %.6g\n", m.first.c_str(), (double)m.second));
-  if (mon->metrics) {
-    for (const auto &m : ml) PetscCall(PetscViewerASCIIPrintf(mon->metrics, "%s %.10g\n", m.first.c_str(), (double)m.second));
-    PetscCall(PetscViewerFlush(mon->metrics));
+  if (mon->metrics.viewer) {
+    for (const auto &m : ml) PetscCall(PetscViewerASCIIPrintf(mon->metrics.viewer, "%s %.10g\n", m.first.c_str(), (double)m.second));
+    PetscCall(AsciiOutputClose(sim->comm, &mon->metrics, PETSC_TRUE)); // whole: under its name now
   }
   PetscCall(PetscOptionsGetString(NULL, NULL, "-mcsph_metrics_expect", expect, sizeof(expect), &set));
   if (set) PetscCall(CheckExpectations(sim, expect, ml));
@@ -221,10 +236,12 @@ PetscErrorCode MonitorsDestroy(Sim sim, PetscBool complete)
   Monitors *mon = sim->monitors;
   PetscFunctionBeginUser;
   if (!mon) PetscFunctionReturn(0);
-  PetscCall(PetscViewerDestroy(&mon->cons));
-  PetscCall(PetscViewerDestroy(&mon->gauges));
-  PetscCall(PetscViewerDestroy(&mon->stability));
-  PetscCall(PetscViewerDestroy(&mon->metrics));
+  // The tables hold whole rows of every step run (a restart continues them); metrics that were never reported (an
+  // interrupted run) leave no file.
+  PetscCall(AsciiOutputClose(sim->comm, &mon->cons, PETSC_TRUE));
+  PetscCall(AsciiOutputClose(sim->comm, &mon->gauges, PETSC_TRUE));
+  PetscCall(AsciiOutputClose(sim->comm, &mon->stability, PETSC_TRUE));
+  PetscCall(AsciiOutputClose(sim->comm, &mon->metrics, PETSC_FALSE));
   PetscCall(SwarmWriterClose(&mon->writer, complete));
   delete mon;
   sim->monitors = nullptr;
