@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
 #include <unistd.h>
@@ -157,7 +158,8 @@ bool ReadAttrString(hid_t loc, const char *name, std::string &v)
   hid_t        ft = H5Aget_type(a);
   const size_t n  = H5Tget_size(ft);
   hid_t        mt = H5Tcopy(H5T_C_S1);
-  H5Tset_size(mt, n);
+  H5Tset_size(mt, n + 1); // room for the terminator of a null-padded string
+  H5Tset_strpad(mt, H5T_STR_NULLTERM);
   std::vector<char> buf(n + 1, 0);
   const bool        ok = H5Tget_class(ft) == H5T_STRING && H5Aread(a, mt, buf.data()) >= 0;
   H5Tclose(mt);
@@ -239,10 +241,14 @@ PetscErrorCode BcastVector(MPI_Comm comm, std::vector<T> &v)
   PetscFunctionReturn(0);
 }
 
+// The shortest decimal form that reads back as x, so that values compare exactly and read well in messages.
 std::string Num(double x)
 {
   char b[40];
-  snprintf(b, sizeof(b), "%.17g", x);
+  for (int prec = 6; prec <= 17; prec++) {
+    snprintf(b, sizeof(b), "%.*g", prec, x);
+    if (strtod(b, nullptr) == x) break;
+  }
   return b;
 }
 
@@ -350,6 +356,7 @@ static std::string ReadCheckpoint(const std::string &path, const Checkpoint &ck,
     }
     if (v != ck.setup_values[k]) {
       H5Gclose(g);
+      if (ck.setup_keys[k] == "particles") return done("holds a run of " + v + " particles, this setup makes " + ck.setup_values[k] + " (-mcsph_dx and the case's dimensions set the count); a restart must use the options of the run it continues");
       if (ck.setup_keys[k] == "scene_hash") return done("was written for another initial particle layout (a case option such as a body's dimensions differs); a restart must use the options of the run it continues");
       return done("was written with " + ck.setup_keys[k] + " " + v + ", this run has " + ck.setup_values[k] + "; a restart must use the options of the run it continues");
     }
