@@ -4,7 +4,9 @@
 identical: N steps in one go and k steps + restart + N - k steps give bit-identical fields (every dataset of the final
   particle frame), the same metrics (all but the wall-clock ones), and the same conservation, stability and gauge
   tables, for plate_impact at 3.1 km/s, low_velocity past 1 us (peak tension, Lagrangian gauges) and high_velocity
-  across 1 us (P1 is interpolated across it). Guards every piece of state the step and the monitors carry.
+  across 1 us (P1 is interpolated across it). Guards every piece of state the step and the monitors carry (a pair
+  list rebuilt from the current positions instead of the stored build positions changes v, e, p and S here). Also:
+  the wall-clock checkpoint interval.
 signal: SIGTERM while the run steps writes a checkpoint at the end of the step, the run exits 0 with
   CONVERGED_USER and prints the command that resumes it; that command completes the run with the same frames,
   tables and metrics as an uninterrupted run. SIGINT does the same.
@@ -101,6 +103,12 @@ def identical():
         check(f"{name}: the same metrics ({len(m1)} names)", m1 == m2)
         for t in tables:
             check(f"{name}: the {t} table continued to the same rows", open(f"{name}_full_{t}.txt").read() == open(f"{name}_part_{t}.txt").read())
+    # The wall-clock interval, without timing anything: every step takes more than a microsecond, none a day.
+    base = ["-mcsph_case", "plate_impact", "-mcsph_dx", "0.2e-3", "-ts_max_steps", "30", "-mcsph_checkpoint", "wall.h5", "-mcsph_strict"]
+    rc, out = run(base + ["-mcsph_checkpoint_wall", "1e-6"])
+    check("-mcsph_checkpoint_wall 1e-6: a checkpoint after every step", rc == 0 and "30 checkpoint(s) written, the last at step 30" in out)
+    rc, out = run(base + ["-mcsph_checkpoint_wall", "86400"])
+    check("-mcsph_checkpoint_wall 86400: only the one at the end of the run", rc == 0 and "1 checkpoint(s) written, the last at step 30" in out)
 
 
 OUT = ["-mcsph_view_swarm", "hdf5:run.h5", "-mcsph_view_interval", "50", "-mcsph_metrics_view", "ascii:m.txt", "-mcsph_monitor_conservation", "ascii:c.txt", "-mcsph_monitor_stability", "ascii:s.txt"]
