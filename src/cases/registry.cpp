@@ -6,9 +6,10 @@ namespace mcsph {
 PetscErrorCode CaseCreate_LowVelocity(Sim, Scene *);
 PetscErrorCode CaseCreate_HighVelocity(Sim, Scene *);
 PetscErrorCode CaseCreate_PlateImpact(Sim, Scene *);
+PetscErrorCode CaseCreate_Scene(Sim, Scene *);
 
 static PetscFunctionList CaseList    = nullptr;
-static const char *const CaseNames[] = {"low_velocity", "high_velocity", "plate_impact"};
+static const char *const CaseNames[] = {"low_velocity", "high_velocity", "plate_impact", "scene"};
 
 static PetscErrorCode CaseFinalizePackage()
 {
@@ -25,6 +26,7 @@ PetscErrorCode CaseRegisterAll()
   PetscCall(PetscFunctionListAdd(&CaseList, CaseNames[0], CaseCreate_LowVelocity));
   PetscCall(PetscFunctionListAdd(&CaseList, CaseNames[1], CaseCreate_HighVelocity));
   PetscCall(PetscFunctionListAdd(&CaseList, CaseNames[2], CaseCreate_PlateImpact));
+  PetscCall(PetscFunctionListAdd(&CaseList, CaseNames[3], CaseCreate_Scene));
   PetscFunctionReturn(0);
 }
 
@@ -91,12 +93,18 @@ PetscErrorCode BodySetFromOptions(Sim sim, Body &b, const char default_material[
   for (const auto &m : sim->materials) names += (names.empty() ? "" : ", ") + m.name;
   char title[160];
   PetscCall(PetscSNPrintf(title, sizeof(title), "Body %s: material and constant overrides", b.name.c_str()));
+  PetscBool hold = b.hold ? PETSC_TRUE : PETSC_FALSE;
   PetscOptionsBegin(sim->comm, NULL, title, "mcsph");
   PetscCall(PetscSNPrintf(opt, sizeof(opt), "-%smaterial", prefix));
   PetscCall(PetscOptionsString(opt, names.c_str(), "BodySetFromOptions", matname, matname, sizeof(matname), NULL));
   PetscCall(MaterialTableFind(sim->materials, matname, b.material));
   PetscCall(MaterialSetFromOptions(PetscOptionsObject, prefix, b.material));
+  PetscCall(PetscSNPrintf(opt, sizeof(opt), "-%se0", prefix));
+  PetscCall(PetscOptionsReal(opt, "Initial specific internal energy (J/kg)", "BodySetFromOptions", b.e_init, &b.e_init, NULL));
+  PetscCall(PetscSNPrintf(opt, sizeof(opt), "-%shold", prefix));
+  PetscCall(PetscOptionsBool(opt, "Hold the body's velocity at its initial value (fixed when at rest): a boundary", "BodySetFromOptions", hold, &hold, NULL));
   PetscOptionsEnd();
+  b.hold = hold ? true : false;
   PetscFunctionReturn(0);
 }
 

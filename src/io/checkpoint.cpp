@@ -37,27 +37,35 @@ enum class Kind {
   Int,
   Int64
 };
+// need: 0 always registered; 1 S (the strength effect), 2 e (the energy effect): the pipeline registers those two
+// only when the scene needs them.
 struct FieldSpec {
   const char *name, *swarm;
   int         bs;
   Kind        kind;
+  int         need = 0;
 };
 const FieldSpec kFields[] = {
-  {"x",      field::x,      2, Kind::Real },
-  {"v",      field::v,      2, Kind::Real },
-  {"v_prev", field::v_prev, 2, Kind::Real },
-  {"v_star", field::v_star, 2, Kind::Real },
-  {"x_star", field::x_star, 2, Kind::Real },
-  {"m",      field::m,      1, Kind::Real },
-  {"rho",    field::rho,    1, Kind::Real },
-  {"e",      field::e,      1, Kind::Real },
-  {"p",      field::p,      1, Kind::Real },
-  {"S",      field::S,      4, Kind::Real },
-  {"h",      field::h,      1, Kind::Real },
-  {"body",   field::body,   1, Kind::Int  },
-  {"pid",    field::pid,    1, Kind::Int64},
+  {"x",         field::x,      2, Kind::Real             },
+  {"v",         field::v,      2, Kind::Real             },
+  {"v_prev",    field::v_prev, 2, Kind::Real             },
+  {"v_star",    field::v_star, 2, Kind::Real             },
+  {"x_star",    field::x_star, 2, Kind::Real             },
+  {"m",         field::m,      1, Kind::Real             },
+  {"rho",       field::rho,    1, Kind::Real             },
+  {"e",         field::e,      1, Kind::Real,              2},
+  {"p",           field::p,                      1,     Kind::Real     },
+  {"S",           field::S,                      4,     Kind::Real, 1},
+  {"h",          field::h,                       1,                      Kind::Real                           },
+  {"body", field::body,              1,Kind::Int},
+  {"pid",  field::pid,               1,                        Kind::Int64                                                              },
 };
 constexpr size_t kNumFields = sizeof(kFields) / sizeof(kFields[0]);
+
+bool Present(const Sim sim, const FieldSpec &f)
+{
+  return f.need == 0 || (f.need == 1 && sim->pipeline.has_S) || (f.need == 2 && sim->pipeline.has_e);
+}
 
 size_t ElemSize(Kind k)
 {
@@ -320,7 +328,7 @@ PetscErrorCode CheckpointCreate(Sim sim, int argc, char **argv)
 
 // Rank 0: reads the whole checkpoint (particles too) into d and checks that it is a complete mcsph checkpoint of this
 // setup; a non-empty return value says what is wrong.
-static std::string ReadCheckpoint(const std::string &path, const Checkpoint &ck, CheckpointData &d)
+static std::string ReadCheckpoint(const Sim sim, const std::string &path, const Checkpoint &ck, CheckpointData &d)
 {
   QuietHDF5   quiet;
   std::string what;
@@ -384,6 +392,10 @@ static std::string ReadCheckpoint(const std::string &path, const Checkpoint &ck,
     const Kind  kind = k < kNumFields ? kFields[k].kind : Kind::Real;
     if (k == kNumFields + 1 && !d.s.rate_valid) break;
     std::vector<char> buf(N * bs * ElemSize(kind) + 1);
+    if (k < kNumFields && !Present(sim, kFields[k])) { // the setup check made sure the fields are the same
+      d.fields.push_back(std::move(buf));
+      continue;
+    }
     if (!ReadData(g, name, H5Type(kind), N, bs, buf.data(), ElemSize(kind))) {
       ok   = false;
       what = name;
@@ -429,6 +441,7 @@ PetscErrorCode CheckpointSetUpScene(Sim sim, const Scene &scene)
     for (size_t k = 0; k < scene.particles[b].x.size(); k++) {
       hash.Add(&scene.particles[b].x[k], sizeof(Vec2));
       hash.Add(&scene.particles[b].dx[k], sizeof(PetscReal));
+      if (!scene.particles[b].v.empty()) hash.Add(&scene.particles[b].v[k], sizeof(Vec2));
       hash.Add(&bb, sizeof(bb));
       count++;
     }
@@ -451,19 +464,25 @@ PetscErrorCode CheckpointSetUpScene(Sim sim, const Scene &scene)
   add("-mcsph_energy_velocity", std::to_string((int)sc.energy_velocity));
   add("-mcsph_predicted_geometry", std::to_string((int)sc.predicted_geometry));
   add("-mcsph_plane_strain_szz", std::to_string((int)sc.keep_szz));
-  add("-mcsph_strength", std::to_string((int)sc.strength));
+  for (int k = 0; k < (int)Effect::Count; k++) add(std::string("-mcsph_effect_") + EffectNames[k], sim->pipeline.on[k] ? "on" : "off");
   add("-mcsph_gravity", Num(sc.g.x) + "," + Num(sc.g.y));
   add("first-contact time (-mcsph_gap)", Num(scene.t_contact));
   for (const Body &b : scene.bodies) {
     const std::string p = "-mcsph_" + b.name + "_";
-    add(p + "material", b.material.name);
-    add(p + "rho0", Num(b.material.mg.rho0));
-    add(p + "c0", Num(b.material.mg.c0));
-    add(p + "s", Num(b.material.mg.s));
-    add(p + "gamma", Num(b.material.mg.gamma));
-    add(p + "mu", Num(b.material.mu));
-    add(p + "Y0", Num(b.material.Y0));
-    add("-mcsph_eos_gruneisen (" + b.name + ")", std::to_string((int)b.material.mg.form));
+    const Material   &m = b.material;
+    add(p + "material", m.name);
+    add(p + "eos", std::to_string((int)m.eos.type));
+    add(p + "rho0", Num(m.eos.mg.rho0));
+    add(p + "c0", Num(m.eos.mg.c0));
+    add(p + "s", Num(m.eos.mg.s));
+    add(p + "gamma", Num(m.eos.mg.gamma));
+    add(p + "gas_gamma", Num(m.eos.gas_gamma));
+    add("-mcsph_eos_gruneisen (" + b.name + ")", std::to_string((int)m.eos.mg.form));
+    add(p + "strength", std::to_string((int)m.strength));
+    add(p + "mu", Num(m.mu));
+    add(p + "Y0", Num(m.Y0));
+    add(p + "e0", Num(b.e_init));
+    add(p + "hold", b.hold ? "1" : "0");
     add(b.name + " velocity (-mcsph_velocity)", Num(b.v0.x) + "," + Num(b.v0.y));
     add(b.name + " spacing (-mcsph_dx)", Num(b.dx));
   }
@@ -473,7 +492,7 @@ PetscErrorCode CheckpointSetUpScene(Sim sim, const Scene &scene)
   std::string msg;
   ck->data = new CheckpointData;
   PetscCallMPI(MPI_Comm_rank(sim->comm, &rank));
-  if (!rank) msg = ReadCheckpoint(ck->restart, *ck, *ck->data);
+  if (!rank) msg = ReadCheckpoint(sim, ck->restart, *ck, *ck->data);
   PetscCall(BcastString(sim->comm, msg));
   PetscCheck(msg.empty(), sim->comm, PETSC_ERR_FILE_UNEXPECTED, "Restart file %s %s", ck->restart.c_str(), msg.c_str());
   CheckpointData &d = *ck->data;
@@ -526,6 +545,7 @@ PetscErrorCode CheckpointLoadParticles(Sim sim)
   };
   for (size_t k = 0; k < kNumFields; k++) {
     void *data;
+    if (!Present(sim, kFields[k])) continue;
     PetscCall(DMSwarmGetField(sim->swarm, kFields[k].swarm, NULL, NULL, &data));
     PetscCall(Scatter(k, kFields[k].bs * ElemSize(kFields[k].kind), data));
     PetscCall(DMSwarmRestoreField(sim->swarm, kFields[k].swarm, NULL, NULL, &data));
@@ -694,6 +714,7 @@ PetscErrorCode CheckpointWrite(Sim sim, TS ts)
   };
   for (size_t k = 0; k < kNumFields; k++) {
     void *data;
+    if (!Present(sim, kFields[k])) continue;
     PetscCall(DMSwarmGetField(sim->swarm, kFields[k].swarm, NULL, NULL, &data));
     PetscCall(Gather(k, kFields[k].bs * ElemSize(kFields[k].kind), data));
     PetscCall(DMSwarmRestoreField(sim->swarm, kFields[k].swarm, NULL, NULL, &data));
@@ -757,7 +778,8 @@ PetscErrorCode CheckpointWrite(Sim sim, TS ts)
       g = H5Gcreate2(f, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
       std::vector<PetscInt64> rc(counts.begin(), counts.end());
       ok = ok && w.Data(g, "rank_counts", H5T_NATIVE_INT64, size, 1, rc.data());
-      for (size_t k = 0; ok && k < kNumFields; k++) ok = w.Data(g, kFields[k].name, H5Type(kFields[k].kind), N, kFields[k].bs, all[k].data());
+      for (size_t k = 0; ok && k < kNumFields; k++)
+        if (Present(sim, kFields[k])) ok = w.Data(g, kFields[k].name, H5Type(kFields[k].kind), N, kFields[k].bs, all[k].data());
       ok = ok && w.Data(g, "x_build", H5T_NATIVE_DOUBLE, N, 2, all[kNumFields].data());
       if (rate_valid) ok = ok && w.Data(g, "rate", H5T_NATIVE_DOUBLE, N, 1, all[kNumFields + 1].data());
       H5Gclose(g);
