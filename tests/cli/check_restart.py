@@ -3,8 +3,8 @@
 
 identical: N steps in one go and k steps + restart + N - k steps give bit-identical fields (every dataset of the final
   particle frame), the same metrics (all but the wall-clock ones), and the same conservation, stability and gauge
-  tables, for plate_impact at 3.1 km/s, low_velocity past 1 us (peak tension, Lagrangian gauges) and high_velocity
-  across 1 us (P1 is interpolated across it). Guards every piece of state the step and the monitors carry (a pair
+  tables, for plate_impact at 3.1 km/s, low_velocity past 1 us (peak tension, Lagrangian gauges), high_velocity
+  across 1 us (P1 is interpolated across it) and the Sod scene (a fluid: no S field). Guards every piece of state the step and the monitors carry (a pair
   list rebuilt from the current positions instead of the stored build positions changes v, e, p and S here). Also:
   the wall-clock checkpoint interval.
 signal: SIGTERM while the run steps writes a checkpoint at the end of the step, the run exits 0 with
@@ -32,6 +32,7 @@ except ImportError as e:  # Debian's python3-h5py or numpy is missing
     sys.exit(77)
 
 exe, work, mode = sys.argv[1], sys.argv[2], sys.argv[3]
+SRCDIR = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 work = os.path.join(work, mode)
 os.makedirs(work, exist_ok=True)
 os.chdir(work)
@@ -78,6 +79,8 @@ def identical():
         ("plate_impact_3100", ["-mcsph_case", "plate_impact", "-mcsph_dx", "0.2e-3", "-mcsph_velocity", "3100", "-ts_max_steps", "100"], 40, ["cons", "stab"]),
         ("low_velocity", ["-mcsph_case", "low_velocity", "-mcsph_dx", "1e-3", "-ts_max_time", "1.3e-6"], 120, ["gauges", "stab"]),
         ("high_velocity", ["-mcsph_case", "high_velocity", "-mcsph_dx", "0.5e-3", "-ts_max_time", "1.2e-6"], 370, ["stab"]),
+        # A fluid scene: no S field (the pipeline leaves it out), held walls.
+        ("sod", ["-options_file", os.path.join(SRCDIR, "options", "scenes", "sod.opts"), "-ts_max_steps", "120"], 50, ["cons", "stab"]),
     ]
     opt = {"cons": "-mcsph_monitor_conservation", "stab": "-mcsph_monitor_stability", "gauges": "-mcsph_monitor_gauges"}
     for name, args, k, tables in cases:
