@@ -96,7 +96,9 @@ def identical():
         with h5py.File(f"{name}_ck.h5", "r") as f:
             check(f"{name}: the checkpoint is complete, at step {k}", int(f.attrs["complete"]) == 1 and int(f.attrs["step"]) == k)
             p = f["particles"]
-            check(f"{name}: the checkpoint has every field the step reads", all(d in p for d in ("x", "v", "v_prev", "m", "rho", "e", "p", "S", "h", "body", "pid", "x_build")))
+            fields = ["x", "v", "v_prev", "m", "rho", "p", "h", "body", "pid", "x_build"]
+            fields += [d for d in ("e", "S") if d in last_frame(f"{name}_full.h5")[1]]  # registered only when needed
+            check(f"{name}: the checkpoint has every field the step reads ({' '.join(fields)})", all(d in p for d in fields))
             check(f"{name}: the checkpoint stores the particle ids", len(set(p["pid"][()])) == p["pid"].shape[0])
         check(f"{name}: no temporary checkpoint left", not os.path.exists(f"{name}_ck.h5.tmp"))
         rc, out = run(args + tabs("part") + ["-mcsph_restart", f"{name}_ck.h5", "-mcsph_view_swarm", f"hdf5:{name}_rest.h5", "-mcsph_metrics_view", f"ascii:{name}_rest.txt"])
