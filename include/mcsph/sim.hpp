@@ -11,6 +11,15 @@
 #include "mcsph/strength.hpp"
 
 namespace mcsph {
+// Velocity whose gradient drives the Jaumann update (Eqs. 27-29). Star: v** of Eq. 23.2, the velocity whose
+// divergence the continuity step (Eq. 24) uses, so that both parts of the stress see one strain rate (tr L = div v**);
+// the linearised step is then neutrally stable. New: v(t) after the pressure correction, the paper's literal order,
+// whose linearised step grows by a factor 1 + O(CFL^2) per step in an elastic solid (README "The Jaumann velocity").
+enum class JaumannVelocity {
+  Star = 0,
+  New  = 1
+};
+
 enum class EnergyVelocity {
   New     = 0,
   Centred = 1
@@ -32,6 +41,7 @@ struct Scheme {
   strength::Limiter limiter            = strength::Limiter::RadialReturn;
   KernelType        kernel             = KernelType::CubicSpline; // -mcsph_kernel
   EnergyVelocity    energy_velocity    = EnergyVelocity::New;
+  JaumannVelocity   jaumann_velocity   = JaumannVelocity::Star;
   PetscBool         predicted_geometry = PETSC_TRUE; // Eq. 24-25.1 evaluated on r* of Eq. 23.3
   PetscBool         keep_szz           = PETSC_TRUE;
   Vec2              g{0.0, 0.0};

@@ -13,6 +13,7 @@ static const char *const LimiterTypes[]        = {"radial_return", "paper_eq34",
 static const char *const KernelTypes[]         = {"cubic_spline", "wendland_c2", "KernelType", "MCSPH_KERNEL_", NULL};
 static const char *const GruneisenForms[]      = {"gamma_rho_constant", "paper_eq30", "GruneisenForm", "MCSPH_GRUNEISEN_", NULL};
 static const char *const EnergyVelocityTypes[] = {"new", "centred", "EnergyVelocity", "MCSPH_ENERGY_VELOCITY_", NULL};
+static const char *const JaumannVelocityTypes[] = {"star", "new", "JaumannVelocity", "MCSPH_JAUMANN_VELOCITY_", NULL};
 
 PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
 {
@@ -39,7 +40,7 @@ PetscErrorCode SimSetFromOptions(Sim sim)
 {
   char        casename[64] = "high_velocity", matfile[PETSC_MAX_PATH_LEN];
   std::string cases;
-  PetscInt    kt = 0, gf = 0, lim = (PetscInt)sim->scheme.limiter, ev = (PetscInt)sim->scheme.energy_velocity, ng = 2;
+  PetscInt    kt = 0, gf = 0, lim = (PetscInt)sim->scheme.limiter, ev = (PetscInt)sim->scheme.energy_velocity, jv = (PetscInt)sim->scheme.jaumann_velocity, ng = 2;
   PetscReal   g[2] = {0.0, 0.0};
 
   PetscFunctionBeginUser;
@@ -55,6 +56,7 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   PetscCall(PetscOptionsEList("-mcsph_kernel", "SPH kernel: cubic_spline (paper Eq. 6) or wendland_c2 (no pairing instability)", "SimSetFromOptions", KernelTypes, 2, KernelTypes[kt], &kt, NULL));
   PetscCall(PetscOptionsEList("-mcsph_eos_gruneisen", "Grueneisen term of the Mie-Grueneisen EOS: gamma_rho_constant (Gamma rho = Gamma0 rho0) or paper_eq30 (Gamma constant, as printed)", "SimSetFromOptions", GruneisenForms, 2, GruneisenForms[gf], &gf, NULL));
   PetscCall(PetscOptionsEList("-mcsph_energy_velocity", "Velocity in the energy equation: new v(t) (paper) or centred (v(t) + v(t - dt))/2", "SimSetFromOptions", EnergyVelocityTypes, 2, EnergyVelocityTypes[ev], &ev, NULL));
+  PetscCall(PetscOptionsEList("-mcsph_jaumann_velocity", "Velocity of the strain rate in the Jaumann update: star v** (as continuity; stable) or new v(t) (paper's order)", "SimSetFromOptions", JaumannVelocityTypes, 2, JaumannVelocityTypes[jv], &jv, NULL));
   PetscCall(PetscOptionsBool("-mcsph_predicted_geometry", "Evaluate continuity and pressure correction on r* of Eq. 23.3 (else on r(t - dt))", "SimSetFromOptions", sim->scheme.predicted_geometry, &sim->scheme.predicted_geometry, NULL));
   PetscCall(PetscOptionsBool("-mcsph_plane_strain_szz", "Track S_zz (plane strain); false is the paper's 2D J2 without S_zz", "SimSetFromOptions", sim->scheme.keep_szz, &sim->scheme.keep_szz, NULL));
   PetscCall(PetscOptionsRealArray("-mcsph_gravity", "Body force g (gx,gy) in m/s^2 (Eq. 22)", "SimSetFromOptions", g, &ng, NULL));
@@ -68,6 +70,7 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   sim->scheme.kernel  = (KernelType)kt;
   sim->geom_n.kernel = sim->geom_star.kernel = sim->scheme.kernel;
   sim->scheme.energy_velocity                = (EnergyVelocity)ev;
+  sim->scheme.jaumann_velocity               = (JaumannVelocity)jv;
   sim->scheme.g                              = {g[0], g[1]};
   sim->case_name                             = casename;
   PetscCall(MaterialTableLoad(sim->comm, matfile, sim->materials));

@@ -1,5 +1,6 @@
 // Deviatoric stress update, paper Eqs. 27-29: S(t) = S + dt [2 mu (eps' - tr eps'/3) + S Omega^T + Omega S] from the
-// velocity gradient of v(t) (Eqs. 7-8), plane strain: S_zz evolves with eps_zz = 0.
+// velocity gradient (Eqs. 7-8) of v** (default: the velocity of the continuity step, -mcsph_jaumann_velocity star) or of
+// v(t) (the paper's order, -mcsph_jaumann_velocity new); plane strain: S_zz evolves with eps_zz = 0.
 #include "mcsph/stages.hpp"
 #include "mcsph/swarm.hpp"
 #include "mcsph/log.hpp"
@@ -20,7 +21,7 @@ PetscErrorCode StageJaumann(Sim sim, PetscReal dt)
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_Jaumann, 0, 0, 0, 0));
   PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(v.Get(sim->swarm, field::v));
+  PetscCall(v.Get(sim->swarm, sim->scheme.jaumann_velocity == JaumannVelocity::Star ? field::v_star : field::v));
   PetscCall(m.Get(sim->swarm, field::m));
   PetscCall(rho.Get(sim->swarm, field::rho));
   PetscCall(S.Get(sim->swarm, field::S));
