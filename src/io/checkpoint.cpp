@@ -464,6 +464,7 @@ PetscErrorCode CheckpointSetUpScene(Sim sim, const Scene &scene)
   add("-mcsph_energy_velocity", std::to_string((int)sc.energy_velocity));
   add("-mcsph_predicted_geometry", std::to_string((int)sc.predicted_geometry));
   add("-mcsph_plane_strain_szz", std::to_string((int)sc.keep_szz));
+  add("-mcsph_jaumann_velocity", std::to_string((int)sc.jaumann_velocity));
   for (int k = 0; k < (int)Effect::Count; k++) add(std::string("-mcsph_effect_") + EffectNames[k], sim->pipeline.on[k] ? "on" : "off");
   add("-mcsph_gravity", Num(sc.g.x) + "," + Num(sc.g.y));
   add("first-contact time (-mcsph_gap)", Num(scene.t_contact));
