@@ -9,10 +9,10 @@
 #include "mcsph/kernels/cubic_spline.hpp"
 
 namespace mcsph {
-static const char *const LimiterTypes[]        = {"radial_return", "paper_eq34", "Limiter", "MCSPH_LIMITER_", NULL};
-static const char *const KernelTypes[]         = {"cubic_spline", "wendland_c2", "KernelType", "MCSPH_KERNEL_", NULL};
-static const char *const GruneisenForms[]      = {"gamma_rho_constant", "paper_eq30", "GruneisenForm", "MCSPH_GRUNEISEN_", NULL};
-static const char *const EnergyVelocityTypes[] = {"new", "centred", "EnergyVelocity", "MCSPH_ENERGY_VELOCITY_", NULL};
+static const char *const LimiterTypes[]         = {"radial_return", "paper_eq34", "Limiter", "MCSPH_LIMITER_", NULL};
+static const char *const KernelTypes[]          = {"cubic_spline", "wendland_c2", "KernelType", "MCSPH_KERNEL_", NULL};
+static const char *const GruneisenForms[]       = {"gamma_rho_constant", "paper_eq30", "GruneisenForm", "MCSPH_GRUNEISEN_", NULL};
+static const char *const EnergyVelocityTypes[]  = {"new", "centred", "EnergyVelocity", "MCSPH_ENERGY_VELOCITY_", NULL};
 static const char *const JaumannVelocityTypes[] = {"star", "new", "JaumannVelocity", "MCSPH_JAUMANN_VELOCITY_", NULL};
 
 PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
