@@ -62,3 +62,10 @@ add_test(NAME cli_scene_overlap COMMAND ${expect_error} "Scene bodies left and r
 add_test(NAME cli_scene_no_bodies COMMAND ${expect_error} "-mcsph_case scene needs -mcsph_scene_bodies" $<TARGET_FILE:mcsph> -mcsph_case scene)
 add_test(NAME cli_unknown_eos COMMAND ${expect_error} "Unknown option nope for -mcsph_target_eos. Available options: mie_gruneisen linear ideal_gas" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_target_eos nope)
 set_tests_properties(scene_high_velocity_same_as_case cli_effect_off_needed cli_effect_strength_off_needed cli_scene_bad_shape cli_scene_overlap cli_scene_no_bodies cli_unknown_eos PROPERTIES LABELS cli TIMEOUT 120)
+
+# Checkpoint and restart: bit-identical continuation, SIGINT/SIGTERM, a killed run, bad restart files
+# (tests/cli/check_restart.py says what each mode checks and why).
+foreach(mode identical signal killed bad)
+  add_test(NAME restart_${mode} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_restart.py $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/restart_check ${mode})
+  set_tests_properties(restart_${mode} PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT 180)
+endforeach()

@@ -56,7 +56,9 @@ PetscErrorCode HaloSetUp(_p_Sim *sim, PetscReal reach);
 PetscMPIInt    HaloOwnerOf(const _p_Sim *sim, Vec2 x);
 // Collective. After migration: selects the owned particles within reach of another rank's region (periodic images
 // and corners included), builds the SF and fills the constant extended fields (m, h, body, pid) and x.
-PetscErrorCode HaloBuild(_p_Sim *sim);
+// xbuild (optional, the owned particles' positions): select and place the ghosts by these positions instead of the
+// current ones (a restart rebuilding the checkpointed run's pair list from its build positions).
+PetscErrorCode HaloBuild(_p_Sim *sim, const Vec2 *xbuild = nullptr);
 PetscErrorCode HaloDestroy(Halo *halo);
 
 // Collective. Fills the ghost slots ext[n .. n + ng) from the owners' ext[0 .. n); bs items of type unit each.

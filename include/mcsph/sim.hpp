@@ -12,6 +12,15 @@
 #include "mcsph/strength.hpp"
 
 namespace mcsph {
+// Velocity whose gradient drives the Jaumann update (Eqs. 27-29). Star: v** of Eq. 23.2, the velocity whose
+// divergence the continuity step (Eq. 24) uses, so that both parts of the stress see one strain rate (tr L = div v**);
+// the linearised step is then neutrally stable. New: v(t) after the pressure correction, the paper's literal order,
+// whose linearised step grows by a factor 1 + O(CFL^2) per step in an elastic solid (README "The Jaumann velocity").
+enum class JaumannVelocity {
+  Star = 0,
+  New  = 1
+};
+
 enum class EnergyVelocity {
   New     = 0,
   Centred = 1
@@ -33,6 +42,7 @@ struct Scheme {
   strength::Limiter limiter            = strength::Limiter::RadialReturn;
   KernelType        kernel             = KernelType::CubicSpline; // -mcsph_kernel
   EnergyVelocity    energy_velocity    = EnergyVelocity::New;
+  JaumannVelocity   jaumann_velocity   = JaumannVelocity::Star;
   PetscBool         predicted_geometry = PETSC_TRUE; // Eq. 24-25.1 evaluated on r* of Eq. 23.3
   PetscBool         keep_szz           = PETSC_TRUE;
   Vec2              g{0.0, 0.0};
@@ -53,8 +63,9 @@ struct Scratch {
   std::vector<PetscReal> rate;   // max(|a|/h, (div v)^2) of the last step, for the next step's limit
 };
 
-struct Metrics;  // case-specific measurements (monitor.hpp)
-struct Monitors; // monitor and output state (monitor.hpp)
+struct Metrics;    // case-specific measurements (monitor.hpp)
+struct Monitors;   // monitor and output state (monitor.hpp)
+struct Checkpoint; // checkpoint and restart state (checkpoint.hpp)
 
 struct Counters {
   PetscInt       steps        = 0;
@@ -84,9 +95,10 @@ struct _p_Sim {
   PetscReal              dt_fixed  = 0.0; // -ts_dt when the CFL step is switched off
   PetscBool              adaptive  = PETSC_TRUE;
   PetscReal              E0 = 0.0, P0x = 0.0, P0y = 0.0, Pscale = 0.0;
-  PetscInt               N0       = 0;
-  Metrics               *metrics  = nullptr;
-  Monitors              *monitors = nullptr;
+  PetscInt               N0         = 0;
+  Metrics               *metrics    = nullptr;
+  Monitors              *monitors   = nullptr;
+  Checkpoint            *checkpoint = nullptr;
   std::vector<Vec2>      gauges; // current (Lagrangian) gauge positions
   std::vector<PetscReal> gauge_depth;
   PetscBool              strict             = PETSC_FALSE;
@@ -105,6 +117,9 @@ PetscErrorCode SimDestroy(Sim *sim);
 PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok);
 // Rebuilds the cell and pair lists on the current positions (set-up; the step rebuilds them when stale).
 PetscErrorCode SimBuildNeighbours(Sim sim);
+// The same from the owned particles' positions xbuild (a restart: the pair list, halo and staleness the checkpointed
+// run had).
+PetscErrorCode SimBuildNeighboursAt(Sim sim, const Vec2 *xbuild);
 // CFL-limited step from the EOS sound speed and the shear modulus.
 PetscErrorCode SimComputeStableStep(Sim sim, PetscReal *dt);
 // Global sums for the conservation monitor.

@@ -65,6 +65,25 @@ struct OscillatingPlateMetrics final : Metrics {
     out.push_back({"plate_tip_amplitude_m", amp});
     PetscFunctionReturn(0);
   }
+  PetscErrorCode Save(StateList &out) const override
+  {
+    out.push_back({
+      "plate_tip", {d_prev, t_prev, amp}
+    });
+    out.push_back({"plate_crossings", crossings});
+    return 0;
+  }
+  PetscErrorCode Load(MPI_Comm comm, const StateList &in) override
+  {
+    std::vector<PetscReal> a;
+    PetscFunctionBeginUser;
+    PetscCall(StateGet(comm, in, "plate_tip", 3, a));
+    d_prev = a[0];
+    t_prev = a[1];
+    amp    = a[2];
+    PetscCall(StateGet(comm, in, "plate_crossings", -1, crossings));
+    PetscFunctionReturn(0);
+  }
 };
 
 // Rubber rings (REFERENCE.md 4.2): fragments are the connected components of each body's interacting pairs
@@ -74,6 +93,8 @@ struct OscillatingPlateMetrics final : Metrics {
 struct RubberRingsMetrics final : Metrics {
   std::vector<PetscReal> vx0;
   PetscErrorCode         Observe(Sim, PetscReal) override { return 0; }
+  PetscErrorCode         Save(StateList &) const override { return 0; } // measured at the end only
+  PetscErrorCode         Load(MPI_Comm, const StateList &) override { return 0; }
   PetscErrorCode         Report(Sim sim, PetscReal, MetricList &out) override
   {
     PetscInt               n, nl;
@@ -212,6 +233,8 @@ struct SodMetrics final : Metrics {
   RiemannState   Ls{}, Rs{};
   PetscReal      g = 1.4, x0 = 0, dx = 0, h = 0;
   PetscErrorCode Observe(Sim, PetscReal) override { return 0; }
+  PetscErrorCode Save(StateList &) const override { return 0; } // measured at the end only
+  PetscErrorCode Load(MPI_Comm, const StateList &) override { return 0; }
   PetscErrorCode Report(Sim sim, PetscReal t, MetricList &out) override
   {
     PetscReal ps, us;
@@ -318,6 +341,21 @@ struct RestingBlockMetrics final : Metrics {
     out.push_back({"block_sigma_yy_error_rel", samples ? err : NAN});
     out.push_back({"block_sigma_yy_mid_ratio", mid});
     out.push_back({"block_samples", (PetscReal)samples});
+    PetscFunctionReturn(0);
+  }
+  PetscErrorCode Save(StateList &out) const override
+  {
+    out.push_back({"block_samples", {(PetscReal)samples}});
+    out.push_back({"block_sum", sum});
+    return 0;
+  }
+  PetscErrorCode Load(MPI_Comm comm, const StateList &in) override
+  {
+    std::vector<PetscReal> a;
+    PetscFunctionBeginUser;
+    PetscCall(StateGet(comm, in, "block_samples", 1, a));
+    samples = (PetscInt)a[0];
+    PetscCall(StateGet(comm, in, "block_sum", nbin, sum));
     PetscFunctionReturn(0);
   }
 };

@@ -83,7 +83,7 @@ static inline PetscReal AxisGap(const Domain &dom, int d, PetscReal c, const Ran
   return g;
 }
 
-PetscErrorCode HaloBuild(_p_Sim *sim)
+PetscErrorCode HaloBuild(_p_Sim *sim, const Vec2 *xbuild)
 {
   Halo                              &halo = sim->halo;
   const Domain                      &dom  = sim->domain;
@@ -100,8 +100,9 @@ PetscErrorCode HaloBuild(_p_Sim *sim)
   PetscCall(x.Get(sim->swarm, field::x));
   {
     const RankRegion &own = halo.regions[halo.rank];
+    const Vec2       *xp  = xbuild ? xbuild : x.data;
     for (PetscInt i = 0; i < n && halo.size > 1; i++) {
-      const PetscReal c[2] = {x[i].x, x[i].y};
+      const PetscReal c[2] = {xp[i].x, xp[i].y};
       // Every other region is at least as far as the nearest edge of this one (the regions tile the domain).
       PetscReal       edge = PETSC_MAX_REAL;
       for (int d = 0; d < 2; d++) {
@@ -147,7 +148,11 @@ PetscErrorCode HaloBuild(_p_Sim *sim)
   PetscCall(PetscInfo(NULL, "mcsph halo: rank %d owns %" PetscInt_FMT " particles, holds %" PetscInt_FMT " ghosts, sends %" PetscInt_FMT " ghost copies\n", (int)halo.rank, n, ng, (PetscInt)sdispl[halo.size]));
 
   Ghosted &g = sim->ghost;
-  PetscCall(HaloUpdateField(sim, field::x, g.x));
+  if (xbuild) {
+    g.x.assign(xbuild, xbuild + n);
+    g.x.resize(n + ng);
+    PetscCall(HaloUpdateArray(halo, g.x));
+  } else PetscCall(HaloUpdateField(sim, field::x, g.x));
   PetscCall(HaloUpdateField(sim, field::m, g.m));
   PetscCall(HaloUpdateField(sim, field::h, g.h));
   PetscCall(HaloUpdateField(sim, field::body, g.body));

@@ -1,5 +1,6 @@
 // Deviatoric stress update, paper Eqs. 27-29: S(t) = S + dt [2 mu (eps' - tr eps'/3) + S Omega^T + Omega S] from the
-// velocity gradient of v(t) (Eqs. 7-8), plane strain: S_zz evolves with eps_zz = 0.
+// velocity gradient (Eqs. 7-8) of v** (default: the velocity of the continuity step, -mcsph_jaumann_velocity star) or of
+// v(t) (the paper's order, -mcsph_jaumann_velocity new); plane strain: S_zz evolves with eps_zz = 0.
 #include "mcsph/stages.hpp"
 #include "mcsph/swarm.hpp"
 #include "mcsph/log.hpp"
@@ -11,7 +12,7 @@ PetscErrorCode StageJaumann(Sim sim, PetscReal dt)
   PetscInt            n;
   Field<Stress>       S;
   const Ghosted      &gh = sim->ghost; // v(t), m and rho* of owned and ghost particles (halo.hpp)
-  const auto         &v  = gh.v;
+  const auto         &v  = sim->scheme.jaumann_velocity == JaumannVelocity::Star ? gh.v_star : gh.v;
   Field<PetscInt>     body;
   std::vector<Grad2> &L     = sim->scratch.L;
   const PairGeometry &g     = sim->scheme.predicted_geometry ? sim->geom_star : sim->geom_n;

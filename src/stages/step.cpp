@@ -14,10 +14,17 @@ namespace mcsph {
 // The halo, cell list and pair list on the current positions, over the owned and ghost particles.
 PetscErrorCode SimBuildNeighbours(Sim sim)
 {
+  PetscFunctionBeginUser;
+  PetscCall(SimBuildNeighboursAt(sim, nullptr));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SimBuildNeighboursAt(Sim sim, const Vec2 *xbuild)
+{
   Ghosted &g = sim->ghost;
 
   PetscFunctionBeginUser;
-  PetscCall(HaloBuild(sim));
+  PetscCall(HaloBuild(sim, xbuild));
   sim->halo.stale = PETSC_FALSE;
   PetscCall(PetscLogEventBegin(MCSPH_Neighbours, 0, 0, 0, 0));
   const PetscInt nx = sim->halo.n + sim->halo.ng;
@@ -25,6 +32,16 @@ PetscErrorCode SimBuildNeighbours(Sim sim)
   PetscCall(PairListBuild(sim->domain, sim->cells, nx, g.x.data(), g.h.data(), sim->pairs.skin, sim->pairs));
   PetscCall(PairListOrder(sim->pairs, sim->halo.n, g.pid.data()));
   PetscCall(PetscLogEventEnd(MCSPH_Neighbours, 0, 0, 0, 0));
+  if (xbuild) {
+    // Built from earlier positions: whether it is already stale at the current ones, as the end of the step decides.
+    Field<Vec2> x;
+    PetscBool   stale, any;
+    PetscCall(x.Get(sim->swarm, field::x));
+    stale = PairListStale(sim->domain, sim->pairs, sim->halo.n, x.data) ? PETSC_TRUE : PETSC_FALSE;
+    PetscCall(x.Restore());
+    PetscCall(MPIU_Allreduce(&stale, &any, 1, MPIU_BOOL, MPI_LOR, sim->comm));
+    sim->halo.stale = any;
+  }
   PetscFunctionReturn(0);
 }
 
