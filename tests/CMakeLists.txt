@@ -35,6 +35,9 @@ set_tests_properties(cli_unknown_case cli_unknown_material cli_unused_option_str
 
 add_test(NAME output_hdf5_xdmf COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_output.py $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/output_check)
 set_tests_properties(output_hdf5_xdmf PROPERTIES SKIP_RETURN_CODE 77 LABELS cli)
+# A checkpoint written on 3 ranks restarts on 1, 3 and 4 ranks to the uninterrupted run's metrics.
+add_test(NAME restart_other_rank_counts COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_restart_ranks.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/restart_ranks_check)
+set_tests_properties(restart_other_rank_counts PROPERTIES LABELS cli PROCESSORS 4 TIMEOUT 180)
 # A rank region thinner than one kernel support (here 4 process rows over 3 neighbour cells) stops with a clear message.
 add_test(NAME cli_rank_region_too_thin COMMAND ${expect_error} "Rank region thinner than one kernel support: process row 0 of 4 owns 0 of the 3 neighbour cells" ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -n 4 $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_dx 0.4e-3 -mcsph_plate_impact_rows 9 -da_processors_x 1 -da_processors_y 4 -ts_max_steps 1)
 set_tests_properties(cli_rank_region_too_thin PROPERTIES LABELS cli PROCESSORS 4 TIMEOUT 60)

@@ -1,6 +1,8 @@
 // DMSwarm (PIC) with a DMDA cell DM: creation, field registration, insertion and migration with accounting.
 #include <vector>
+#include <cstdlib>
 #include <petscdmda.h>
+#include <petsc/private/dmswarmimpl.h>
 #include "mcsph/sim.hpp"
 #include "mcsph/swarm.hpp"
 #include "mcsph/log.hpp"
@@ -187,7 +189,38 @@ PetscErrorCode SwarmMigrate(_p_Sim *sim, PetscBool *reordered)
   }
   PetscCall(MPIU_Allreduce(&nremoved, &nremoved_global, 1, MPIU_INT, MPI_SUM, sim->comm));
   sim->counters.escaped += nremoved_global;
-  PetscCall(DMSwarmMigrate(sim->swarm, PETSC_TRUE));
+  {
+    // DMSwarmMigrate over the DMDA cell DM moves a particle to a neighbouring rank only (and deletes one it cannot
+    // place). A particle going further (a periodic wrap across three or more ranks, a restart on another rank
+    // count) goes with DMSwarm's basic migration to the rank whose region holds it (DMSwarm_rank); PETSc 3.18 selects
+    // the migration type only through the private DM_Swarm.
+    const Halo &halo = sim->halo;
+    PetscInt    nnow;
+    PetscBool   far = PETSC_FALSE, far_any;
+    Field<Vec2> x;
+    PetscCall(DMSwarmGetLocalSize(sim->swarm, &nnow));
+    PetscCall(x.Get(sim->swarm, field::x));
+    const PetscInt px = halo.rank % halo.nproc[0], py = halo.rank / halo.nproc[0];
+    for (PetscInt q = 0; q < nnow && !far; q++) {
+      const PetscMPIInt o = HaloOwnerOf(sim, x[q]);
+      if (std::abs(o % halo.nproc[0] - px) > 1 || std::abs(o / halo.nproc[0] - py) > 1) far = PETSC_TRUE;
+    }
+    PetscCall(MPIU_Allreduce(&far, &far_any, 1, MPIU_BOOL, MPI_LOR, sim->comm));
+    if (far_any) {
+      PetscInt *r;
+      PetscCall(DMSwarmGetField(sim->swarm, DMSwarmField_rank, NULL, NULL, (void **)&r));
+      for (PetscInt q = 0; q < nnow; q++) r[q] = HaloOwnerOf(sim, x[q]);
+      PetscCall(DMSwarmRestoreField(sim->swarm, DMSwarmField_rank, NULL, NULL, (void **)&r));
+    }
+    PetscCall(x.Restore());
+    if (far_any) {
+      DM_Swarm                *sw   = (DM_Swarm *)sim->swarm->data;
+      const DMSwarmMigrateType type = sw->migrate_type;
+      sw->migrate_type              = DMSWARM_MIGRATE_BASIC;
+      PetscCall(DMSwarmMigrate(sim->swarm, PETSC_TRUE));
+      sw->migrate_type = type;
+    } else PetscCall(DMSwarmMigrate(sim->swarm, PETSC_TRUE));
+  }
   PetscCall(DMSwarmGetSize(sim->swarm, &nglobal_after));
   PetscCheck(nglobal_after == nglobal_before - nremoved_global, sim->comm, PETSC_ERR_PLIB, "DMSwarmMigrate lost particles: %" PetscInt_FMT " before, %" PetscInt_FMT " removed outside the domain, %" PetscInt_FMT " after", nglobal_before, nremoved_global, nglobal_after);
   {

@@ -1,10 +1,11 @@
 // Checks the particle halo (src/parallel/halo.cpp) against a brute-force global pair list: after scattering the
 // particles of the periodic plate-impact scene to random places (plus a cluster at the point where four rank regions
-// meet, and one at the periodic edge), migrating and building the halo, the pairs each rank holds (owned-owned and
-// owned-ghost, by particle id) must be exactly the global pairs within the cut-off that have an end it owns, and every
-// ghost must carry its owner's values after a halo update. A missed corner rank, a missed periodic image, a wrong
-// rank region or a stale ghost shows up as a "no". Run on 1 to 4 ranks (4 as a 2 x 2 layout, so that corner
-// particles need the diagonal rank) with the same expected output; a second instance puts two ranks over vacuum.
+// meet, and one at the periodic edge; most jump beyond the neighbouring ranks), migrating and building the halo, the
+// pairs each rank holds (owned-owned and owned-ghost, by particle id) must be exactly the global pairs within the
+// cut-off that have an end it owns, and every ghost must carry its owner's values after a halo update. A missed corner
+// rank, a missed periodic image, a wrong rank region, a stale ghost or a particle lost on a long jump shows up as a
+// "no". Run on 1 to 4 ranks (4 as a 2 x 2 layout, so that corner particles need the diagonal rank, and as a row of 4)
+// with the same expected output; another instance puts two ranks over vacuum.
 #include <algorithm>
 #include <random>
 #include <set>
@@ -56,25 +57,16 @@ int main(int argc, char **argv)
     PetscCall(SwarmGetLocalSize(sim, &n));
     PetscCall(x.Get(sim->swarm, field::x));
     PetscCall(pid.Get(sim->swarm, field::pid));
-    const Halo &hl   = sim->halo;
-    // DMSwarmMigrate over a DMDA moves a particle to a neighbouring rank only: draw until the new place is there.
-    auto        near = [&](Vec2 p) {
-      const PetscMPIInt q = HaloOwnerOf(sim, p);
-      return std::abs(q % hl.nproc[0] - rank % hl.nproc[0]) <= 1 && std::abs(q / hl.nproc[0] - rank / hl.nproc[0]) <= 1;
-    };
+    // Anywhere in the domain: most particles move beyond the neighbouring ranks, which SwarmMigrate must handle.
     for (PetscInt i = 0; i < n; i++) {
       const PetscInt64 k = pid[i];
-      Vec2             p = x[i];
-      for (int tries = 0; tries < 100; tries++) {
-        if (k % 10 == 0) p = {corner.x + s * (2 * U(gen) - 1), corner.y + s * (2 * U(gen) - 1)};
-        else if (k % 10 == 1) p = {dom.lo[0] + U(gen) * dom.Length(0), dom.hi[1] - 1e-3 * s * U(gen)};
-        else if (k % 10 == 2) p = {dom.lo[0] + U(gen) * dom.Length(0), dom.lo[1] + 1e-3 * s * U(gen)};
-        else p = {dom.lo[0] + U(gen) * dom.Length(0), dom.lo[1] + U(gen) * dom.Length(1)};
-        p.x = std::min(std::max(p.x, dom.lo[0]), dom.hi[0] - 1e-9 * s);
-        p.y = std::min(std::max(p.y, dom.lo[1]), dom.hi[1] - 1e-9 * s);
-        if (near(p)) break;
-        p = x[i];
-      }
+      Vec2             p;
+      if (k % 10 == 0) p = {corner.x + s * (2 * U(gen) - 1), corner.y + s * (2 * U(gen) - 1)};
+      else if (k % 10 == 1) p = {dom.lo[0] + U(gen) * dom.Length(0), dom.hi[1] - 1e-3 * s * U(gen)};
+      else if (k % 10 == 2) p = {dom.lo[0] + U(gen) * dom.Length(0), dom.lo[1] + 1e-3 * s * U(gen)};
+      else p = {dom.lo[0] + U(gen) * dom.Length(0), dom.lo[1] + U(gen) * dom.Length(1)};
+      p.x  = std::min(std::max(p.x, dom.lo[0]), dom.hi[0] - 1e-9 * s);
+      p.y  = std::min(std::max(p.y, dom.lo[1]), dom.hi[1] - 1e-9 * s);
       x[i] = p;
     }
     PetscCall(pid.Restore());
@@ -171,6 +163,12 @@ int main(int argc, char **argv)
     suffix: corner
     nsize: 4
     args: -mcsph_case plate_impact -mcsph_dx 0.4e-3 -mcsph_plate_impact_flyer_length 4e-3 -mcsph_plate_impact_target_length 4e-3 -mcsph_plate_impact_rows 12 -da_processors_x 2 -da_processors_y 2 -malloc_dump
+    output_file: output/test_halo_periodic.out
+    filter: grep -v "left the domain"
+  test:
+    suffix: row
+    nsize: 4
+    args: -mcsph_case plate_impact -mcsph_dx 0.4e-3 -mcsph_plate_impact_flyer_length 4e-3 -mcsph_plate_impact_target_length 4e-3 -mcsph_plate_impact_rows 12 -da_processors_x 4 -da_processors_y 1 -malloc_dump
     output_file: output/test_halo_periodic.out
     filter: grep -v "left the domain"
   test:
