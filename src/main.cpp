@@ -27,12 +27,13 @@ int main(int argc, char **argv)
 {
   Sim               sim;
   TS                ts;
-  PetscLogDouble    t0, t1;
+  PetscLogDouble    ts0, t0, t1;
   TSConvergedReason reason;
   PetscInt          N;
   int               status = 0;
 
   PetscCall(PetscInitialize(&argc, &argv, NULL, help));
+  PetscCall(PetscTime(&ts0));
   PetscCall(SimCreate(PETSC_COMM_WORLD, &sim));
   PetscCall(SimSetFromOptions(sim));
   PetscCall(SimSetUp(sim));
@@ -50,7 +51,9 @@ int main(int argc, char **argv)
     PetscCall(PetscSynchronizedFlush(PETSC_COMM_WORLD, PETSC_STDOUT));
     status = 3;
   } else PetscCall(PetscPrintf(PETSC_COMM_WORLD, "mcsph: TS converged (%s)\n", TSConvergedReasons[reason]));
-  PetscCall(MetricsFinish(sim, ts, (PetscReal)(t1 - t0)));
+  // Set-up (scene, swarm, neighbour list, monitors and output files) and the solve are timed apart; the solve's
+  // monitor and output time is taken out of it in MetricsFinish.
+  PetscCall(MetricsFinish(sim, ts, (PetscReal)(t0 - ts0), (PetscReal)(t1 - t0)));
   PetscCall(MonitorsDestroy(sim, reason >= 0 ? PETSC_TRUE : PETSC_FALSE));
   PetscCall(TSDestroy(&ts));
   PetscCall(CheckUnusedOptions(sim));

@@ -35,6 +35,8 @@ struct StabilitySample {
 PetscErrorCode StabilityEvaluate(Sim sim, PetscInt *full_neighbours, StabilitySample *s);
 
 PetscErrorCode MonitorsSetFromOptions(Sim sim, TS ts);
-PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal wall);
+// setup: seconds from start-up to the solve; solve: seconds in TSSolve, of which the monitors and output (timed in
+// the monitor) are reported apart, so that wall_s is the time stepping alone.
+PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal setup, PetscReal solve);
 PetscErrorCode MonitorsDestroy(Sim sim, PetscBool complete);
 } // namespace mcsph

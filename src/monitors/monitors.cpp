@@ -15,17 +15,20 @@ struct Monitors {
   PetscViewerFormat cons_fmt, gauges_fmt, stability_fmt;
   PetscInt          interval = 1, stability_interval = 10, full_neighbours = 0;
   StabilitySample   worst{PETSC_MAX_REAL, 0.0, 0.0}; // extremes over the run
-  SwarmWriter      *writer = nullptr;
-  PetscReal         t_prev = 0.0;
-  PetscBool         first  = PETSC_TRUE;
+  SwarmWriter      *writer  = nullptr;
+  PetscReal         t_prev  = 0.0;
+  PetscLogDouble    seconds = 0.0; // time spent in the monitors and output during the solve
+  PetscBool         first   = PETSC_TRUE;
 };
 
 static PetscErrorCode MonitorDriver(TS ts, PetscInt step, PetscReal t, Vec, void *ctx)
 {
-  Sim       sim = (Sim)ctx;
-  Monitors *mon = sim->monitors;
+  Sim            sim = (Sim)ctx;
+  Monitors      *mon = sim->monitors;
+  PetscLogDouble t0, t1;
 
   PetscFunctionBeginUser;
+  PetscCall(PetscTime(&t0));
   PetscCall(PetscLogEventBegin(MCSPH_Monitor, 0, 0, 0, 0));
   PetscCall(sim->metrics->Observe(sim, t));
   const PetscBool sample = (PetscBool)(step % mon->interval == 0);
@@ -64,6 +67,8 @@ static PetscErrorCode MonitorDriver(TS ts, PetscInt step, PetscReal t, Vec, void
   mon->t_prev = t;
   mon->first  = PETSC_FALSE;
   PetscCall(PetscLogEventEnd(MCSPH_Monitor, 0, 0, 0, 0));
+  PetscCall(PetscTime(&t1));
+  mon->seconds += t1 - t0;
   (void)ts;
   PetscFunctionReturn(0);
 }
@@ -132,7 +137,7 @@ static PetscErrorCode CheckExpectations(Sim sim, const char path[], const Metric
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal wall)
+PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal setup, PetscReal solve)
 {
   MetricList ml;
   Totals     tot;
@@ -140,7 +145,8 @@ PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal wall)
   PetscInt   steps;
   PetscBool  set;
   char       expect[PETSC_MAX_PATH_LEN];
-  Monitors  *mon = sim->monitors;
+  Monitors  *mon  = sim->monitors;
+  PetscReal  wall = solve - (PetscReal)mon->seconds; // the time stepping alone
 
   PetscFunctionBeginUser;
   PetscCall(TSGetTime(ts, &t));
@@ -151,6 +157,8 @@ PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal wall)
   ml.push_back({"steps", (PetscReal)steps});
   ml.push_back({"time_us", t * 1e6});
   ml.push_back({"wall_s", wall});
+  ml.push_back({"setup_s", setup});
+  ml.push_back({"monitor_s", (PetscReal)mon->seconds});
   ml.push_back({"particle_steps_per_s", wall > 0 ? sim->N0 * (PetscReal)steps / wall : 0.0});
   ml.push_back({"pair_evaluations_per_s", wall > 0 ? sim->counters.pair_evaluations / wall : 0.0});
   ml.push_back({"momentum_error_rel", std::sqrt((tot.px - sim->P0x) * (tot.px - sim->P0x) + (tot.py - sim->P0y) * (tot.py - sim->P0y)) / sim->Pscale});
