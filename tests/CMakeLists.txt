@@ -2,7 +2,7 @@
 # tests/harness/petsc_test.py turns into CTest entries compared with PETSc's petscdiff.
 include(${CMAKE_SOURCE_DIR}/tests/harness/PetscTests.cmake)
 
-foreach(t kernel eos strength neighbours migrate)
+foreach(t kernel eos strength neighbours migrate conventional)
   add_executable(test_${t} unit/test_${t}.cpp)
   target_link_libraries(test_${t} PRIVATE mcsph_core)
   mcsph_add_petsc_tests(EXE test_${t} FILES unit/test_${t}.cpp LABELS unit TIMEOUT 120)
@@ -30,8 +30,10 @@ add_test(NAME cli_missing_material_file COMMAND ${expect_error} "Cannot open mat
 add_test(NAME cli_bad_view COMMAND ${expect_error} "-mcsph_view_swarm takes hdf5:FILE" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_dx 0.5e-3 -ts_max_steps 1 -mcsph_view_swarm out.h5)
 add_test(NAME cli_gauges_without_gauges COMMAND ${expect_error} "defines no gauge points" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_dx 0.5e-3 -ts_max_steps 1 -mcsph_monitor_gauges)
 add_test(NAME cli_diverged_reason COMMAND ${expect_error} "TS diverged \\(DIVERGED_STEP_REJECTED\\): non-finite.*particle id [0-9]+ \\(x, y\\) = .* t = " $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_dx 0.2e-3 -ts_max_time 2e-6 -ts_dt 2e-7)
+add_test(NAME cli_unknown_scheme COMMAND ${expect_error} "Unknown option nope for -mcsph_scheme. Available options: mcsph conventional" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_scheme nope)
+add_test(NAME cli_conventional_option_with_mcsph COMMAND ${expect_error} "-mcsph_xsph belong to -mcsph_scheme conventional" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_xsph 0.5)
 add_test(NAME cli_help_lists_options COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/help_lists.sh $<TARGET_FILE:mcsph>)
-set_tests_properties(cli_unknown_case cli_unknown_material cli_unused_option_strict cli_bad_cfl cli_negative_dx cli_bad_material_override cli_missing_material_file cli_bad_view cli_gauges_without_gauges cli_diverged_reason cli_help_lists_options PROPERTIES LABELS cli)
+set_tests_properties(cli_unknown_scheme cli_conventional_option_with_mcsph cli_unknown_case cli_unknown_material cli_unused_option_strict cli_bad_cfl cli_negative_dx cli_bad_material_override cli_missing_material_file cli_bad_view cli_gauges_without_gauges cli_diverged_reason cli_help_lists_options PROPERTIES LABELS cli)
 
 add_test(NAME output_hdf5_xdmf COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_output.py $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/output_check)
 set_tests_properties(output_hdf5_xdmf PROPERTIES SKIP_RETURN_CODE 77 LABELS cli)

@@ -6,5 +6,7 @@
 namespace mcsph {
 extern PetscClassId  MCSPH_CLASSID;
 extern PetscLogEvent MCSPH_Neighbours, MCSPH_Geometry, MCSPH_BodyForce, MCSPH_Deviatoric, MCSPH_Continuity, MCSPH_EOS, MCSPH_PressureCorrection, MCSPH_PositionUpdate, MCSPH_Energy, MCSPH_Jaumann, MCSPH_Plasticity, MCSPH_Migrate, MCSPH_StableStep, MCSPH_FiniteCheck, MCSPH_Monitor, MCSPH_Output;
+// The conventional SPH baseline (src/stages/conventional.cpp): one event per term.
+extern PetscLogEvent MCSPH_ConvContinuity, MCSPH_ConvMomentum, MCSPH_ArtificialViscosity, MCSPH_ArtificialStress, MCSPH_XSPH, MCSPH_ConvUpdate;
 PetscErrorCode       LogRegisterAll();
 } // namespace mcsph

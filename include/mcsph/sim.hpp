@@ -15,6 +15,13 @@ enum class EnergyVelocity {
   Centred = 1
 };
 
+// -mcsph_scheme: the paper's three-step split (MCSPH, section 5) or the conventional SPH baseline it is compared
+// with (Eqs. 14-16 with Monaghan artificial viscosity, Eqs. 20-21; src/stages/conventional.cpp).
+enum class SchemeType {
+  MCSPH        = 0,
+  Conventional = 1
+};
+
 struct Body {
   std::string name; // option prefix: -mcsph_<name>_...
   Material    material;
@@ -23,6 +30,7 @@ struct Body {
 };
 
 struct Scheme {
+  SchemeType        type               = SchemeType::MCSPH;
   PetscReal         hdx                = 1.3;  // h = hdx * spacing (README "Choice of h")
   PetscReal         cfl                = 0.05; // dt = cfl * min h / (c + |v|) (README "Energy and the time step")
   PetscReal         skin               = 0.2;  // pair-list skin, in units of the largest h
@@ -33,6 +41,11 @@ struct Scheme {
   PetscBool         keep_szz           = PETSC_TRUE;
   PetscBool         strength           = PETSC_TRUE;
   Vec2              g{0.0, 0.0};
+  // Conventional scheme only: Monaghan artificial viscosity (Eqs. 20-21), artificial stress (Monaghan 2000,
+  // Gray et al. 2001; eps 0 is off) and XSPH (Monaghan 1989; eps 0 is off).
+  PetscReal         av_alpha = 1.0, av_beta = 1.0, av_eta = 0.1; // eta^2 = (av_eta h)^2 in Eq. 21
+  PetscReal         art_stress_eps = 0.0, art_stress_n = 4.0;
+  PetscReal         xsph_eps = 0.0;
 };
 
 // Per-particle quantities that live only within one step (not migrated).
@@ -47,6 +60,12 @@ struct Scratch {
   std::vector<PetscReal> pr;     // p / rho^2
   std::vector<Stress>    Sr_n;   // S / rho^2 of the deviatoric force, kept for the energy equation
   std::vector<PetscReal> rate;   // max(|a|/h, (div v)^2) of the last step, for the next step's limit
+  // Conventional scheme: the state at the start of the step (xstart, rho_n above and these), the rates of one
+  // right-hand side, the velocity that moves the particles (XSPH), sound speeds and artificial-stress tensors.
+  std::vector<Vec2>      v_n, vpos;
+  std::vector<PetscReal> e_n, drho, cs;
+  std::vector<Stress>    S_n, R;
+  std::vector<char>      tension; // R != 0 (artificial stress)
 };
 
 struct Metrics;  // case-specific measurements (monitor.hpp)
@@ -95,6 +114,8 @@ PetscErrorCode SimDestroy(Sim *sim);
 // One MCSPH step of size dt (paper Eqs. 22-29, 33-35), then migration. Sets *ok false on a non-finite value, with
 // sim->diverged_msg naming the field, particle id, position and time.
 PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok);
+// One step of the conventional SPH baseline (-mcsph_scheme conventional), same contract as SimStep.
+PetscErrorCode SimStepConventional(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok);
 // Rebuilds the cell and pair lists on the current positions (set-up; the step rebuilds them when stale).
 PetscErrorCode SimBuildNeighbours(Sim sim);
 // CFL-limited step from the EOS sound speed and the shear modulus.

@@ -14,4 +14,15 @@ PetscErrorCode StageEnergy(Sim sim, PetscReal dt);             // Eqs. 19, 26 wi
 PetscErrorCode StageJaumann(Sim sim, PetscReal dt);            // Eqs. 27-29 (plane strain: S_zz with eps_zz = 0)
 PetscErrorCode StagePlasticity(Sim sim);                       // Eqs. 33-35 von Mises limit
 PetscErrorCode StageCheckFinite(Sim sim, PetscReal t, PetscBool *ok);
+// Rebuilds the cell and pair lists when forced or when a particle has moved more than half the skin.
+PetscErrorCode StageNeighbours(Sim sim, PetscInt n, const Vec2 *x, const PetscReal *h, PetscBool force, PetscBool *rebuilt);
+
+// The conventional SPH baseline (-mcsph_scheme conventional, src/stages/conventional.cpp). Each right-hand side is
+// accumulated into sim->scratch (acc, dedt, drho, L) on the pair geometry g of the current positions.
+PetscErrorCode StageConvContinuity(Sim sim, const PairGeometry &g);      // Eq. 14 and the velocity gradient (Eqs. 7-8)
+PetscErrorCode StageConvMomentum(Sim sim, const PairGeometry &g);        // Eqs. 15-16 with sigma = S - P I (Eq. 26)
+PetscErrorCode StageArtificialViscosity(Sim sim, const PairGeometry &g); // Eqs. 20-21 into Eqs. 15-16
+PetscErrorCode StageArtificialStress(Sim sim, const PairGeometry &g);    // Monaghan 2000 / Gray et al. 2001
+PetscErrorCode StageXSPH(Sim sim, const PairGeometry &g);                // scratch.vpos: the velocity that moves x
+PetscErrorCode StageConvUpdate(Sim sim, PetscReal tau);                  // q = q(t) + tau f, Jaumann Eq. 27
 } // namespace mcsph

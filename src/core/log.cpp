@@ -3,6 +3,7 @@
 namespace mcsph {
 PetscClassId  MCSPH_CLASSID;
 PetscLogEvent MCSPH_Neighbours, MCSPH_Geometry, MCSPH_BodyForce, MCSPH_Deviatoric, MCSPH_Continuity, MCSPH_EOS, MCSPH_PressureCorrection, MCSPH_PositionUpdate, MCSPH_Energy, MCSPH_Jaumann, MCSPH_Plasticity, MCSPH_Migrate, MCSPH_StableStep, MCSPH_FiniteCheck, MCSPH_Monitor, MCSPH_Output;
+PetscLogEvent MCSPH_ConvContinuity, MCSPH_ConvMomentum, MCSPH_ArtificialViscosity, MCSPH_ArtificialStress, MCSPH_XSPH, MCSPH_ConvUpdate;
 
 PetscErrorCode LogRegisterAll()
 {
@@ -27,6 +28,12 @@ PetscErrorCode LogRegisterAll()
   PetscCall(PetscLogEventRegister("MCSPHFiniteCheck", MCSPH_CLASSID, &MCSPH_FiniteCheck));
   PetscCall(PetscLogEventRegister("MCSPHMonitor", MCSPH_CLASSID, &MCSPH_Monitor));
   PetscCall(PetscLogEventRegister("MCSPHOutput", MCSPH_CLASSID, &MCSPH_Output));
+  PetscCall(PetscLogEventRegister("MCSPHConvContinuity", MCSPH_CLASSID, &MCSPH_ConvContinuity));
+  PetscCall(PetscLogEventRegister("MCSPHConvMomentum", MCSPH_CLASSID, &MCSPH_ConvMomentum));
+  PetscCall(PetscLogEventRegister("MCSPHArtViscosity", MCSPH_CLASSID, &MCSPH_ArtificialViscosity));
+  PetscCall(PetscLogEventRegister("MCSPHArtStress", MCSPH_CLASSID, &MCSPH_ArtificialStress));
+  PetscCall(PetscLogEventRegister("MCSPHXSPH", MCSPH_CLASSID, &MCSPH_XSPH));
+  PetscCall(PetscLogEventRegister("MCSPHConvUpdate", MCSPH_CLASSID, &MCSPH_ConvUpdate));
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

@@ -12,6 +12,7 @@ namespace mcsph {
 static const char *const LimiterTypes[]        = {"radial_return", "paper_eq34", "Limiter", "MCSPH_LIMITER_", NULL};
 static const char *const KernelTypes[]         = {"cubic_spline", "wendland_c2", "KernelType", "MCSPH_KERNEL_", NULL};
 static const char *const GruneisenForms[]      = {"gamma_rho_constant", "paper_eq30", "GruneisenForm", "MCSPH_GRUNEISEN_", NULL};
+static const char *const SchemeTypes[]         = {"mcsph", "conventional", "SchemeType", "MCSPH_SCHEME_", NULL};
 static const char *const EnergyVelocityTypes[] = {"new", "centred", "EnergyVelocity", "MCSPH_ENERGY_VELOCITY_", NULL};
 
 PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
@@ -40,7 +41,9 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   char        casename[64] = "high_velocity", matfile[PETSC_MAX_PATH_LEN];
   std::string cases;
   PetscInt    kt = 0, gf = 0, lim = (PetscInt)sim->scheme.limiter, ev = (PetscInt)sim->scheme.energy_velocity, ng = 2;
+  PetscInt    st   = (PetscInt)sim->scheme.type;
   PetscReal   g[2] = {0.0, 0.0};
+  PetscBool   evset, avset[5];
 
   PetscFunctionBeginUser;
   PetscCall(CaseListNames(&cases));
@@ -49,12 +52,21 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   PetscCall(PetscOptionsString("-mcsph_case", cases.c_str(), "SimSetFromOptions", casename, casename, sizeof(casename), NULL));
   PetscCall(PetscOptionsString("-mcsph_material_file", "Material table (name rho0 c0 s Gamma mu Y0 a line)", "SimSetFromOptions", matfile, matfile, sizeof(matfile), NULL));
   PetscCall(PetscOptionsReal("-mcsph_hdx", "Smoothing length over particle spacing, h = hdx dx", "SimSetFromOptions", sim->scheme.hdx, &sim->scheme.hdx, NULL));
-  PetscCall(PetscOptionsReal("-mcsph_cfl", "CFL number of the adaptive step dt = cfl min h/(c + |v|)", "SimSetFromOptions", sim->scheme.cfl, &sim->scheme.cfl, NULL));
+  PetscCall(PetscOptionsEList("-mcsph_scheme", "Scheme: mcsph (the paper's three-step split) or conventional (Eqs. 14-16 with artificial viscosity, midpoint predictor-corrector)", "SimSetFromOptions", SchemeTypes, 2, SchemeTypes[st], &st, NULL));
+  // The conventional scheme's midpoint integrator is stable at a larger CFL than the split's energy budget allows.
+  if (st == (PetscInt)SchemeType::Conventional) sim->scheme.cfl = 0.2;
+  PetscCall(PetscOptionsReal("-mcsph_cfl", "CFL number of the adaptive step dt = cfl min h/(c + |v|) (default 0.05 for mcsph, 0.2 for conventional)", "SimSetFromOptions", sim->scheme.cfl, &sim->scheme.cfl, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_av_alpha", "Conventional scheme: alpha of Monaghan's artificial viscosity (Eq. 20)", "SimSetFromOptions", sim->scheme.av_alpha, &sim->scheme.av_alpha, &avset[0]));
+  PetscCall(PetscOptionsReal("-mcsph_av_beta", "Conventional scheme: beta of Monaghan's artificial viscosity (Eq. 20)", "SimSetFromOptions", sim->scheme.av_beta, &sim->scheme.av_beta, &avset[1]));
+  PetscCall(PetscOptionsReal("-mcsph_av_eta", "Conventional scheme: eta/h of Eq. 21 (eta^2 = (av_eta h)^2 keeps phi finite)", "SimSetFromOptions", sim->scheme.av_eta, &sim->scheme.av_eta, &avset[2]));
+  PetscCall(PetscOptionsReal("-mcsph_artificial_stress", "Conventional scheme: epsilon of Monaghan's artificial stress (0 off; 0.3 usual)", "SimSetFromOptions", sim->scheme.art_stress_eps, &sim->scheme.art_stress_eps, &avset[3]));
+  PetscCall(PetscOptionsReal("-mcsph_artificial_stress_n", "Conventional scheme: exponent n of the artificial-stress weight (W/W(dp))^n", "SimSetFromOptions", sim->scheme.art_stress_n, &sim->scheme.art_stress_n, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_xsph", "Conventional scheme: XSPH epsilon (0 off; 0.5 usual)", "SimSetFromOptions", sim->scheme.xsph_eps, &sim->scheme.xsph_eps, &avset[4]));
   PetscCall(PetscOptionsReal("-mcsph_skin", "Pair-list skin in units of the largest h", "SimSetFromOptions", sim->scheme.skin, &sim->scheme.skin, NULL));
   PetscCall(PetscOptionsEList("-mcsph_yield_limiter", "von Mises limiter: radial_return f = min(Y0/sqrt(3 J2), 1) or paper_eq34 f = min(Y0^2/(3 J2), 1)", "SimSetFromOptions", LimiterTypes, 2, LimiterTypes[lim], &lim, NULL));
   PetscCall(PetscOptionsEList("-mcsph_kernel", "SPH kernel: cubic_spline (paper Eq. 6) or wendland_c2 (no pairing instability)", "SimSetFromOptions", KernelTypes, 2, KernelTypes[kt], &kt, NULL));
   PetscCall(PetscOptionsEList("-mcsph_eos_gruneisen", "Grueneisen term of the Mie-Grueneisen EOS: gamma_rho_constant (Gamma rho = Gamma0 rho0) or paper_eq30 (Gamma constant, as printed)", "SimSetFromOptions", GruneisenForms, 2, GruneisenForms[gf], &gf, NULL));
-  PetscCall(PetscOptionsEList("-mcsph_energy_velocity", "Velocity in the energy equation: new v(t) (paper) or centred (v(t) + v(t - dt))/2", "SimSetFromOptions", EnergyVelocityTypes, 2, EnergyVelocityTypes[ev], &ev, NULL));
+  PetscCall(PetscOptionsEList("-mcsph_energy_velocity", "Velocity in the energy equation: new v(t) (paper) or centred (v(t) + v(t - dt))/2", "SimSetFromOptions", EnergyVelocityTypes, 2, EnergyVelocityTypes[ev], &ev, &evset));
   PetscCall(PetscOptionsBool("-mcsph_predicted_geometry", "Evaluate continuity and pressure correction on r* of Eq. 23.3 (else on r(t - dt))", "SimSetFromOptions", sim->scheme.predicted_geometry, &sim->scheme.predicted_geometry, NULL));
   PetscCall(PetscOptionsBool("-mcsph_plane_strain_szz", "Track S_zz (plane strain); false is the paper's 2D J2 without S_zz", "SimSetFromOptions", sim->scheme.keep_szz, &sim->scheme.keep_szz, NULL));
   PetscCall(PetscOptionsBool("-mcsph_strength", "Deviatoric strength (Eqs. 23, 27-29, 33-35)", "SimSetFromOptions", sim->scheme.strength, &sim->scheme.strength, NULL));
@@ -64,6 +76,12 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   PetscCheck(sim->scheme.hdx >= 1.0 && sim->scheme.hdx <= 2.5, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_hdx must lie in [1, 2.5], got %g", (double)sim->scheme.hdx);
   PetscCheck(sim->scheme.cfl > 0.0 && sim->scheme.cfl <= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_cfl must lie in (0, 1], got %g", (double)sim->scheme.cfl);
   PetscCheck(sim->scheme.skin >= 0.0 && sim->scheme.skin <= 2.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_skin must lie in [0, 2], got %g", (double)sim->scheme.skin);
+  sim->scheme.type = (SchemeType)st;
+  PetscCheck(sim->scheme.type == SchemeType::Conventional || !(avset[0] || avset[1] || avset[2] || avset[3] || avset[4]), sim->comm, PETSC_ERR_ARG_INCOMP, "-mcsph_av_*, -mcsph_artificial_stress and -mcsph_xsph belong to -mcsph_scheme conventional; MCSPH uses none of them");
+  PetscCheck(sim->scheme.av_alpha >= 0.0 && sim->scheme.av_beta >= 0.0 && sim->scheme.av_eta > 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_av_alpha and -mcsph_av_beta must be non-negative and -mcsph_av_eta positive");
+  PetscCheck(sim->scheme.art_stress_eps >= 0.0 && sim->scheme.art_stress_n > 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_artificial_stress must be non-negative and -mcsph_artificial_stress_n positive");
+  PetscCheck(sim->scheme.xsph_eps >= 0.0 && sim->scheme.xsph_eps <= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_xsph must lie in [0, 1], got %g", (double)sim->scheme.xsph_eps);
+  PetscCheck(sim->scheme.type == SchemeType::MCSPH || !evset, sim->comm, PETSC_ERR_ARG_INCOMP, "-mcsph_energy_velocity belongs to -mcsph_scheme mcsph (the conventional scheme integrates Eq. 16 with its own stages)");
   sim->scheme.limiter = (strength::Limiter)lim;
   sim->scheme.kernel  = (KernelType)kt;
   sim->geom_n.kernel = sim->geom_star.kernel = sim->scheme.kernel;

@@ -8,7 +8,7 @@
 #include "mcsph/log.hpp"
 
 namespace mcsph {
-static PetscErrorCode UpdateNeighbours(Sim sim, PetscInt n, const Vec2 *x, const PetscReal *h, PetscBool force, PetscBool *rebuilt)
+PetscErrorCode StageNeighbours(Sim sim, PetscInt n, const Vec2 *x, const PetscReal *h, PetscBool force, PetscBool *rebuilt)
 {
   PetscFunctionBeginUser;
   *rebuilt = PETSC_FALSE;
@@ -33,7 +33,7 @@ PetscErrorCode SimBuildNeighbours(Sim sim)
   PetscCall(SwarmGetLocalSize(sim, &n));
   PetscCall(x.Get(sim->swarm, field::x));
   PetscCall(h.Get(sim->swarm, field::h));
-  PetscCall(UpdateNeighbours(sim, n, x.data, h.data, PETSC_TRUE, &rebuilt));
+  PetscCall(StageNeighbours(sim, n, x.data, h.data, PETSC_TRUE, &rebuilt));
   PetscCall(h.Restore());
   PetscCall(x.Restore());
   PetscFunctionReturn(0);
@@ -64,7 +64,7 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
     PetscCall(vp.Get(sim->swarm, field::v_prev));
     PetscCall(h.Get(sim->swarm, field::h));
     PetscCall(rho.Get(sim->swarm, field::rho));
-    PetscCall(UpdateNeighbours(sim, n, x.data, h.data, PETSC_FALSE, &rebuilt));
+    PetscCall(StageNeighbours(sim, n, x.data, h.data, PETSC_FALSE, &rebuilt));
     PetscCall(PetscLogEventBegin(MCSPH_Geometry, 0, 0, 0, 0));
     PetscCall(PairGeometryCompute(sim->domain, sim->pairs, x.data, h.data, sim->geom_n));
     PetscCall(PetscLogEventEnd(MCSPH_Geometry, 0, 0, 0, 0));

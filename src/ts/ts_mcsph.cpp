@@ -18,7 +18,8 @@ static PetscErrorCode TSStep_MCSPH(TS ts)
   if (ts->exact_final_time == TS_EXACTFINALTIME_MATCHSTEP && ts->ptime + dt > ts->max_time) dt = ts->max_time - ts->ptime;
   PetscCheck(dt > 0.0 && std::isfinite(dt), sim->comm, PETSC_ERR_PLIB, "Non-positive step %g at t = %g", (double)dt, (double)ts->ptime);
   ts->time_step = dt;
-  PetscCall(SimStep(sim, ts->ptime, dt, &ok));
+  if (sim->scheme.type == SchemeType::Conventional) PetscCall(SimStepConventional(sim, ts->ptime, dt, &ok));
+  else PetscCall(SimStep(sim, ts->ptime, dt, &ok));
   if (!ok) {
     ts->reason = TS_DIVERGED_STEP_REJECTED;
     PetscFunctionReturn(0);
@@ -48,7 +49,10 @@ static PetscErrorCode TSView_MCSPH(TS ts, PetscViewer viewer)
   PetscCall(TSGetApplicationContext(ts, &sim));
   PetscCall(PetscObjectTypeCompare((PetscObject)viewer, PETSCVIEWERASCII, &ascii));
   if (ascii && sim) {
-    PetscCall(PetscViewerASCIIPrintf(viewer, "  MCSPH three-step split (paper Eqs. 22-25), no artificial viscosity\n"));
+    if (sim->scheme.type == SchemeType::Conventional)
+      PetscCall(PetscViewerASCIIPrintf(viewer, "  conventional SPH (paper Eqs. 14-16), midpoint predictor-corrector; artificial viscosity alpha %g beta %g, artificial stress eps %g, XSPH eps %g\n", (double)sim->scheme.av_alpha, (double)sim->scheme.av_beta,
+                                       (double)sim->scheme.art_stress_eps, (double)sim->scheme.xsph_eps));
+    else PetscCall(PetscViewerASCIIPrintf(viewer, "  MCSPH three-step split (paper Eqs. 22-25), no artificial viscosity\n"));
     if (sim->adaptive) PetscCall(PetscViewerASCIIPrintf(viewer, "  step: CFL %g of min h/(c + |v|)\n", (double)sim->scheme.cfl));
     else PetscCall(PetscViewerASCIIPrintf(viewer, "  step: fixed %g s\n", (double)sim->dt_fixed));
   }

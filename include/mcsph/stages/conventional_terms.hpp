@@ -1,0 +1,53 @@
+#pragma once
+// Pure pair physics of the conventional SPH baseline (-mcsph_scheme conventional, src/stages/conventional.cpp):
+// Monaghan's artificial viscosity (paper Eqs. 20-21), Monaghan's artificial stress (Monaghan, JCP 159 (2000) 290;
+// Gray, Monaghan & Swift, CMAME 190 (2001) 6641) and XSPH (Monaghan, JCP 82 (1989) 1). The momentum and energy
+// brackets of Eqs. 15-16 reuse pair::StressBracket and pair::EnergyTerm (pair_terms.hpp). No PETSc objects, no
+// allocation.
+#include <cmath>
+#include "mcsph/vec2.hpp"
+
+namespace mcsph::pair {
+// Monaghan's artificial viscosity, Eqs. 20-21 in the standard two-term form (the paper prints only the beta term
+// of Eq. 20): Pi_ij = (-alpha c_ij phi_ij + beta phi_ij^2) / rho_ij for approaching pairs (v_ij . x_ij < 0), else 0,
+// with phi_ij = h_ij v_ij . x_ij / (|x_ij|^2 + eta^2), eta = eta_h h_ij, and c_ij, rho_ij the pair means.
+// vij = v_i - v_j, xij = x_i - x_j. Symmetric in i and j; it enters the bracket of Eqs. 15-16 as -Pi_ij I.
+[[nodiscard]] inline PetscReal ArtificialViscosity(Vec2 vij, Vec2 xij, PetscReal hij, PetscReal cij, PetscReal rhoij, PetscReal alpha, PetscReal beta, PetscReal eta_h) noexcept
+{
+  const PetscReal vx = Dot(vij, xij);
+  if (!(vx < 0.0)) return 0.0;
+  const PetscReal phi = hij * vx / (Norm2(xij) + eta_h * eta_h * hij * hij);
+  return (-alpha * cij * phi + beta * phi * phi) / rhoij;
+}
+
+// Artificial stress tensor of one particle (Monaghan 2000, Gray et al. 2001 Eqs. 4.7-4.10): in the principal axes of
+// the in-plane total stress sigma = S - p I, R'^aa = -eps sigma'^aa / rho^2 where sigma'^aa is tensile (> 0), else
+// 0; rotated back. Returned in the S/rho^2 layout of StressBracket (zz unused).
+[[nodiscard]] inline Stress ArtificialStressTensor(const Stress &S, PetscReal p, PetscReal rho, PetscReal eps) noexcept
+{
+  const PetscReal sxx = S.xx - p, syy = S.yy - p, sxy = S.xy;
+  const PetscReal th = 0.5 * std::atan2(2.0 * sxy, sxx - syy);
+  const PetscReal c = std::cos(th), s = std::sin(th);
+  const PetscReal s1 = c * c * sxx + 2.0 * c * s * sxy + s * s * syy;
+  const PetscReal s2 = s * s * sxx - 2.0 * c * s * sxy + c * c * syy;
+  const PetscReal a  = -eps / (rho * rho);
+  const PetscReal r1 = s1 > 0.0 ? a * s1 : 0.0, r2 = s2 > 0.0 ? a * s2 : 0.0;
+  return {c * c * r1 + s * s * r2, c * s * (r1 - r2), s * s * r1 + c * c * r2, 0.0};
+}
+
+// The artificial-stress weight f_ij^n = (W(r_ij) / W(dp))^n, dp the initial particle spacing (Monaghan 2000 Eq. 4.3):
+// large only for pairs closer than the lattice spacing, where the tensile instability clumps particles.
+[[nodiscard]] inline PetscReal ArtificialStressWeight(PetscReal W, PetscReal Wdp, PetscReal n) noexcept
+{
+  const PetscReal f = W / Wdp, f2 = f * f;
+  return n == 4.0 ? f2 * f2 : std::pow(f, n); // n = 4 is the usual choice: no pow in the pair loop
+}
+
+// XSPH (Monaghan 1989): the particle moves with v_i + eps sum_j (2 m_j / (rho_i + rho_j)) (v_j - v_i) W_ij. This is
+// the pair weight 2 m_j W_ij / (rho_i + rho_j) (symmetric, so the j contribution uses m_i); momentum is untouched
+// because XSPH changes only how positions advance.
+[[nodiscard]] inline PetscReal XSPHWeight(PetscReal mj, PetscReal rhoi, PetscReal rhoj, PetscReal W) noexcept
+{
+  return 2.0 * mj * W / (rhoi + rhoj);
+}
+} // namespace mcsph::pair

@@ -1,0 +1,388 @@
+// The conventional SPH baseline (-mcsph_scheme conventional), the kind of scheme the paper compares MCSPH with
+// (Mehra & Chaturvedi 2006, Table 2): continuity Eq. 14, momentum Eq. 15 and energy Eq. 16 with sigma = S - P I
+// (Eq. 26) and Monaghan's artificial viscosity (Eqs. 20-21), optional artificial stress (Monaghan 2000; Gray,
+// Monaghan & Swift 2001) and XSPH (Monaghan 1989). EOS (Eqs. 30-32), Jaumann rate (Eqs. 27-29) and von Mises limit
+// (Eqs. 33-35) are those of MCSPH.
+//
+// Eq. 15 is printed for sigma positive in compression; with sigma = S - P I (tension positive) the sum is
+// dv_i/dt = sum_j m_j (sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I) . grad_i W_ij, and Eq. 16 follows with the same
+// bracket, so each pair's work is the work of its force.
+//
+// Time integration: the explicit midpoint predictor-corrector (second order, two right-hand sides per step),
+//   q(t + dt/2) = q(t) + dt/2 f(q(t)),   q(t + dt) = q(t) + dt f(q(t + dt/2)),   q = (x, v, rho, e, S),
+// with dx/dt the (XSPH) velocity of the same stage and the yield limit applied after each stress update. Every
+// force is pairwise antisymmetric, so linear momentum is conserved to round-off in both stages.
+#include <algorithm>
+#include <cmath>
+#include "mcsph/eos.hpp"
+#include "mcsph/stages.hpp"
+#include "mcsph/swarm.hpp"
+#include "mcsph/log.hpp"
+#include "mcsph/stages/pair_terms.hpp"
+#include "mcsph/stages/conventional_terms.hpp"
+
+namespace mcsph {
+PetscErrorCode StageConvContinuity(Sim sim, const PairGeometry &g)
+{
+  PetscInt                n;
+  Field<Vec2>             v;
+  Field<PetscReal>        m, rho;
+  std::vector<Grad2>     &L    = sim->scratch.L;
+  std::vector<PetscReal> &drho = sim->scratch.drho;
+  std::vector<PetscReal> &V    = sim->scratch.vol;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(MCSPH_ConvContinuity, 0, 0, 0, 0));
+  PetscCall(SwarmGetLocalSize(sim, &n));
+  PetscCall(v.Get(sim->swarm, field::v));
+  PetscCall(m.Get(sim->swarm, field::m));
+  PetscCall(rho.Get(sim->swarm, field::rho));
+  std::fill(L.begin(), L.begin() + n, Grad2{0.0, 0.0, 0.0, 0.0});
+  for (PetscInt i = 0; i < n; i++) V[i] = m[i] / rho[i];
+  // Velocity gradient of Eqs. 7-8; Eq. 14 is drho_i/dt = rho_i sum_j V_j (v_i - v_j) . grad_i W_ij = -rho_i tr L_i.
+  for (size_t k = 0; k < g.i.size(); k++) {
+    const PetscInt i = g.i[k], j = g.j[k];
+    const Vec2     dv = v[j] - v[i];
+    pair::AddGradient(L[i], V[j], dv, g.gradW[k]);
+    pair::AddGradient(L[j], V[i], dv, g.gradW[k]);
+  }
+  for (PetscInt i = 0; i < n; i++) drho[i] = -rho[i] * (L[i].xx + L[i].yy);
+  PetscCall(rho.Restore());
+  PetscCall(m.Restore());
+  PetscCall(v.Restore());
+  PetscCall(PetscLogEventEnd(MCSPH_ConvContinuity, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode StageConvMomentum(Sim sim, const PairGeometry &g)
+{
+  PetscInt                n;
+  Field<Vec2>             v;
+  Field<PetscReal>        m, rho, p;
+  Field<Stress>           S;
+  std::vector<Vec2>      &acc  = sim->scratch.acc;
+  std::vector<PetscReal> &dedt = sim->scratch.dedt;
+  std::vector<PetscReal> &pr   = sim->scratch.pr;
+  std::vector<Stress>    &A    = sim->scratch.Sr_n;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(MCSPH_ConvMomentum, 0, 0, 0, 0));
+  PetscCall(SwarmGetLocalSize(sim, &n));
+  PetscCall(v.Get(sim->swarm, field::v));
+  PetscCall(m.Get(sim->swarm, field::m));
+  PetscCall(rho.Get(sim->swarm, field::rho));
+  PetscCall(p.Get(sim->swarm, field::p));
+  PetscCall(S.Get(sim->swarm, field::S));
+  std::fill(acc.begin(), acc.begin() + n, Vec2{0.0, 0.0});
+  std::fill(dedt.begin(), dedt.begin() + n, 0.0);
+  for (PetscInt i = 0; i < n; i++) {
+    A[i]  = sim->scheme.strength ? pair::ScaledStress(S[i], rho[i]) : Stress{0.0, 0.0, 0.0, 0.0};
+    pr[i] = p[i] / (rho[i] * rho[i]);
+  }
+  for (size_t k = 0; k < g.i.size(); k++) {
+    const PetscInt  i = g.i[k], j = g.j[k];
+    const Vec2      b = pair::StressBracket(A[i], A[j], g.gradW[k]) - (pr[i] + pr[j]) * g.gradW[k]; // Eq. 15
+    const PetscReal w = pair::EnergyTerm(v[i], v[j], b);                                            // Eq. 16
+    acc[i]            = acc[i] + m[j] * b;
+    acc[j]            = acc[j] - m[i] * b;
+    dedt[i] += m[j] * w;
+    dedt[j] += m[i] * w;
+  }
+  PetscCall(S.Restore());
+  PetscCall(p.Restore());
+  PetscCall(rho.Restore());
+  PetscCall(m.Restore());
+  PetscCall(v.Restore());
+  PetscCall(PetscLogEventEnd(MCSPH_ConvMomentum, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode StageArtificialViscosity(Sim sim, const PairGeometry &g)
+{
+  PetscInt                n;
+  Field<Vec2>             x, v;
+  Field<PetscReal>        m, rho, e, h;
+  Field<PetscInt>         body;
+  std::vector<Vec2>      &acc  = sim->scratch.acc;
+  std::vector<PetscReal> &dedt = sim->scratch.dedt;
+  std::vector<PetscReal> &cs   = sim->scratch.cs;
+  const Scheme           &sc   = sim->scheme;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(MCSPH_ArtificialViscosity, 0, 0, 0, 0));
+  PetscCall(SwarmGetLocalSize(sim, &n));
+  PetscCall(x.Get(sim->swarm, field::x));
+  PetscCall(v.Get(sim->swarm, field::v));
+  PetscCall(m.Get(sim->swarm, field::m));
+  PetscCall(rho.Get(sim->swarm, field::rho));
+  PetscCall(e.Get(sim->swarm, field::e));
+  PetscCall(h.Get(sim->swarm, field::h));
+  PetscCall(body.Get(sim->swarm, field::body));
+  // Bulk sound speed of the EOS, floored as in the step-size limit (a state in deep tension keeps some viscosity).
+  for (PetscInt i = 0; i < n; i++) {
+    const Material &mat = sim->bodies[body[i]].material;
+    cs[i]               = std::sqrt(std::max(eos::SoundSpeed2(mat.mg, mat.a, rho[i], e[i]), 0.01 * mat.mg.c0 * mat.mg.c0));
+  }
+  for (size_t k = 0; k < g.i.size(); k++) {
+    const PetscInt  i = g.i[k], j = g.j[k];
+    const PetscReal Pi = pair::ArtificialViscosity(v[i] - v[j], sim->domain.Separation(x[i], x[j]), 0.5 * (h[i] + h[j]), 0.5 * (cs[i] + cs[j]), 0.5 * (rho[i] + rho[j]), sc.av_alpha, sc.av_beta, sc.av_eta);
+    if (Pi == 0.0) continue;
+    const Vec2      b = -Pi * g.gradW[k]; // the -Pi_ij I of Eqs. 15-16
+    const PetscReal w = pair::EnergyTerm(v[i], v[j], b);
+    acc[i]            = acc[i] + m[j] * b;
+    acc[j]            = acc[j] - m[i] * b;
+    dedt[i] += m[j] * w;
+    dedt[j] += m[i] * w;
+  }
+  PetscCall(body.Restore());
+  PetscCall(h.Restore());
+  PetscCall(e.Restore());
+  PetscCall(rho.Restore());
+  PetscCall(m.Restore());
+  PetscCall(v.Restore());
+  PetscCall(x.Restore());
+  PetscCall(PetscLogEventEnd(MCSPH_ArtificialViscosity, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode StageArtificialStress(Sim sim, const PairGeometry &g)
+{
+  PetscInt                n;
+  Field<Vec2>             x, v;
+  Field<PetscReal>        m, rho, p, h;
+  Field<Stress>           S;
+  std::vector<Vec2>      &acc  = sim->scratch.acc;
+  std::vector<PetscReal> &dedt = sim->scratch.dedt;
+  std::vector<Stress>    &R    = sim->scratch.R;
+  const Scheme           &sc   = sim->scheme;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(MCSPH_ArtificialStress, 0, 0, 0, 0));
+  PetscCall(SwarmGetLocalSize(sim, &n));
+  PetscCall(x.Get(sim->swarm, field::x));
+  PetscCall(v.Get(sim->swarm, field::v));
+  PetscCall(m.Get(sim->swarm, field::m));
+  PetscCall(rho.Get(sim->swarm, field::rho));
+  PetscCall(p.Get(sim->swarm, field::p));
+  PetscCall(h.Get(sim->swarm, field::h));
+  PetscCall(S.Get(sim->swarm, field::S));
+  std::vector<char> &tens = sim->scratch.tension;
+  for (PetscInt i = 0; i < n; i++) {
+    R[i]    = pair::ArtificialStressTensor(sc.strength ? S[i] : Stress{0.0, 0.0, 0.0, 0.0}, p[i], rho[i], sc.art_stress_eps);
+    tens[i] = R[i].xx != 0.0 || R[i].yy != 0.0 || R[i].xy != 0.0;
+  }
+  for (size_t k = 0; k < g.i.size(); k++) {
+    const PetscInt i = g.i[k], j = g.j[k];
+    if (!tens[i] && !tens[j]) continue; // R_ij = 0: neither particle has a tensile principal stress
+    const PetscReal hij = 0.5 * (h[i] + h[j]);
+    const PetscReal r   = std::sqrt(Norm2(sim->domain.Separation(x[i], x[j])));
+    // dp: the initial spacing of the pair, h_ij / hdx.
+    const PetscReal f   = pair::ArtificialStressWeight(KernelW(sc.kernel, r, hij), KernelW(sc.kernel, hij / sc.hdx, hij), sc.art_stress_n);
+    const Vec2      b   = f * pair::StressBracket(R[i], R[j], g.gradW[k]);
+    const PetscReal w   = pair::EnergyTerm(v[i], v[j], b);
+    acc[i]              = acc[i] + m[j] * b;
+    acc[j]              = acc[j] - m[i] * b;
+    dedt[i] += m[j] * w;
+    dedt[j] += m[i] * w;
+  }
+  PetscCall(S.Restore());
+  PetscCall(h.Restore());
+  PetscCall(p.Restore());
+  PetscCall(rho.Restore());
+  PetscCall(m.Restore());
+  PetscCall(v.Restore());
+  PetscCall(x.Restore());
+  PetscCall(PetscLogEventEnd(MCSPH_ArtificialStress, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode StageXSPH(Sim sim, const PairGeometry &g)
+{
+  PetscInt           n;
+  Field<Vec2>        x, v;
+  Field<PetscReal>   m, rho, h;
+  std::vector<Vec2> &vpos = sim->scratch.vpos;
+  const Scheme      &sc   = sim->scheme;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(MCSPH_XSPH, 0, 0, 0, 0));
+  PetscCall(SwarmGetLocalSize(sim, &n));
+  PetscCall(x.Get(sim->swarm, field::x));
+  PetscCall(v.Get(sim->swarm, field::v));
+  PetscCall(m.Get(sim->swarm, field::m));
+  PetscCall(rho.Get(sim->swarm, field::rho));
+  PetscCall(h.Get(sim->swarm, field::h));
+  std::fill(vpos.begin(), vpos.begin() + n, Vec2{0.0, 0.0});
+  for (size_t k = 0; k < g.i.size(); k++) {
+    const PetscInt  i = g.i[k], j = g.j[k];
+    const PetscReal r  = std::sqrt(Norm2(sim->domain.Separation(x[i], x[j])));
+    const PetscReal W  = KernelW(sc.kernel, r, 0.5 * (h[i] + h[j]));
+    const Vec2      dv = v[j] - v[i];
+    vpos[i]            = vpos[i] + pair::XSPHWeight(m[j], rho[i], rho[j], W) * dv;
+    vpos[j]            = vpos[j] - pair::XSPHWeight(m[i], rho[i], rho[j], W) * dv;
+  }
+  for (PetscInt i = 0; i < n; i++) vpos[i] = v[i] + sc.xsph_eps * vpos[i];
+  PetscCall(h.Restore());
+  PetscCall(rho.Restore());
+  PetscCall(m.Restore());
+  PetscCall(v.Restore());
+  PetscCall(x.Restore());
+  PetscCall(PetscLogEventEnd(MCSPH_XSPH, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode StageConvUpdate(Sim sim, PetscReal tau)
+{
+  PetscInt         n;
+  Field<Vec2>      x, v;
+  Field<PetscReal> rho, e;
+  Field<Stress>    S;
+  Field<PetscInt>  body;
+  Scratch         &s = sim->scratch;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(MCSPH_ConvUpdate, 0, 0, 0, 0));
+  PetscCall(SwarmGetLocalSize(sim, &n));
+  PetscCall(x.Get(sim->swarm, field::x));
+  PetscCall(v.Get(sim->swarm, field::v));
+  PetscCall(rho.Get(sim->swarm, field::rho));
+  PetscCall(e.Get(sim->swarm, field::e));
+  PetscCall(S.Get(sim->swarm, field::S));
+  PetscCall(body.Get(sim->swarm, field::body));
+  const bool xsph = sim->scheme.xsph_eps > 0.0;
+  for (PetscInt i = 0; i < n; i++) {
+    x[i]   = s.xstart[i] + tau * (xsph ? s.vpos[i] : v[i]);
+    v[i]   = s.v_n[i] + tau * s.acc[i];
+    rho[i] = s.rho_n[i] + tau * s.drho[i];
+    e[i]   = s.e_n[i] + tau * s.dedt[i];
+    if (sim->scheme.strength) {
+      // Jaumann rate (Eqs. 27-29) at the state where the velocity gradient was taken.
+      const Stress r = strength::JaumannRate(S[i], s.L[i], sim->bodies[body[i]].material.mu, sim->scheme.keep_szz);
+      S[i]           = {s.S_n[i].xx + tau * r.xx, s.S_n[i].xy + tau * r.xy, s.S_n[i].yy + tau * r.yy, s.S_n[i].zz + tau * r.zz};
+    }
+  }
+  PetscCall(body.Restore());
+  PetscCall(S.Restore());
+  PetscCall(e.Restore());
+  PetscCall(rho.Restore());
+  PetscCall(v.Restore());
+  PetscCall(x.Restore());
+  PetscCall(PetscLogEventEnd(MCSPH_ConvUpdate, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+// One right-hand side on the current state: EOS, then every term of Eqs. 14-16 and the optional effects.
+static PetscErrorCode ConvRates(Sim sim, const PairGeometry &g)
+{
+  PetscFunctionBeginUser;
+  PetscCall(StageEOS(sim));
+  PetscCall(StageConvContinuity(sim, g));
+  PetscCall(StageConvMomentum(sim, g));
+  if (sim->scheme.av_alpha > 0.0 || sim->scheme.av_beta > 0.0) PetscCall(StageArtificialViscosity(sim, g));
+  if (sim->scheme.art_stress_eps > 0.0) PetscCall(StageArtificialStress(sim, g));
+  if (sim->scheme.xsph_eps > 0.0) PetscCall(StageXSPH(sim, g));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode ConvGeometry(Sim sim, PairGeometry &g)
+{
+  PetscInt         n;
+  Field<Vec2>      x;
+  Field<PetscReal> h;
+
+  PetscFunctionBeginUser;
+  PetscCall(SwarmGetLocalSize(sim, &n));
+  PetscCall(x.Get(sim->swarm, field::x));
+  PetscCall(h.Get(sim->swarm, field::h));
+  PetscCall(PetscLogEventBegin(MCSPH_Geometry, 0, 0, 0, 0));
+  PetscCall(PairGeometryCompute(sim->domain, sim->pairs, x.data, h.data, g));
+  PetscCall(PetscLogEventEnd(MCSPH_Geometry, 0, 0, 0, 0));
+  PetscCall(h.Restore());
+  PetscCall(x.Restore());
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SimStepConventional(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
+{
+  PetscInt  n;
+  PetscBool reordered, rebuilt;
+  Scratch  &s = sim->scratch;
+
+  PetscFunctionBeginUser;
+  PetscCall(SwarmGetLocalSize(sim, &n));
+  s.acc.resize(n);
+  s.dedt.resize(n);
+  s.drho.resize(n);
+  s.L.resize(n);
+  s.vol.resize(n);
+  s.pr.resize(n);
+  s.Sr_n.resize(n);
+  s.cs.resize(n);
+  s.R.resize(n);
+  s.tension.resize(n);
+  s.vpos.resize(n);
+  s.xstart.resize(n);
+  s.v_n.resize(n);
+  s.rho_n.resize(n);
+  s.e_n.resize(n);
+  s.S_n.resize(n);
+  {
+    Field<Vec2>      x, v, vp;
+    Field<PetscReal> h, rho, e;
+    Field<Stress>    S;
+    PetscCall(x.Get(sim->swarm, field::x));
+    PetscCall(v.Get(sim->swarm, field::v));
+    PetscCall(vp.Get(sim->swarm, field::v_prev));
+    PetscCall(h.Get(sim->swarm, field::h));
+    PetscCall(rho.Get(sim->swarm, field::rho));
+    PetscCall(e.Get(sim->swarm, field::e));
+    PetscCall(S.Get(sim->swarm, field::S));
+    PetscCall(StageNeighbours(sim, n, x.data, h.data, PETSC_FALSE, &rebuilt));
+    for (PetscInt i = 0; i < n; i++) {
+      s.xstart[i] = x[i];
+      s.v_n[i] = vp[i] = v[i];
+      s.rho_n[i]       = rho[i];
+      s.e_n[i]         = e[i];
+      s.S_n[i]         = S[i];
+    }
+    PetscCall(S.Restore());
+    PetscCall(e.Restore());
+    PetscCall(rho.Restore());
+    PetscCall(h.Restore());
+    PetscCall(vp.Restore());
+    PetscCall(v.Restore());
+    PetscCall(x.Restore());
+  }
+  // Predictor to t + dt/2 on the geometry of r(t), corrector to t + dt on the geometry of r(t + dt/2).
+  PetscCall(ConvGeometry(sim, sim->geom_n));
+  PetscCall(ConvRates(sim, sim->geom_n));
+  PetscCall(StageConvUpdate(sim, 0.5 * dt));
+  PetscCall(StagePlasticity(sim));
+  PetscCall(ConvGeometry(sim, sim->geom_star));
+  PetscCall(ConvRates(sim, sim->geom_star));
+  PetscCall(StageConvUpdate(sim, dt));
+  PetscCall(StagePlasticity(sim));
+  PetscCall(StageEOS(sim)); // p of the new state, for the monitors and the next step's size
+  {
+    // Rates of the step just taken for the next step's size, as in SimStep: |a| / h and (div v)^2.
+    Field<PetscReal> h;
+    s.rate.resize(n);
+    PetscCall(h.Get(sim->swarm, field::h));
+    for (PetscInt i = 0; i < n; i++) {
+      const PetscReal divv = s.L[i].xx + s.L[i].yy;
+      s.rate[i]            = std::max(std::sqrt(Norm2(s.acc[i])) / h[i], divv * divv);
+    }
+    PetscCall(h.Restore());
+  }
+  sim->counters.pair_evaluations += (PetscLogDouble)(sim->geom_n.active + sim->geom_star.active);
+  PetscCall(StageCheckFinite(sim, t + dt, ok));
+  if (!*ok) PetscFunctionReturn(0);
+  PetscCall(SwarmMigrate(sim, &reordered));
+  if (reordered) {
+    s.rate.clear(); // indexed by the old order
+    PetscCall(SimBuildNeighbours(sim));
+  }
+  sim->counters.steps++;
+  PetscFunctionReturn(0);
+}
+} // namespace mcsph
