@@ -45,3 +45,7 @@ set_tests_properties(lint_clang_format PROPERTIES SKIP_RETURN_CODE 77 LABELS lin
 add_test(NAME cli_unwritable_metrics_path COMMAND ${expect_error} "Cannot open PetscViewer file: /nonexistent_dir/m.txt" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_metrics_view ascii:/nonexistent_dir/m.txt)
 add_test(NAME cli_unwritable_output_path COMMAND ${expect_error} "Cannot write the -mcsph_view_swarm file /nonexistent_dir/o.h5: No such file or directory" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_view_swarm hdf5:/nonexistent_dir/o.h5)
 set_tests_properties(cli_unwritable_metrics_path cli_unwritable_output_path PROPERTIES LABELS cli TIMEOUT 20)
+
+# The study driver end to end on a tiny study (two resolutions and a scheme knob, short bars, 0.4 us).
+add_test(NAME study_driver_tiny COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_study.py $<TARGET_FILE:mcsph>)
+set_tests_properties(study_driver_tiny PROPERTIES SKIP_RETURN_CODE 77 LABELS scripts TIMEOUT 300)
