@@ -27,7 +27,7 @@ int main(int argc, char **argv)
 {
   Sim               sim;
   TS                ts;
-  PetscLogDouble    ts0, t0, t1;
+  PetscLogDouble    ts0, t0, t1, c0, c1;
   TSConvergedReason reason;
   PetscInt          N;
   int               status = 0;
@@ -42,7 +42,9 @@ int main(int argc, char **argv)
   PetscCall(SwarmGetSize(sim, &N));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "mcsph: case %s, %" PetscInt_FMT " particles, end time %g us after first contact\n", sim->case_name.c_str(), N, (double)(sim->t_end * 1e6)));
   PetscCall(PetscTime(&t0));
+  c0 = CPUSeconds();
   PetscCall(TSSolve(ts, NULL));
+  c1 = CPUSeconds();
   PetscCall(PetscTime(&t1));
   PetscCall(TSGetConvergedReason(ts, &reason));
   if (reason < 0) {
@@ -53,7 +55,7 @@ int main(int argc, char **argv)
   } else PetscCall(PetscPrintf(PETSC_COMM_WORLD, "mcsph: TS converged (%s)\n", TSConvergedReasons[reason]));
   // Set-up (scene, swarm, neighbour list, monitors and output files) and the solve are timed apart; the solve's
   // monitor and output time is taken out of it in MetricsFinish.
-  PetscCall(MetricsFinish(sim, ts, (PetscReal)(t0 - ts0), (PetscReal)(t1 - t0)));
+  PetscCall(MetricsFinish(sim, ts, (PetscReal)(t0 - ts0), (PetscReal)(t1 - t0), (PetscReal)(c1 - c0)));
   PetscCall(MonitorsDestroy(sim, reason >= 0 ? PETSC_TRUE : PETSC_FALSE));
   PetscCall(TSDestroy(&ts));
   PetscCall(CheckUnusedOptions(sim));

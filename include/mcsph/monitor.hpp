@@ -35,8 +35,10 @@ struct StabilitySample {
 PetscErrorCode StabilityEvaluate(Sim sim, PetscInt *full_neighbours, StabilitySample *s);
 
 PetscErrorCode MonitorsSetFromOptions(Sim sim, TS ts);
-// setup: seconds from start-up to the solve; solve: seconds in TSSolve, of which the monitors and output (timed in
-// the monitor) are reported apart, so that wall_s is the time stepping alone.
-PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal setup, PetscReal solve);
+// setup: seconds from start-up to the solve; solve, solve_cpu: wall and CPU seconds in TSSolve, of which the monitors
+// and output (timed in the monitor) are reported apart, so that wall_s and cpu_s are the time stepping alone.
+PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal setup, PetscReal solve, PetscReal solve_cpu);
+// CPU seconds of this process (std::clock; Debian's PetscGetCPUTime does not count them).
+PetscLogDouble CPUSeconds();
 PetscErrorCode MonitorsDestroy(Sim sim, PetscBool complete);
 } // namespace mcsph

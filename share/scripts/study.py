@@ -19,7 +19,8 @@ folder:
 
 Each run is one mcsph process, one rank, one at a time (no other runs from this driver beside it), with
 -mcsph_metrics_view ascii:FILE for its metrics and -log_view :FILE for the time of every MCSPH stage. wall_s is the
-time stepping alone: set-up (setup_s) and the solve's monitors and output (monitor_s) are measured apart by mcsph.
+time stepping alone: set-up (setup_s) and the solve's monitors and output (monitor_s) are measured apart by mcsph;
+cpu_s is the CPU time of the same time stepping (on a shared machine wall_s also holds the waits for a core).
 Runs with identical options are run once and shared between groups.
 
 Outputs in the --out folder: runs/ (metrics, log and stdout of every run), results.csv (every run), table.md
@@ -238,7 +239,13 @@ def run_one(exe, options, rundir, tag, resume, niceness):
     with open(stdout + ".tmp", "w") as out:
         out.write("# " + " ".join(shlex.quote(c) for c in cmd) + "\n")
         out.flush()
-        rc = subprocess.call(cmd, stdout=out, stderr=subprocess.STDOUT, cwd=rundir)
+        child = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT, cwd=rundir)
+        try:
+            rc = child.wait()
+        except BaseException:
+            child.kill()  # interrupted: do not leave the run behind
+            child.wait()
+            raise
     elapsed = time.time() - t0
     os.replace(stdout + ".tmp", stdout)
     if rc != 0:
@@ -322,7 +329,7 @@ def stage_split(stages):
 
 def write_table(path, study, rows, machine):
     refs = study["references"]
-    lines = [f"# Study {study['name']}", "", f"Machine: {machine}. One rank, one run at a time. wall = time stepping only (set-up and the solve's monitors and output apart); "
+    lines = [f"# Study {study['name']}", "", f"Machine: {machine}. One rank, one run at a time. wall = time stepping only (set-up and the solve's monitors and output apart), CPU = its CPU time; "
              "errors are |value - reference| / |reference|; mean = mean of those errors.", ""]
     lines += ["References:", ""]
     for name, ref in refs.items():
@@ -334,7 +341,7 @@ def write_table(path, study, rows, machine):
             continue
         ref = refs[g["reference"]]
         lines += [f"## {g['name']} ({g['kind']}, against {g['reference']})", ""]
-        head = ["run", "dL (mm)", "particles", "steps"] + [f"{UNITS.get(q, q)} (err)" for q in ref] + ["mean error", "wall (s)", "set-up (s)", "particle-steps/s", "stage split (% of TSStep)"]
+        head = ["run", "dL (mm)", "particles", "steps"] + [f"{UNITS.get(q, q)} (err)" for q in ref] + ["mean error", "wall (s)", "CPU (s)", "set-up (s)", "particle-steps/s", "stage split (% of TSStep)"]
         lines.append("| " + " | ".join(head) + " |")
         lines.append("|" + "---|" * len(head))
         for r in grows:
@@ -344,7 +351,7 @@ def write_table(path, study, rows, machine):
                 continue
             cells = [r["label"], fmt(r["dL_mm"]), fmt(m.get("particles")), fmt(m.get("steps"))]
             cells += [f"{fmt(m.get(q, float('nan')))} ({100 * r['errors'][q]:.1f}%)" if math.isfinite(r["errors"][q]) else "-" for q in ref]
-            cells += [f"{100 * r['mean_error']:.1f}%" if math.isfinite(r["mean_error"]) else "-", fmt(m.get("wall_s"), 3), fmt(m.get("setup_s"), 2), fmt(m.get("particle_steps_per_s"), 3), stage_split(r["stages"])]
+            cells += [f"{100 * r['mean_error']:.1f}%" if math.isfinite(r["mean_error"]) else "-", fmt(m.get("wall_s"), 3), fmt(m.get("cpu_s"), 3), fmt(m.get("setup_s"), 2), fmt(m.get("particle_steps_per_s"), 3), stage_split(r["stages"])]
             lines.append("| " + " | ".join(cells) + " |")
         if g["kind"] == "convergence":
             xs = [r["dL_mm"] for r in grows if r["status"] == "done"]

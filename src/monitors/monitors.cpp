@@ -2,6 +2,7 @@
 // TS monitor so that they see every accepted step in order.
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <fstream>
 #include <sstream>
 #include "mcsph/io.hpp"
@@ -17,18 +18,24 @@ struct Monitors {
   StabilitySample   worst{PETSC_MAX_REAL, 0.0, 0.0}; // extremes over the run
   SwarmWriter      *writer  = nullptr;
   PetscReal         t_prev  = 0.0;
-  PetscLogDouble    seconds = 0.0; // time spent in the monitors and output during the solve
-  PetscBool         first   = PETSC_TRUE;
+  PetscLogDouble    seconds = 0.0, cpu_seconds = 0.0; // wall and CPU time spent in the monitors and output during the solve
+  PetscBool         first = PETSC_TRUE;
 };
+
+PetscLogDouble CPUSeconds()
+{
+  return (PetscLogDouble)std::clock() / CLOCKS_PER_SEC;
+}
 
 static PetscErrorCode MonitorDriver(TS ts, PetscInt step, PetscReal t, Vec, void *ctx)
 {
   Sim            sim = (Sim)ctx;
   Monitors      *mon = sim->monitors;
-  PetscLogDouble t0, t1;
+  PetscLogDouble t0, t1, c0, c1;
 
   PetscFunctionBeginUser;
   PetscCall(PetscTime(&t0));
+  c0 = CPUSeconds();
   PetscCall(PetscLogEventBegin(MCSPH_Monitor, 0, 0, 0, 0));
   PetscCall(sim->metrics->Observe(sim, t));
   const PetscBool sample = (PetscBool)(step % mon->interval == 0);
@@ -67,8 +74,10 @@ static PetscErrorCode MonitorDriver(TS ts, PetscInt step, PetscReal t, Vec, void
   mon->t_prev = t;
   mon->first  = PETSC_FALSE;
   PetscCall(PetscLogEventEnd(MCSPH_Monitor, 0, 0, 0, 0));
+  c1 = CPUSeconds();
   PetscCall(PetscTime(&t1));
   mon->seconds += t1 - t0;
+  mon->cpu_seconds += c1 - c0;
   (void)ts;
   PetscFunctionReturn(0);
 }
@@ -137,7 +146,7 @@ static PetscErrorCode CheckExpectations(Sim sim, const char path[], const Metric
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal setup, PetscReal solve)
+PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal setup, PetscReal solve, PetscReal solve_cpu)
 {
   MetricList ml;
   Totals     tot;
@@ -157,6 +166,8 @@ PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal setup, PetscReal solve)
   ml.push_back({"steps", (PetscReal)steps});
   ml.push_back({"time_us", t * 1e6});
   ml.push_back({"wall_s", wall});
+  // CPU time of the time stepping: on a shared machine the wall time also holds the waits for the CPU.
+  ml.push_back({"cpu_s", solve_cpu - (PetscReal)mon->cpu_seconds});
   ml.push_back({"setup_s", setup});
   ml.push_back({"monitor_s", (PetscReal)mon->seconds});
   ml.push_back({"particle_steps_per_s", wall > 0 ? sim->N0 * (PetscReal)steps / wall : 0.0});

@@ -96,7 +96,7 @@ def main():
             tag = f"{r['group']}/{r['label']}"
             num = lambda k: float(r.get(k) or "nan")  # noqa: E731
             check(f"{tag} done", r["status"] == "done")
-            check(f"{tag} wall and set-up times finite and positive", num("wall_s") > 0 and num("setup_s") > 0 and math.isfinite(num("wall_s")))
+            check(f"{tag} wall, CPU and set-up times finite and positive", num("wall_s") > 0 and num("cpu_s") > 0 and num("setup_s") > 0 and math.isfinite(num("wall_s")))
             check(f"{tag} dL from its options", abs(num("dL_mm") - (0.2 if r["label"] == "dx0.2" else 0.1)) < 1e-9)
             errs = [abs(num(q) - v) / abs(v) for q, v in REF.items()]
             check(f"{tag} errors recomputed from metrics and references", all(abs(num("err_" + q) - e) < 1e-9 for q, e in zip(REF, errs)) and abs(num("mean_error") - sum(errs) / 3) < 1e-9)
