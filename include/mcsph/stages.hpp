@@ -1,28 +1,35 @@
 #pragma once
-// The MCSPH stages (paper section 5), each a swarm field operation with its own log event. They run in the
-// paper's order from SimStep (src/stages/step.cpp); the pure pair math is in stages/pair_terms.hpp.
+// The MCSPH stages (paper section 5), each a swarm field operation with its own log event. The pipeline
+// (pipeline.hpp) lists those the scene calls for in the paper's order and SimStep (src/stages/step.cpp) runs them; the pure pair math is in stages/pair_terms.hpp.
 #include "mcsph/sim.hpp"
 
 namespace mcsph {
+// Every stage has the signature of StageFn (pipeline.hpp) so that the pipeline lists them.
 PetscErrorCode StageBodyForce(Sim sim, PetscReal dt);          // Eq. 22: v* = v(t - dt) + g dt
-PetscErrorCode StageDeviatoric(Sim sim, PetscReal dt);         // Eq. 23: v** = v* + (1/rho) div S dt, r* = r + v** dt
+PetscErrorCode StageDeviatoric(Sim sim, PetscReal dt);         // Eq. 23.2: v** = v* + (1/rho) div S dt
+PetscErrorCode StageHold(Sim sim, PetscReal dt);               // held bodies: v* and v(t) = v_hold
+PetscErrorCode StagePredictedGeometry(Sim sim, PetscReal dt);  // Eq. 23.3: r* = r + v** dt, kernel gradients on r*
 PetscErrorCode StageContinuity(Sim sim, PetscReal dt);         // Eq. 24: rho* = rho - rho div v** dt
-PetscErrorCode StageEOS(Sim sim);                              // Eqs. 30-32: P = P(rho*, e)
+PetscErrorCode StageEOS(Sim sim, PetscReal dt);                // Eqs. 30-32 (or the material's EOS): P = P(rho*, e)
 PetscErrorCode StagePressureCorrection(Sim sim, PetscReal dt); // Eq. 25.1-25.2: v(t) = v** - (1/rho) grad P dt
 PetscErrorCode StagePositionUpdate(Sim sim, PetscReal dt);     // Eq. 25.3: r(t) = r(t - dt) + dt/2 (v(t) + v(t - dt))
 PetscErrorCode StageEnergy(Sim sim, PetscReal dt);             // Eqs. 19, 26 with Eq. 16: e += dt (1/rho) sigma : grad v
 PetscErrorCode StageJaumann(Sim sim, PetscReal dt);            // Eqs. 27-29 (plane strain: S_zz with eps_zz = 0)
-PetscErrorCode StagePlasticity(Sim sim);                       // Eqs. 33-35 von Mises limit
+PetscErrorCode StagePlasticity(Sim sim, PetscReal dt);         // Eqs. 33-35 von Mises limit
 PetscErrorCode StageCheckFinite(Sim sim, PetscReal t, PetscBool *ok);
 // Rebuilds the cell and pair lists when forced or when a particle has moved more than half the skin.
 PetscErrorCode StageNeighbours(Sim sim, PetscInt n, const Vec2 *x, const PetscReal *h, PetscBool force, PetscBool *rebuilt);
 
-// The conventional SPH baseline (-mcsph_scheme conventional, src/stages/conventional.cpp). Each right-hand side is
-// accumulated into sim->scratch (acc, dedt, drho, L) on the pair geometry g of the current positions.
-PetscErrorCode StageConvContinuity(Sim sim, const PairGeometry &g);      // Eq. 14 and the velocity gradient (Eqs. 7-8)
-PetscErrorCode StageConvMomentum(Sim sim, const PairGeometry &g);        // Eqs. 15-16 with sigma = S - P I (Eq. 26)
-PetscErrorCode StageArtificialViscosity(Sim sim, const PairGeometry &g); // Eqs. 20-21 into Eqs. 15-16
-PetscErrorCode StageArtificialStress(Sim sim, const PairGeometry &g);    // Monaghan 2000 / Gray et al. 2001
-PetscErrorCode StageXSPH(Sim sim, const PairGeometry &g);                // scratch.vpos: the velocity that moves x
-PetscErrorCode StageConvUpdate(Sim sim, PetscReal tau);                  // q = q(t) + tau f, Jaumann Eq. 27
+// The conventional SPH baseline (-mcsph_scheme conventional, src/stages/conventional.cpp). The rate stages
+// accumulate one right-hand side into sim->scratch (acc, dedt, drho, L) on the pair geometry of the current pass
+// (StageConvGeometry); StageConvUpdate takes the step tau of the pass (dt/2 for the predictor, dt for the corrector).
+PetscErrorCode StageConvGeometry(Sim sim, PetscReal tau);        // kernel gradients on the pass's positions
+PetscErrorCode StageConvContinuity(Sim sim, PetscReal tau);      // Eq. 14 and the velocity gradient (Eqs. 7-8)
+PetscErrorCode StageConvMomentum(Sim sim, PetscReal tau);        // Eqs. 15-16 with sigma = S - P I (Eq. 26)
+PetscErrorCode StageArtificialViscosity(Sim sim, PetscReal tau); // Eqs. 20-21 into Eqs. 15-16
+PetscErrorCode StageArtificialStress(Sim sim, PetscReal tau);    // Monaghan 2000 / Gray et al. 2001
+PetscErrorCode StageXSPH(Sim sim, PetscReal tau);                // scratch.vpos: the velocity that moves x
+PetscErrorCode StageConvUpdate(Sim sim, PetscReal tau);          // q = q(t) + tau f, Jaumann Eq. 27
+// The conventional scheme's stage list for the pipeline (one right-hand side and its update, in order).
+PetscErrorCode ConventionalStages(Sim sim, std::vector<StageEntry> &stages);
 } // namespace mcsph

@@ -12,6 +12,11 @@
 //   q(t + dt/2) = q(t) + dt/2 f(q(t)),   q(t + dt) = q(t) + dt f(q(t + dt/2)),   q = (x, v, rho, e, S),
 // with dx/dt the (XSPH) velocity of the same stage and the yield limit applied after each stress update. Every
 // force is pairwise antisymmetric, so linear momentum is conserved to round-off in both stages.
+//
+// The pipeline (pipeline.hpp) lists this scheme's stages (ConventionalStages) for one right-hand side and its update;
+// SimStepConventional runs that list twice, for the predictor (tau = dt/2) and the corrector (tau = dt). Each stage
+// has the StageFn signature with tau as its step; the rate stages read the pair geometry of the current pass
+// (sim->scratch.conv_geom, set by StageConvGeometry).
 #include <algorithm>
 #include <cmath>
 #include "mcsph/eos.hpp"
@@ -22,8 +27,9 @@
 #include "mcsph/stages/conventional_terms.hpp"
 
 namespace mcsph {
-PetscErrorCode StageConvContinuity(Sim sim, const PairGeometry &g)
+PetscErrorCode StageConvContinuity(Sim sim, PetscReal)
 {
+  const PairGeometry     &g = *sim->scratch.conv_geom;
   PetscInt                n;
   Field<Vec2>             v;
   Field<PetscReal>        m, rho;
@@ -54,8 +60,9 @@ PetscErrorCode StageConvContinuity(Sim sim, const PairGeometry &g)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode StageConvMomentum(Sim sim, const PairGeometry &g)
+PetscErrorCode StageConvMomentum(Sim sim, PetscReal)
 {
+  const PairGeometry     &g = *sim->scratch.conv_geom;
   PetscInt                n;
   Field<Vec2>             v;
   Field<PetscReal>        m, rho, p;
@@ -72,11 +79,11 @@ PetscErrorCode StageConvMomentum(Sim sim, const PairGeometry &g)
   PetscCall(m.Get(sim->swarm, field::m));
   PetscCall(rho.Get(sim->swarm, field::rho));
   PetscCall(p.Get(sim->swarm, field::p));
-  PetscCall(S.Get(sim->swarm, field::S));
+  PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
   std::fill(acc.begin(), acc.begin() + n, Vec2{0.0, 0.0});
   std::fill(dedt.begin(), dedt.begin() + n, 0.0);
   for (PetscInt i = 0; i < n; i++) {
-    A[i]  = sim->scheme.strength ? pair::ScaledStress(S[i], rho[i]) : Stress{0.0, 0.0, 0.0, 0.0};
+    A[i]  = pair::ScaledStress(S.Value(i), rho[i]); // S = 0 for fluids and without the strength effect
     pr[i] = p[i] / (rho[i] * rho[i]);
   }
   for (size_t k = 0; k < g.i.size(); k++) {
@@ -97,8 +104,9 @@ PetscErrorCode StageConvMomentum(Sim sim, const PairGeometry &g)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode StageArtificialViscosity(Sim sim, const PairGeometry &g)
+PetscErrorCode StageArtificialViscosity(Sim sim, PetscReal)
 {
+  const PairGeometry     &g = *sim->scratch.conv_geom;
   PetscInt                n;
   Field<Vec2>             x, v;
   Field<PetscReal>        m, rho, e, h;
@@ -115,13 +123,13 @@ PetscErrorCode StageArtificialViscosity(Sim sim, const PairGeometry &g)
   PetscCall(v.Get(sim->swarm, field::v));
   PetscCall(m.Get(sim->swarm, field::m));
   PetscCall(rho.Get(sim->swarm, field::rho));
-  PetscCall(e.Get(sim->swarm, field::e));
+  PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
   PetscCall(h.Get(sim->swarm, field::h));
   PetscCall(body.Get(sim->swarm, field::body));
   // Bulk sound speed of the EOS, floored as in the step-size limit (a state in deep tension keeps some viscosity).
   for (PetscInt i = 0; i < n; i++) {
     const Material &mat = sim->bodies[body[i]].material;
-    cs[i]               = std::sqrt(std::max(eos::SoundSpeed2(mat.mg, mat.a, rho[i], e[i]), 0.01 * mat.mg.c0 * mat.mg.c0));
+    cs[i]               = std::sqrt(std::max(eos::SoundSpeed2(mat.eos, rho[i], e.Value(i)), 0.01 * eos::ReferenceSoundSpeed2(mat.eos)));
   }
   for (size_t k = 0; k < g.i.size(); k++) {
     const PetscInt  i = g.i[k], j = g.j[k];
@@ -145,8 +153,9 @@ PetscErrorCode StageArtificialViscosity(Sim sim, const PairGeometry &g)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode StageArtificialStress(Sim sim, const PairGeometry &g)
+PetscErrorCode StageArtificialStress(Sim sim, PetscReal)
 {
+  const PairGeometry     &g = *sim->scratch.conv_geom;
   PetscInt                n;
   Field<Vec2>             x, v;
   Field<PetscReal>        m, rho, p, h;
@@ -165,10 +174,10 @@ PetscErrorCode StageArtificialStress(Sim sim, const PairGeometry &g)
   PetscCall(rho.Get(sim->swarm, field::rho));
   PetscCall(p.Get(sim->swarm, field::p));
   PetscCall(h.Get(sim->swarm, field::h));
-  PetscCall(S.Get(sim->swarm, field::S));
+  PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
   std::vector<char> &tens = sim->scratch.tension;
   for (PetscInt i = 0; i < n; i++) {
-    R[i]    = pair::ArtificialStressTensor(sc.strength ? S[i] : Stress{0.0, 0.0, 0.0, 0.0}, p[i], rho[i], sc.art_stress_eps);
+    R[i]    = pair::ArtificialStressTensor(S.Value(i), p[i], rho[i], sc.art_stress_eps);
     tens[i] = R[i].xx != 0.0 || R[i].yy != 0.0 || R[i].xy != 0.0;
   }
   for (size_t k = 0; k < g.i.size(); k++) {
@@ -196,13 +205,14 @@ PetscErrorCode StageArtificialStress(Sim sim, const PairGeometry &g)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode StageXSPH(Sim sim, const PairGeometry &g)
+PetscErrorCode StageXSPH(Sim sim, PetscReal)
 {
-  PetscInt           n;
-  Field<Vec2>        x, v;
-  Field<PetscReal>   m, rho, h;
-  std::vector<Vec2> &vpos = sim->scratch.vpos;
-  const Scheme      &sc   = sim->scheme;
+  const PairGeometry &g = *sim->scratch.conv_geom;
+  PetscInt            n;
+  Field<Vec2>         x, v;
+  Field<PetscReal>    m, rho, h;
+  std::vector<Vec2>  &vpos = sim->scratch.vpos;
+  const Scheme       &sc   = sim->scheme;
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_XSPH, 0, 0, 0, 0));
@@ -238,7 +248,9 @@ PetscErrorCode StageConvUpdate(Sim sim, PetscReal tau)
   Field<PetscReal> rho, e;
   Field<Stress>    S;
   Field<PetscInt>  body;
-  Scratch         &s = sim->scratch;
+  Scratch         &s    = sim->scratch;
+  const bool       xsph = sim->scheme.xsph_eps > 0.0;
+  const Vec2       g    = sim->pipeline.on[(int)Effect::BodyForce] ? sim->scheme.g : Vec2{0.0, 0.0}; // Eq. 22's body force
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_ConvUpdate, 0, 0, 0, 0));
@@ -246,18 +258,18 @@ PetscErrorCode StageConvUpdate(Sim sim, PetscReal tau)
   PetscCall(x.Get(sim->swarm, field::x));
   PetscCall(v.Get(sim->swarm, field::v));
   PetscCall(rho.Get(sim->swarm, field::rho));
-  PetscCall(e.Get(sim->swarm, field::e));
-  PetscCall(S.Get(sim->swarm, field::S));
+  PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
+  PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
   PetscCall(body.Get(sim->swarm, field::body));
-  const bool xsph = sim->scheme.xsph_eps > 0.0;
   for (PetscInt i = 0; i < n; i++) {
     x[i]   = s.xstart[i] + tau * (xsph ? s.vpos[i] : v[i]);
-    v[i]   = s.v_n[i] + tau * s.acc[i];
+    v[i]   = s.v_n[i] + tau * (s.acc[i] + g);
     rho[i] = s.rho_n[i] + tau * s.drho[i];
-    e[i]   = s.e_n[i] + tau * s.dedt[i];
-    if (sim->scheme.strength) {
-      // Jaumann rate (Eqs. 27-29) at the state where the velocity gradient was taken.
-      const Stress r = strength::JaumannRate(S[i], s.L[i], sim->bodies[body[i]].material.mu, sim->scheme.keep_szz);
+    if (e.Present()) e[i] = s.e_n[i] + tau * s.dedt[i];
+    const Material &mat = sim->bodies[body[i]].material;
+    if (S.Present() && mat.HasStrength()) {
+      // Jaumann rate (Eqs. 27-29) at the state where the velocity gradient was taken; a fluid body keeps S = 0.
+      const Stress r = strength::JaumannRate(S[i], s.L[i], mat.mu, sim->scheme.keep_szz);
       S[i]           = {s.S_n[i].xx + tau * r.xx, s.S_n[i].xy + tau * r.xy, s.S_n[i].yy + tau * r.yy, s.S_n[i].zz + tau * r.zz};
     }
   }
@@ -271,34 +283,53 @@ PetscErrorCode StageConvUpdate(Sim sim, PetscReal tau)
   PetscFunctionReturn(0);
 }
 
-// One right-hand side on the current state: EOS, then every term of Eqs. 14-16 and the optional effects.
-static PetscErrorCode ConvRates(Sim sim, const PairGeometry &g)
-{
-  PetscFunctionBeginUser;
-  PetscCall(StageEOS(sim));
-  PetscCall(StageConvContinuity(sim, g));
-  PetscCall(StageConvMomentum(sim, g));
-  if (sim->scheme.av_alpha > 0.0 || sim->scheme.av_beta > 0.0) PetscCall(StageArtificialViscosity(sim, g));
-  if (sim->scheme.art_stress_eps > 0.0) PetscCall(StageArtificialStress(sim, g));
-  if (sim->scheme.xsph_eps > 0.0) PetscCall(StageXSPH(sim, g));
-  PetscFunctionReturn(0);
-}
-
-static PetscErrorCode ConvGeometry(Sim sim, PairGeometry &g)
+PetscErrorCode StageConvGeometry(Sim sim, PetscReal)
 {
   PetscInt         n;
   Field<Vec2>      x;
   Field<PetscReal> h;
+  PairGeometry    &g = sim->scratch.conv_pass == 0 ? sim->geom_n : sim->geom_star;
 
   PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(MCSPH_Geometry, 0, 0, 0, 0));
   PetscCall(SwarmGetLocalSize(sim, &n));
   PetscCall(x.Get(sim->swarm, field::x));
   PetscCall(h.Get(sim->swarm, field::h));
-  PetscCall(PetscLogEventBegin(MCSPH_Geometry, 0, 0, 0, 0));
   PetscCall(PairGeometryCompute(sim->domain, sim->pairs, x.data, h.data, g));
-  PetscCall(PetscLogEventEnd(MCSPH_Geometry, 0, 0, 0, 0));
   PetscCall(h.Restore());
   PetscCall(x.Restore());
+  sim->scratch.conv_geom = &g;
+  PetscCall(PetscLogEventEnd(MCSPH_Geometry, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+// One right-hand side on the current state and its update: every term of Eqs. 14-16 and the optional effects.
+static const StageEntry ConvStages[] = {
+  {"Geometry",       "kernel gradients on the pass's positions (r(t), then r(t + dt/2))",                    -1,                      StageConvGeometry       },
+  {"EOS",            "p = p(rho, e) (Eqs. 30-32 or the material's EOS)",                                     -1,                      StageEOS                },
+  {"ConvContinuity", "Eq. 14: drho/dt = -rho tr L, L by Eqs. 7-8",                                           -1,                      StageConvContinuity     },
+  {"ConvMomentum",   "Eqs. 15-16: dv/dt and de/dt with sigma = S - p I (Eq. 26)",                            -1,                      StageConvMomentum       },
+  {"ArtViscosity",   "Eqs. 20-21: Monaghan's Pi_ij in Eqs. 15-16",                                           -1,                      StageArtificialViscosity},
+  {"ArtStress",      "Monaghan 2000, Gray et al. 2001: artificial stress in Eqs. 15-16",                     -1,                      StageArtificialStress   },
+  {"XSPH",           "Monaghan 1989: the velocity that moves the particles",                                 -1,                      StageXSPH               },
+  {"ConvUpdate",     "q = q(t) + tau f (midpoint predictor-corrector), Jaumann rate Eqs. 27-29, body force", -1,                      StageConvUpdate         },
+  {"Plasticity",     "Eqs. 33-35: von Mises limit S -> f S",                                                 (int)Effect::Plasticity, StagePlasticity         },
+};
+
+PetscErrorCode ConventionalStages(Sim sim, std::vector<StageEntry> &stages)
+{
+  const Scheme &sc = sim->scheme;
+
+  PetscFunctionBeginUser;
+  PetscCheck(!sim->pipeline.on[(int)Effect::Hold], sim->comm, PETSC_ERR_SUP, "-mcsph_scheme conventional does not support held bodies (the Hold effect) yet; release them with -mcsph_<body>_hold 0 or use -mcsph_scheme mcsph");
+  stages.clear();
+  for (const StageEntry &s : ConvStages) {
+    if (s.effect >= 0 && !sim->pipeline.on[s.effect]) continue;
+    if (s.apply == StageArtificialViscosity && !(sc.av_alpha > 0.0 || sc.av_beta > 0.0)) continue;
+    if (s.apply == StageArtificialStress && !(sc.art_stress_eps > 0.0)) continue;
+    if (s.apply == StageXSPH && !(sc.xsph_eps > 0.0)) continue;
+    stages.push_back(s);
+  }
   PetscFunctionReturn(0);
 }
 
@@ -335,15 +366,15 @@ PetscErrorCode SimStepConventional(Sim sim, PetscReal t, PetscReal dt, PetscBool
     PetscCall(vp.Get(sim->swarm, field::v_prev));
     PetscCall(h.Get(sim->swarm, field::h));
     PetscCall(rho.Get(sim->swarm, field::rho));
-    PetscCall(e.Get(sim->swarm, field::e));
-    PetscCall(S.Get(sim->swarm, field::S));
+    PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
+    PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
     PetscCall(StageNeighbours(sim, n, x.data, h.data, PETSC_FALSE, &rebuilt));
     for (PetscInt i = 0; i < n; i++) {
       s.xstart[i] = x[i];
       s.v_n[i] = vp[i] = v[i];
       s.rho_n[i]       = rho[i];
-      s.e_n[i]         = e[i];
-      s.S_n[i]         = S[i];
+      s.e_n[i]         = e.Value(i);
+      s.S_n[i]         = S.Value(i);
     }
     PetscCall(S.Restore());
     PetscCall(e.Restore());
@@ -354,15 +385,11 @@ PetscErrorCode SimStepConventional(Sim sim, PetscReal t, PetscReal dt, PetscBool
     PetscCall(x.Restore());
   }
   // Predictor to t + dt/2 on the geometry of r(t), corrector to t + dt on the geometry of r(t + dt/2).
-  PetscCall(ConvGeometry(sim, sim->geom_n));
-  PetscCall(ConvRates(sim, sim->geom_n));
-  PetscCall(StageConvUpdate(sim, 0.5 * dt));
-  PetscCall(StagePlasticity(sim));
-  PetscCall(ConvGeometry(sim, sim->geom_star));
-  PetscCall(ConvRates(sim, sim->geom_star));
-  PetscCall(StageConvUpdate(sim, dt));
-  PetscCall(StagePlasticity(sim));
-  PetscCall(StageEOS(sim)); // p of the new state, for the monitors and the next step's size
+  s.conv_pass = 0;
+  PetscCall(PipelineApply(sim, 0.5 * dt));
+  s.conv_pass = 1;
+  PetscCall(PipelineApply(sim, dt));
+  PetscCall(StageEOS(sim, dt)); // p of the new state, for the monitors and the next step's size
   {
     // Rates of the step just taken for the next step's size, as in SimStep: |a| / h and (div v)^2.
     Field<PetscReal> h;
