@@ -44,8 +44,9 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
 
-# The stages whose time -log_view reports (src/core/log.cpp); TSStep is the whole step.
-STAGE_EVENTS = ("MCSPHNeighbours", "MCSPHGeometry", "MCSPHBodyForce", "MCSPHDeviatoric", "MCSPHContinuity", "MCSPHEOS", "MCSPHPressCorr", "MCSPHPosition", "MCSPHEnergy", "MCSPHJaumann", "MCSPHPlasticity",
+# The stages whose time -log_view reports (src/core/log.cpp), in the order the CSV lists them; any other MCSPH* event
+# found is listed after them. TSStep is the whole step.
+STAGE_EVENTS = ("MCSPHNeighbours", "MCSPHGeometry", "MCSPHBodyForce", "MCSPHDeviatoric", "MCSPHContinuity", "MCSPHEOS", "MCSPHPressCorr", "MCSPHPosition", "MCSPHEnergy", "MCSPHJaumann", "MCSPHPlasticity", "MCSPHHold",
                 "MCSPHConvContinuity", "MCSPHConvMomentum", "MCSPHArtViscosity", "MCSPHArtStress", "MCSPHXSPH", "MCSPHConvUpdate", "MCSPHMigrate", "MCSPHStableStep", "MCSPHFiniteCheck", "MCSPHMonitor", "MCSPHOutput")
 
 UNITS = {"P1_GPa": "P1 (GPa)", "P2_GPa": "P2 (GPa)", "d_cra_cm": "d_cra (cm)", "L_extn_cm": "L_extn (cm)", "L_proj_cm": "L_proj (cm)", "elastic_speed_m_s": "elastic speed (m/s)",
@@ -214,7 +215,7 @@ def read_log_view(path):
     with open(path) as f:
         for line in f:
             t = line.split()
-            if len(t) >= 4 and (t[0] in STAGE_EVENTS or t[0] == "TSStep"):
+            if len(t) >= 4 and (t[0].startswith("MCSPH") or t[0] == "TSStep"):
                 try:
                     times[t[0]] = times.get(t[0], 0.0) + float(t[3])
                 except ValueError:
@@ -304,7 +305,8 @@ def write_csv(path, rows, refs):
         for q in ref:
             if q not in quantities:
                 quantities.append(q)
-    stages = [e for e in STAGE_EVENTS + ("TSStep",) if any(e in r["stages"] for r in rows)]
+    found = [e for r in rows for e in r["stages"]]
+    stages = [e for e in STAGE_EVENTS if e in found] + sorted(set(e for e in found if e not in STAGE_EVENTS and e != "TSStep")) + (["TSStep"] if "TSStep" in found else [])
     header = ["group", "label", "kind", "reference", "status", "dL_mm", "options"] + metric_names + ["err_" + q for q in quantities] + ["mean_error"] + ["stage_" + e + "_s" for e in stages]
 
     def write(tmp):
@@ -323,7 +325,7 @@ def stage_split(stages):
     total = stages.get("TSStep", 0.0)
     if total <= 0:
         return "-"
-    parts = sorted(((v, k) for k, v in stages.items() if k in STAGE_EVENTS and k not in ("MCSPHMonitor", "MCSPHOutput")), reverse=True)[:4]
+    parts = sorted(((v, k) for k, v in stages.items() if k.startswith("MCSPH") and k not in ("MCSPHMonitor", "MCSPHOutput")), reverse=True)[:4]
     return ", ".join(f"{k[5:]} {100 * v / total:.0f}%" for v, k in parts)
 
 
@@ -341,7 +343,7 @@ def write_table(path, study, rows, machine):
             continue
         ref = refs[g["reference"]]
         lines += [f"## {g['name']} ({g['kind']}, against {g['reference']})", ""]
-        head = ["run", "dL (mm)", "particles", "steps"] + [f"{UNITS.get(q, q)} (err)" for q in ref] + ["mean error", "wall (s)", "CPU (s)", "set-up (s)", "particle-steps/s", "stage split (% of TSStep)"]
+        head = ["run", "dL (mm)", "particles", "steps"] + [f"{UNITS.get(q, q)} (err)" for q in ref] + ["mean error", "energy error", "min pair / dx", "wall (s)", "CPU (s)", "set-up (s)", "particle-steps/s", "stage split (% of TSStep)"]
         lines.append("| " + " | ".join(head) + " |")
         lines.append("|" + "---|" * len(head))
         for r in grows:
@@ -351,7 +353,7 @@ def write_table(path, study, rows, machine):
                 continue
             cells = [r["label"], fmt(r["dL_mm"]), fmt(m.get("particles")), fmt(m.get("steps"))]
             cells += [f"{fmt(m.get(q, float('nan')))} ({100 * r['errors'][q]:.1f}%)" if math.isfinite(r["errors"][q]) else "-" for q in ref]
-            cells += [f"{100 * r['mean_error']:.1f}%" if math.isfinite(r["mean_error"]) else "-", fmt(m.get("wall_s"), 3), fmt(m.get("cpu_s"), 3), fmt(m.get("setup_s"), 2), fmt(m.get("particle_steps_per_s"), 3), stage_split(r["stages"])]
+            cells += [f"{100 * r['mean_error']:.1f}%" if math.isfinite(r["mean_error"]) else "-", fmt(m.get("energy_error_rel"), 2), fmt(m.get("min_pair_distance_rel"), 2), fmt(m.get("wall_s"), 3), fmt(m.get("cpu_s"), 3), fmt(m.get("setup_s"), 2), fmt(m.get("particle_steps_per_s"), 3), stage_split(r["stages"])]
             lines.append("| " + " | ".join(cells) + " |")
         if g["kind"] == "convergence":
             xs = [r["dL_mm"] for r in grows if r["status"] == "done"]
