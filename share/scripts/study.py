@@ -25,7 +25,8 @@ Runs with identical options are run once and shared between groups.
 
 Outputs in the --out folder: runs/ (metrics, log and stdout of every run), results.csv (every run), table.md
 (tables like the paper's Tables 2 and 3 with errors, wall time and the stage split), error_vs_wall.png (mean
-relative error against wall time, log axes, one line per group) and convergence.png (error against dL). Every output
+relative error against wall time, log axes, one line per group), error_vs_cpu.png (the same against CPU time) and
+convergence.png (error against dL). Every output
 is written under a temporary name and renamed when complete.
 
 Exit status: 0 every run completed, 1 some run failed (the outputs still hold the others), 2 bad input.
@@ -370,27 +371,31 @@ def plots(outdir, study, rows):
     import matplotlib.pyplot as plt
 
     refs = [name for name in study["references"] if any(r["reference"] == name and r["status"] == "done" for r in rows)]
-    fig, axes = plt.subplots(1, max(1, len(refs)), figsize=(6.5 * max(1, len(refs)), 5), squeeze=False)
-    for ax, ref in zip(axes[0], refs):
-        for g in study["groups"]:
-            pts = [(r["metrics"]["wall_s"], r["mean_error"], r["label"]) for r in rows if r["group"] == g["name"] and r["reference"] == ref and r["status"] == "done" and math.isfinite(r["mean_error"]) and r["mean_error"] > 0]
-            if not pts:
-                continue
-            if g["kind"] == "convergence":
-                pts.sort()
-            ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-" if g["kind"] == "convergence" else "s--", label=g["name"])
-            for p in pts:
-                ax.annotate(p[2], (p[0], p[1]), fontsize=7, xytext=(3, 3), textcoords="offset points")
-        ax.set_xscale("log")
-        ax.set_yscale("log")
-        ax.set_xlabel("wall time of the solve (s)")
-        ax.set_ylabel(f"mean relative error against {ref}")
-        ax.set_title(f"{study['name']}: error against cost ({ref})")
-        ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=8)
-    fig.tight_layout()
-    write_atomic(os.path.join(outdir, "error_vs_wall.png"), lambda tmp: fig.savefig(tmp, dpi=110, format="png"))
-    plt.close(fig)
+    # Error against wall time (the cost a user waits for) and against CPU time (the same solve without the waits for
+    # a core on a shared machine).
+    for cost, fname, xlabel in (("wall_s", "error_vs_wall.png", "wall time of the solve (s)"), ("cpu_s", "error_vs_cpu.png", "CPU time of the solve (s)")):
+        fig, axes = plt.subplots(1, max(1, len(refs)), figsize=(6.5 * max(1, len(refs)), 5), squeeze=False)
+        for ax, ref in zip(axes[0], refs):
+            for g in study["groups"]:
+                pts = [(r["metrics"].get(cost, float("nan")), r["mean_error"], r["label"]) for r in rows if r["group"] == g["name"] and r["reference"] == ref and r["status"] == "done" and math.isfinite(r["mean_error"]) and r["mean_error"] > 0]
+                pts = [p for p in pts if math.isfinite(p[0]) and p[0] > 0]
+                if not pts:
+                    continue
+                if g["kind"] == "convergence":
+                    pts.sort()
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-" if g["kind"] == "convergence" else "s--", label=g["name"])
+                for p in pts:
+                    ax.annotate(p[2], (p[0], p[1]), fontsize=7, xytext=(3, 3), textcoords="offset points")
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            ax.set_xlabel(xlabel)
+            ax.set_ylabel(f"mean relative error against {ref}")
+            ax.set_title(f"{study['name']}: error against cost ({ref})")
+            ax.grid(True, which="both", alpha=0.3)
+            ax.legend(fontsize=8)
+        fig.tight_layout()
+        write_atomic(os.path.join(outdir, fname), lambda tmp: fig.savefig(tmp, dpi=110, format="png"))
+        plt.close(fig)
 
     conv = [g for g in study["groups"] if g["kind"] == "convergence" and any(r["group"] == g["name"] and r["status"] == "done" for r in rows)]
     fig, axes = plt.subplots(1, max(1, len(conv)), figsize=(6.5 * max(1, len(conv)), 5), squeeze=False)
@@ -504,7 +509,7 @@ def main(argv):
     write_csv(os.path.join(a.out, "results.csv"), rows, study["references"])
     write_table(os.path.join(a.out, "table.md"), study, rows, machine_description())
     plots(a.out, study, rows)
-    print(f"study: {len(rows)} runs ({failed} failed): {a.out}/results.csv, table.md, error_vs_wall.png, convergence.png")
+    print(f"study: {len(rows)} runs ({failed} failed): {a.out}/results.csv, table.md, error_vs_wall.png, error_vs_cpu.png, convergence.png")
     return 1 if failed else 0
 
 

@@ -4,7 +4,8 @@
 Writes a study of two groups into a temporary folder: plate_impact at two resolutions (a convergence group) and a
 scheme knob (mcsph against conventional) whose mcsph run has the same effective options as the finer resolution run,
 all to 0.4 us on short bars. Runs the driver and checks that:
-- it exits 0 and writes results.csv, table.md, error_vs_wall.png and convergence.png (real PNGs, not empty);
+- it exits 0 and writes results.csv, table.md, error_vs_wall.png, error_vs_cpu.png and convergence.png (real PNGs,
+  not empty);
 - the CSV holds exactly the four runs of the study, in order, each done, with finite positive wall and set-up times,
   the dL of its options, a finite mean error, the errors recomputed from the metrics and references, and the
   per-stage seconds from -log_view (the MCSPH stages for mcsph, the conventional stages for conventional);
@@ -77,9 +78,9 @@ def main():
         p = subprocess.run([sys.executable, STUDY, study, "--out", out, "--mcsph", exe], capture_output=True, text=True)
         print(p.stdout[-2000:], p.stderr[-2000:])
         check("driver exits 0", p.returncode == 0)
-        for name in ("results.csv", "table.md", "error_vs_wall.png", "convergence.png"):
+        for name in ("results.csv", "table.md", "error_vs_wall.png", "error_vs_cpu.png", "convergence.png"):
             check(f"{name} exists", os.path.isfile(os.path.join(out, name)))
-        for name in ("error_vs_wall.png", "convergence.png"):
+        for name in ("error_vs_wall.png", "error_vs_cpu.png", "convergence.png"):
             path = os.path.join(out, name)
             ok = os.path.isfile(path) and os.path.getsize(path) > 10000
             if ok:
