@@ -65,7 +65,7 @@ struct Scratch {
   // Conventional scheme: the state at the start of the step (xstart, rho_n above and these), the rates of one
   // right-hand side, the velocity that moves the particles (XSPH), sound speeds and artificial-stress tensors.
   std::vector<Vec2>      v_n, vpos;
-  std::vector<PetscReal> e_n, drho, cs;
+  std::vector<PetscReal> e_n, drho, cs, av_phimax; // av_phimax: largest |phi_ij| per particle (step limit)
   std::vector<Stress>    S_n, R;
   std::vector<char>      tension;             // R != 0 (artificial stress)
   PetscInt               conv_pass = 0;       // 0 predictor, 1 corrector

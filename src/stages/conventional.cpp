@@ -111,10 +111,11 @@ PetscErrorCode StageArtificialViscosity(Sim sim, PetscReal)
   Field<Vec2>             x, v;
   Field<PetscReal>        m, rho, e, h;
   Field<PetscInt>         body;
-  std::vector<Vec2>      &acc  = sim->scratch.acc;
-  std::vector<PetscReal> &dedt = sim->scratch.dedt;
-  std::vector<PetscReal> &cs   = sim->scratch.cs;
-  const Scheme           &sc   = sim->scheme;
+  std::vector<Vec2>      &acc    = sim->scratch.acc;
+  std::vector<PetscReal> &dedt   = sim->scratch.dedt;
+  std::vector<PetscReal> &cs     = sim->scratch.cs;
+  std::vector<PetscReal> &phimax = sim->scratch.av_phimax; // largest |phi_ij| of each particle, for the step limit
+  const Scheme           &sc     = sim->scheme;
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_ArtificialViscosity, 0, 0, 0, 0));
@@ -127,18 +128,22 @@ PetscErrorCode StageArtificialViscosity(Sim sim, PetscReal)
   PetscCall(h.Get(sim->swarm, field::h));
   PetscCall(body.Get(sim->swarm, field::body));
   // Bulk sound speed of the EOS, floored as in the step-size limit (a state in deep tension keeps some viscosity).
+  std::fill(phimax.begin(), phimax.begin() + n, 0.0);
   for (PetscInt i = 0; i < n; i++) {
     const Material &mat = sim->bodies[body[i]].material;
     cs[i]               = std::sqrt(std::max(eos::SoundSpeed2(mat.eos, rho[i], e.Value(i)), 0.01 * eos::ReferenceSoundSpeed2(mat.eos)));
   }
   for (size_t k = 0; k < g.i.size(); k++) {
     const PetscInt  i = g.i[k], j = g.j[k];
-    const PetscReal Pi = pair::ArtificialViscosity(v[i] - v[j], sim->domain.Separation(x[i], x[j]), 0.5 * (h[i] + h[j]), 0.5 * (cs[i] + cs[j]), 0.5 * (rho[i] + rho[j]), sc.av_alpha, sc.av_beta, sc.av_eta);
-    if (Pi == 0.0) continue;
-    const Vec2      b = -Pi * g.gradW[k]; // the -Pi_ij I of Eqs. 15-16
-    const PetscReal w = pair::EnergyTerm(v[i], v[j], b);
-    acc[i]            = acc[i] + m[j] * b;
-    acc[j]            = acc[j] - m[i] * b;
+    const PetscReal phi = pair::ViscosityPhi(v[i] - v[j], sim->domain.Separation(x[i], x[j]), 0.5 * (h[i] + h[j]), sc.av_eta);
+    if (phi == 0.0) continue;
+    const PetscReal Pi = pair::ArtificialViscosity(phi, 0.5 * (cs[i] + cs[j]), 0.5 * (rho[i] + rho[j]), sc.av_alpha, sc.av_beta);
+    phimax[i]          = std::max(phimax[i], -phi);
+    phimax[j]          = std::max(phimax[j], -phi);
+    const Vec2      b  = -Pi * g.gradW[k]; // the -Pi_ij I of Eqs. 15-16
+    const PetscReal w  = pair::EnergyTerm(v[i], v[j], b);
+    acc[i]             = acc[i] + m[j] * b;
+    acc[j]             = acc[j] - m[i] * b;
     dedt[i] += m[j] * w;
     dedt[j] += m[i] * w;
   }
@@ -349,6 +354,7 @@ PetscErrorCode SimStepConventional(Sim sim, PetscReal t, PetscReal dt, PetscBool
   s.pr.resize(n);
   s.Sr_n.resize(n);
   s.cs.resize(n);
+  s.av_phimax.resize(n);
   s.R.resize(n);
   s.tension.resize(n);
   s.vpos.resize(n);
@@ -407,6 +413,7 @@ PetscErrorCode SimStepConventional(Sim sim, PetscReal t, PetscReal dt, PetscBool
   PetscCall(SwarmMigrate(sim, &reordered));
   if (reordered) {
     s.rate.clear(); // indexed by the old order
+    s.av_phimax.clear();
     PetscCall(SimBuildNeighbours(sim));
   }
   sim->counters.steps++;

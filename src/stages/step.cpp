@@ -6,6 +6,7 @@
 #include "mcsph/stages.hpp"
 #include "mcsph/swarm.hpp"
 #include "mcsph/log.hpp"
+#include "mcsph/stages/conventional_terms.hpp"
 
 namespace mcsph {
 PetscErrorCode StageNeighbours(Sim sim, PetscInt n, const Vec2 *x, const PetscReal *h, PetscBool force, PetscBool *rebuilt)
@@ -174,7 +175,11 @@ PetscErrorCode SimComputeStableStep(Sim sim, PetscReal *dt)
     // tension cannot make the step unbounded) plus the shear stiffness 4 mu / (3 rho) of a body with strength.
     const PetscReal c2  = std::max(eos::SoundSpeed2(mat.eos, rho[i], e.Value(i)), 0.01 * eos::ReferenceSoundSpeed2(mat.eos));
     const PetscReal c   = std::sqrt(c2 + (sim->pipeline.has_S && mat.HasStrength() ? 4.0 * mat.mu / (3.0 * rho[i]) : 0.0));
-    dtmin               = std::min(dtmin, h[i] / (c + std::sqrt(Norm2(v[i]))));
+    // The conventional scheme's artificial viscosity adds its signal speed (Monaghan 1992), from the last step's phi.
+    const bool      av  = sim->scheme.type == SchemeType::Conventional;
+    const PetscReal phm = (PetscInt)sim->scratch.av_phimax.size() == n ? sim->scratch.av_phimax[i] : 0.0;
+    const PetscReal cav = av ? pair::ViscositySignalSpeed(c, phm, sim->scheme.av_alpha, sim->scheme.av_beta) : 0.0;
+    dtmin               = std::min(dtmin, h[i] / (c + cav + std::sqrt(Norm2(v[i]))));
     // Acceleration and compression limits (Monaghan's sqrt(h/|a|); |div v| dt bounds the density change per step)
     // from the last step's rates: the sound-speed limit alone misses a particle whose state stiffens within a step.
     if ((PetscInt)sim->scratch.rate.size() == n && sim->scratch.rate[i] > 0.0) dtmin = std::min(dtmin, 1.0 / std::sqrt(sim->scratch.rate[i]));

@@ -1,6 +1,6 @@
 // Checks the pure pair terms of the conventional SPH baseline (include/mcsph/stages/conventional_terms.hpp):
 // - Monaghan's artificial viscosity (Eqs. 20-21) acts only on approaching pairs, is symmetric in i and j, and has the
-//   hand-computed value (-alpha c phi + beta phi^2)/rho;
+//   hand-computed value (-alpha c phi + beta phi^2)/rho, and its signal speed for the step limit;
 // - the artificial stress tensor (Monaghan 2000, Gray et al. 2001) is -eps sigma/rho^2 along tensile principal axes
 //   and zero along compressive ones, whatever the axes' orientation (a wrong rotation shows as a wrong tensor for
 //   the rotated state), and vanishes under pure compression;
@@ -28,11 +28,13 @@ int main(int argc, char **argv)
   {
     const double h = 1e-4, c = 5000, rho = 2800, alpha = 1, beta = 1, eta = 0.1;
     const Vec2   x{0.8e-4, 0.3e-4}, vin{-100, -20}; // v_ij . x_ij < 0: approaching
-    const double pin = pair::ArtificialViscosity(vin, x, h, c, rho, alpha, beta, eta);
-    const double phi = h * Dot(vin, x) / (Norm2(x) + eta * eta * h * h);
-    Verdict("artificial viscosity has the value of Eqs. 20-21", Close(pin, (-alpha * c * phi + beta * phi * phi) / rho, 1e-12) && pin > 0);
-    Verdict("artificial viscosity is zero for receding pairs", pair::ArtificialViscosity(-1.0 * vin, x, h, c, rho, alpha, beta, eta) == 0.0);
-    Verdict("artificial viscosity is symmetric in i and j", pair::ArtificialViscosity(-1.0 * vin, -1.0 * x, h, c, rho, alpha, beta, eta) == pin);
+    const double phi = pair::ViscosityPhi(vin, x, h, eta);
+    const double pin = pair::ArtificialViscosity(phi, c, rho, alpha, beta);
+    const double ref = h * Dot(vin, x) / (Norm2(x) + eta * eta * h * h);
+    Verdict("artificial viscosity has the value of Eqs. 20-21", Close(phi, ref, 1e-12) && Close(pin, (-alpha * c * ref + beta * ref * ref) / rho, 1e-12) && pin > 0);
+    Verdict("artificial viscosity is zero for receding pairs", pair::ViscosityPhi(-1.0 * vin, x, h, eta) == 0.0 && pair::ArtificialViscosity(0.0, c, rho, alpha, beta) == 0.0);
+    Verdict("artificial viscosity is symmetric in i and j", pair::ViscosityPhi(-1.0 * vin, -1.0 * x, h, eta) == phi);
+    Verdict("viscous signal speed is 0.6 (alpha c + beta |phi|)", Close(pair::ViscositySignalSpeed(c, -phi, alpha, beta), 0.6 * (alpha * c - beta * phi), 1e-14));
   }
   {
     const double rho = 2000, eps = 0.3, s1 = 2e8, s2 = -1e8; // principal total stresses (tension positive)

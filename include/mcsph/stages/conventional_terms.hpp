@@ -8,16 +8,28 @@
 #include "mcsph/vec2.hpp"
 
 namespace mcsph::pair {
-// Monaghan's artificial viscosity, Eqs. 20-21 in the standard two-term form (the paper prints only the beta term
-// of Eq. 20): Pi_ij = (-alpha c_ij phi_ij + beta phi_ij^2) / rho_ij for approaching pairs (v_ij . x_ij < 0), else 0,
-// with phi_ij = h_ij v_ij . x_ij / (|x_ij|^2 + eta^2), eta = eta_h h_ij, and c_ij, rho_ij the pair means.
-// vij = v_i - v_j, xij = x_i - x_j. Symmetric in i and j; it enters the bracket of Eqs. 15-16 as -Pi_ij I.
-[[nodiscard]] inline PetscReal ArtificialViscosity(Vec2 vij, Vec2 xij, PetscReal hij, PetscReal cij, PetscReal rhoij, PetscReal alpha, PetscReal beta, PetscReal eta_h) noexcept
+// phi_ij of Eq. 21: h_ij v_ij . x_ij / (|x_ij|^2 + eta^2), eta = eta_h h_ij, for approaching pairs (v_ij . x_ij < 0;
+// then phi_ij < 0), else 0. vij = v_i - v_j, xij = x_i - x_j; symmetric in i and j.
+[[nodiscard]] inline PetscReal ViscosityPhi(Vec2 vij, Vec2 xij, PetscReal hij, PetscReal eta_h) noexcept
 {
   const PetscReal vx = Dot(vij, xij);
   if (!(vx < 0.0)) return 0.0;
-  const PetscReal phi = hij * vx / (Norm2(xij) + eta_h * eta_h * hij * hij);
+  return hij * vx / (Norm2(xij) + eta_h * eta_h * hij * hij);
+}
+
+// Monaghan's artificial viscosity, Eq. 20 in the standard two-term form (the paper prints only the beta term):
+// Pi_ij = (-alpha c_ij phi_ij + beta phi_ij^2) / rho_ij with c_ij, rho_ij the pair means; zero when phi_ij = 0
+// (receding pairs). It enters the bracket of Eqs. 15-16 as -Pi_ij I.
+[[nodiscard]] inline PetscReal ArtificialViscosity(PetscReal phi, PetscReal cij, PetscReal rhoij, PetscReal alpha, PetscReal beta) noexcept
+{
   return (-alpha * cij * phi + beta * phi * phi) / rhoij;
+}
+
+// The artificial viscosity's signal speed for the step limit (Monaghan 1992): c + 0.6 (alpha c + beta max_j |phi_ij|),
+// added to the sound speed of the CFL condition.
+[[nodiscard]] inline PetscReal ViscositySignalSpeed(PetscReal c, PetscReal phimax, PetscReal alpha, PetscReal beta) noexcept
+{
+  return 0.6 * (alpha * c + beta * phimax);
 }
 
 // Artificial stress tensor of one particle (Monaghan 2000, Gray et al. 2001 Eqs. 4.7-4.10): in the principal axes of
