@@ -2,6 +2,7 @@ static const char help[] = "mcsph: Modified Compressible SPH (Amanifard & Haghgh
                            "  mcsph -mcsph_case high_velocity|low_velocity|plate_impact [options]; -help lists them.\n\n";
 
 #include <petscts.h>
+#include "mcsph/checkpoint.hpp"
 #include "mcsph/monitor.hpp"
 #include "mcsph/sim.hpp"
 #include "mcsph/ts_mcsph.hpp"
@@ -30,12 +31,14 @@ int main(int argc, char **argv)
   PetscLogDouble    ts0, t0, t1, c0, c1;
   TSConvergedReason reason;
   PetscInt          N;
+  PetscBool         interrupted;
   int               status = 0;
 
   PetscCall(PetscInitialize(&argc, &argv, NULL, help));
   PetscCall(PetscTime(&ts0));
   PetscCall(SimCreate(PETSC_COMM_WORLD, &sim));
   PetscCall(SimSetFromOptions(sim));
+  PetscCall(CheckpointCreate(sim, argc, argv));
   PetscCall(SimSetUp(sim));
   // The pipeline the scene called for, always printed; -mcsph_view_pipeline prints it and stops before the run.
   PetscCall(PipelineView(sim, PETSC_VIEWER_STDOUT_WORLD));
@@ -47,6 +50,7 @@ int main(int argc, char **argv)
   }
   PetscCall(TSCreateMCSPH(sim, &ts));
   PetscCall(MonitorsSetFromOptions(sim, ts));
+  PetscCall(CheckpointSetUp(sim, ts));
   PetscCall(SwarmGetSize(sim, &N));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "mcsph: case %s, %" PetscInt_FMT " particles, end time %g us after first contact\n", sim->case_name.c_str(), N, (double)(sim->t_end * 1e6)));
   PetscCall(PetscTime(&t0));
@@ -61,10 +65,13 @@ int main(int argc, char **argv)
     PetscCall(PetscSynchronizedFlush(PETSC_COMM_WORLD, PETSC_STDOUT));
     status = 3;
   } else PetscCall(PetscPrintf(PETSC_COMM_WORLD, "mcsph: TS converged (%s)\n", TSConvergedReasons[reason]));
+  // A run stopped by a signal reports no metrics (the run that completes it does) and its outputs stay incomplete.
   // Set-up (scene, swarm, neighbour list, monitors and output files) and the solve are timed apart; the solve's
-  // monitor and output time is taken out of it in MetricsFinish.
-  PetscCall(MetricsFinish(sim, ts, (PetscReal)(t0 - ts0), (PetscReal)(t1 - t0), (PetscReal)(c1 - c0)));
-  PetscCall(MonitorsDestroy(sim, reason >= 0 ? PETSC_TRUE : PETSC_FALSE));
+  // monitor and output time is taken out of it in MetricsFinish. A restarted run adds the solve time of the runs it
+  // continues (the checkpoint's wall_before); its CPU time and set-up are this run's.
+  PetscCall(CheckpointFinish(sim, ts, &interrupted));
+  if (!interrupted) PetscCall(MetricsFinish(sim, ts, (PetscReal)(t0 - ts0), (PetscReal)(t1 - t0 + sim->checkpoint->wall_before), (PetscReal)(c1 - c0)));
+  PetscCall(MonitorsDestroy(sim, reason >= 0 && !interrupted ? PETSC_TRUE : PETSC_FALSE));
   PetscCall(TSDestroy(&ts));
   PetscCall(CheckUnusedOptions(sim));
   PetscCall(SimDestroy(&sim));
