@@ -28,13 +28,14 @@ int main(int argc, char **argv)
 {
   Sim               sim;
   TS                ts;
-  PetscLogDouble    t0, t1;
+  PetscLogDouble    ts0, t0, t1, c0, c1;
   TSConvergedReason reason;
   PetscInt          N;
   PetscBool         interrupted;
   int               status = 0;
 
   PetscCall(PetscInitialize(&argc, &argv, NULL, help));
+  PetscCall(PetscTime(&ts0));
   PetscCall(SimCreate(PETSC_COMM_WORLD, &sim));
   PetscCall(SimSetFromOptions(sim));
   PetscCall(CheckpointCreate(sim, argc, argv));
@@ -53,7 +54,9 @@ int main(int argc, char **argv)
   PetscCall(SwarmGetSize(sim, &N));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "mcsph: case %s, %" PetscInt_FMT " particles, end time %g us after first contact\n", sim->case_name.c_str(), N, (double)(sim->t_end * 1e6)));
   PetscCall(PetscTime(&t0));
+  c0 = CPUSeconds();
   PetscCall(TSSolve(ts, NULL));
+  c1 = CPUSeconds();
   PetscCall(PetscTime(&t1));
   PetscCall(TSGetConvergedReason(ts, &reason));
   if (reason < 0) {
@@ -63,8 +66,11 @@ int main(int argc, char **argv)
     status = 3;
   } else PetscCall(PetscPrintf(PETSC_COMM_WORLD, "mcsph: TS converged (%s)\n", TSConvergedReasons[reason]));
   // A run stopped by a signal reports no metrics (the run that completes it does) and its outputs stay incomplete.
+  // Set-up (scene, swarm, neighbour list, monitors and output files) and the solve are timed apart; the solve's
+  // monitor and output time is taken out of it in MetricsFinish. A restarted run adds the solve time of the runs it
+  // continues (the checkpoint's wall_before); its CPU time and set-up are this run's.
   PetscCall(CheckpointFinish(sim, ts, &interrupted));
-  if (!interrupted) PetscCall(MetricsFinish(sim, ts, (PetscReal)(t1 - t0 + sim->checkpoint->wall_before)));
+  if (!interrupted) PetscCall(MetricsFinish(sim, ts, (PetscReal)(t0 - ts0), (PetscReal)(t1 - t0 + sim->checkpoint->wall_before), (PetscReal)(c1 - c0)));
   PetscCall(MonitorsDestroy(sim, reason >= 0 && !interrupted ? PETSC_TRUE : PETSC_FALSE));
   PetscCall(TSDestroy(&ts));
   PetscCall(CheckUnusedOptions(sim));

@@ -2,7 +2,7 @@
 # tests/harness/petsc_test.py turns into CTest entries compared with PETSc's petscdiff.
 include(${CMAKE_SOURCE_DIR}/tests/harness/PetscTests.cmake)
 
-foreach(t kernel eos strength neighbours migrate halo)
+foreach(t kernel eos strength neighbours migrate halo conventional)
   add_executable(test_${t} unit/test_${t}.cpp)
   target_link_libraries(test_${t} PRIVATE mcsph_core)
   mcsph_add_petsc_tests(EXE test_${t} FILES unit/test_${t}.cpp LABELS unit TIMEOUT 120)
@@ -30,8 +30,11 @@ add_test(NAME cli_missing_material_file COMMAND ${expect_error} "Cannot open mat
 add_test(NAME cli_bad_view COMMAND ${expect_error} "-mcsph_view_swarm takes hdf5:FILE" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_dx 0.5e-3 -ts_max_steps 1 -mcsph_view_swarm out.h5)
 add_test(NAME cli_gauges_without_gauges COMMAND ${expect_error} "defines no gauge points" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_dx 0.5e-3 -ts_max_steps 1 -mcsph_monitor_gauges)
 add_test(NAME cli_diverged_reason COMMAND ${expect_error} "TS diverged \\(DIVERGED_STEP_REJECTED\\): non-finite.*particle id [0-9]+ \\(x, y\\) = .* t = " $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_dx 0.2e-3 -ts_max_time 2e-6 -ts_dt 2e-7)
+add_test(NAME cli_unknown_scheme COMMAND ${expect_error} "Unknown option nope for -mcsph_scheme. Available options: mcsph conventional" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_scheme nope)
+add_test(NAME cli_conventional_option_with_mcsph COMMAND ${expect_error} "-mcsph_xsph belong to -mcsph_scheme conventional" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_xsph 0.5)
+add_test(NAME cli_restart_conventional COMMAND ${expect_error} "-mcsph_restart supports -mcsph_scheme mcsph only" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_scheme conventional -mcsph_restart nowhere.h5)
 add_test(NAME cli_help_lists_options COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/help_lists.sh $<TARGET_FILE:mcsph>)
-set_tests_properties(cli_unknown_case cli_unknown_material cli_unused_option_strict cli_bad_cfl cli_negative_dx cli_bad_material_override cli_missing_material_file cli_bad_view cli_gauges_without_gauges cli_diverged_reason cli_help_lists_options PROPERTIES LABELS cli)
+set_tests_properties(cli_unknown_scheme cli_conventional_option_with_mcsph cli_restart_conventional cli_unknown_case cli_unknown_material cli_unused_option_strict cli_bad_cfl cli_negative_dx cli_bad_material_override cli_missing_material_file cli_bad_view cli_gauges_without_gauges cli_diverged_reason cli_help_lists_options PROPERTIES LABELS cli)
 
 add_test(NAME output_hdf5_xdmf COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_output.py $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/output_check)
 set_tests_properties(output_hdf5_xdmf PROPERTIES SKIP_RETURN_CODE 77 LABELS cli)
@@ -52,6 +55,10 @@ set_tests_properties(lint_clang_format PROPERTIES SKIP_RETURN_CODE 77 LABELS lin
 add_test(NAME cli_unwritable_metrics_path COMMAND ${expect_error} "Cannot open PetscViewer file: /nonexistent_dir/m.txt" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_metrics_view ascii:/nonexistent_dir/m.txt)
 add_test(NAME cli_unwritable_output_path COMMAND ${expect_error} "Cannot write the -mcsph_view_swarm file /nonexistent_dir/o.h5: No such file or directory" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_view_swarm hdf5:/nonexistent_dir/o.h5)
 set_tests_properties(cli_unwritable_metrics_path cli_unwritable_output_path PROPERTIES LABELS cli TIMEOUT 20)
+
+# The study driver end to end on a tiny study (two resolutions and a scheme knob, short bars, 0.4 us).
+add_test(NAME study_driver_tiny COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_study.py $<TARGET_FILE:mcsph>)
+set_tests_properties(study_driver_tiny PROPERTIES SKIP_RETURN_CODE 77 LABELS scripts TIMEOUT 300)
 
 # Scenes and the effects pipeline (README "Scenes"): a paper case written as a scene gives the same particles and
 # results as the named case; forcing off an effect the scene needs, a bad region and overlapping bodies are errors.

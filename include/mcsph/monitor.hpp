@@ -44,7 +44,11 @@ struct StabilitySample {
 PetscErrorCode StabilityEvaluate(Sim sim, PetscInt *full_neighbours, StabilitySample *s);
 
 PetscErrorCode MonitorsSetFromOptions(Sim sim, TS ts);
-PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal wall);
+// setup: seconds from start-up to the solve; solve, solve_cpu: wall and CPU seconds in TSSolve, of which the monitors
+// and output (timed in the monitor) are reported apart, so that wall_s and cpu_s are the time stepping alone.
+PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal setup, PetscReal solve, PetscReal solve_cpu);
+// CPU seconds of this process (std::clock; Debian's PetscGetCPUTime does not count them).
+PetscLogDouble CPUSeconds();
 PetscErrorCode MonitorsDestroy(Sim sim, PetscBool complete);
 // The monitors' run state (stability extremes, the reference neighbour count, gauge positions, the last observed
 // time) and the case metrics' state, for a checkpoint and a restart.

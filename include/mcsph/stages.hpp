@@ -19,4 +19,20 @@ PetscErrorCode StagePlasticity(Sim sim, PetscReal dt);         // Eqs. 33-35 von
 // Collective: the halo refresh the stage needs before it runs (PipelineApply calls it before each stage).
 PetscErrorCode StageHaloRefresh(Sim sim, StageFn stage);
 PetscErrorCode StageCheckFinite(Sim sim, PetscReal t, PetscBool *ok);
+// When some particle has moved more than half the pair-list skin: migration and a rebuild of the halo, cell and pair
+// lists (collective; src/stages/step.cpp). Particle indices may change.
+PetscErrorCode SimUpdateNeighbours(Sim sim);
+
+// The conventional SPH baseline (-mcsph_scheme conventional, src/stages/conventional.cpp). The rate stages
+// accumulate one right-hand side into sim->scratch (acc, dedt, drho, L) on the pair geometry of the current pass
+// (StageConvGeometry); StageConvUpdate takes the step tau of the pass (dt/2 for the predictor, dt for the corrector).
+PetscErrorCode StageConvGeometry(Sim sim, PetscReal tau);        // kernel gradients on the pass's positions
+PetscErrorCode StageConvContinuity(Sim sim, PetscReal tau);      // Eq. 14 and the velocity gradient (Eqs. 7-8)
+PetscErrorCode StageConvMomentum(Sim sim, PetscReal tau);        // Eqs. 15-16 with sigma = S - P I (Eq. 26)
+PetscErrorCode StageArtificialViscosity(Sim sim, PetscReal tau); // Eqs. 20-21 into Eqs. 15-16
+PetscErrorCode StageArtificialStress(Sim sim, PetscReal tau);    // Monaghan 2000 / Gray et al. 2001
+PetscErrorCode StageXSPH(Sim sim, PetscReal tau);                // scratch.vpos: the velocity that moves x
+PetscErrorCode StageConvUpdate(Sim sim, PetscReal tau);          // q = q(t) + tau f, Jaumann Eq. 27
+// The conventional scheme's stage list for the pipeline (one right-hand side and its update, in order).
+PetscErrorCode ConventionalStages(Sim sim, std::vector<StageEntry> &stages);
 } // namespace mcsph

@@ -63,11 +63,13 @@ PetscErrorCode PipelineSetUp(Sim sim)
   pl.has_S = pl.on[(int)Effect::Strength];
   pl.has_e = pl.on[(int)Effect::Energy];
   pl.stages.clear();
-  for (const StageEntry &s : MCSPHStages) {
-    if (s.effect >= 0 && !pl.on[s.effect]) continue;
-    if (s.apply == StagePredictedGeometry && !sim->scheme.predicted_geometry) continue;
-    pl.stages.push_back(s);
-  }
+  if (sim->scheme.type == SchemeType::Conventional) PetscCall(ConventionalStages(sim, pl.stages));
+  else
+    for (const StageEntry &s : MCSPHStages) {
+      if (s.effect >= 0 && !pl.on[s.effect]) continue;
+      if (s.apply == StagePredictedGeometry && !sim->scheme.predicted_geometry) continue;
+      pl.stages.push_back(s);
+    }
   PetscFunctionReturn(0);
 }
 
@@ -90,7 +92,8 @@ PetscErrorCode PipelineView(Sim sim, PetscViewer viewer)
   PetscCall(PetscViewerASCIIPrintf(viewer, "mcsph pipeline (case %s, %d bodies):\n", sim->case_name.c_str(), (int)sim->bodies.size()));
   PetscCall(PetscViewerASCIIPushTab(viewer));
   for (int e = 0; e < (int)Effect::Count; e++) PetscCall(PetscViewerASCIIPrintf(viewer, "effect %-10s %-3s  %s\n", EffectNames[e], pl.on[e] ? "on" : "off", pl.why[e].c_str()));
-  PetscCall(PetscViewerASCIIPrintf(viewer, "stages, in order:\n"));
+  if (sim->scheme.type == SchemeType::Conventional) PetscCall(PetscViewerASCIIPrintf(viewer, "scheme conventional: stages, in order, run twice per step (predictor dt/2, corrector dt):\n"));
+  else PetscCall(PetscViewerASCIIPrintf(viewer, "stages, in order:\n"));
   for (size_t k = 0; k < pl.stages.size(); k++) PetscCall(PetscViewerASCIIPrintf(viewer, "  stage %2d %-10s %s\n", (int)k + 1, pl.stages[k].name, pl.stages[k].equations));
   for (const auto &f : pl.fields) fields += (fields.empty() ? "" : " ") + f;
   PetscCall(PetscViewerASCIIPrintf(viewer, "fields: %s\n", fields.c_str()));

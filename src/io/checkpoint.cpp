@@ -304,6 +304,9 @@ PetscErrorCode CheckpointCreate(Sim sim, int argc, char **argv)
   PetscCheck(ck->wall >= 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_checkpoint_wall must be non-negative, got %g", (double)ck->wall);
   PetscCheck(path[0], sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_checkpoint needs a file name");
   PetscCheck(!rset || restart[0], sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_restart needs a file name");
+  // The conventional scheme's step limit uses the last step's artificial-viscosity phi, which the checkpoint does not
+  // hold: a restart would not continue the run bit for bit.
+  PetscCheck(!rset || sim->scheme.type == SchemeType::MCSPH, sim->comm, PETSC_ERR_SUP, "-mcsph_restart supports -mcsph_scheme mcsph only for now (the conventional scheme's step-limit state is not checkpointed)");
   ck->path    = path;
   ck->restart = restart;
   PetscCallMPI(MPI_Comm_rank(sim->comm, &rank));
@@ -465,6 +468,7 @@ PetscErrorCode CheckpointSetUpScene(Sim sim, const Scene &scene)
   add("-mcsph_predicted_geometry", std::to_string((int)sc.predicted_geometry));
   add("-mcsph_plane_strain_szz", std::to_string((int)sc.keep_szz));
   add("-mcsph_jaumann_velocity", std::to_string((int)sc.jaumann_velocity));
+  add("-mcsph_scheme", std::to_string((int)sc.type));
   for (int k = 0; k < (int)Effect::Count; k++) add(std::string("-mcsph_effect_") + EffectNames[k], sim->pipeline.on[k] ? "on" : "off");
   add("-mcsph_gravity", Num(sc.g.x) + "," + Num(sc.g.y));
   add("first-contact time (-mcsph_gap)", Num(scene.t_contact));

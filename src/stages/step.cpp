@@ -9,6 +9,7 @@
 #include "mcsph/log.hpp"
 #include "mcsph/pipeline.hpp"
 #include "mcsph/reduce.hpp"
+#include "mcsph/stages/conventional_terms.hpp"
 
 namespace mcsph {
 // The halo, cell list and pair list on the current positions, over the owned and ghost particles.
@@ -50,7 +51,7 @@ PetscErrorCode SimBuildNeighboursAt(Sim sim, const Vec2 *xbuild)
 // no particle moves more than half the skin, so the list and the ghosts chosen at the build (within the kernel
 // support plus the skin of the rank's region) hold every pair that can interact, and migration can wait: the
 // schedule depends only on the particle motion, not on the rank layout.
-static PetscErrorCode UpdateNeighbours(Sim sim)
+PetscErrorCode SimUpdateNeighbours(Sim sim)
 {
   PetscBool reordered;
 
@@ -101,7 +102,7 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
   Ghosted &g = sim->ghost;
 
   PetscFunctionBeginUser;
-  PetscCall(UpdateNeighbours(sim));
+  PetscCall(SimUpdateNeighbours(sim));
   PetscCall(SwarmGetLocalSize(sim, &n));
   nx = n + sim->halo.ng;
   s.acc.resize(nx);
@@ -250,7 +251,11 @@ PetscErrorCode SimComputeStableStep(Sim sim, PetscReal *dt)
     // tension cannot make the step unbounded) plus the shear stiffness 4 mu / (3 rho) of a body with strength.
     const PetscReal c2  = std::max(eos::SoundSpeed2(mat.eos, rho[i], e.Value(i)), 0.01 * eos::ReferenceSoundSpeed2(mat.eos));
     const PetscReal c   = std::sqrt(c2 + (sim->pipeline.has_S && mat.HasStrength() ? 4.0 * mat.mu / (3.0 * rho[i]) : 0.0));
-    dtmin               = std::min(dtmin, h[i] / (c + std::sqrt(Norm2(v[i]))));
+    // The conventional scheme's artificial viscosity adds its signal speed (Monaghan 1992), from the last step's phi.
+    const bool      av  = sim->scheme.type == SchemeType::Conventional;
+    const PetscReal phm = (PetscInt)sim->scratch.av_phimax.size() == n ? sim->scratch.av_phimax[i] : 0.0;
+    const PetscReal cav = av ? pair::ViscositySignalSpeed(c, phm, sim->scheme.av_alpha, sim->scheme.av_beta) : 0.0;
+    dtmin               = std::min(dtmin, h[i] / (c + cav + std::sqrt(Norm2(v[i]))));
     // Acceleration and compression limits (Monaghan's sqrt(h/|a|); |div v| dt bounds the density change per step)
     // from the last step's rates: the sound-speed limit alone misses a particle whose state stiffens within a step.
     if ((PetscInt)sim->scratch.rate.size() == n && sim->scratch.rate[i] > 0.0) dtmin = std::min(dtmin, 1.0 / std::sqrt(sim->scratch.rate[i]));

@@ -40,7 +40,7 @@ for f in os.listdir("."):
     os.remove(f)
 env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 fail = []
-WALL = ("wall_s", "particle_steps_per_s", "pair_evaluations_per_s")
+WALL = ("wall_s", "cpu_s", "setup_s", "monitor_s", "particle_steps_per_s", "pair_evaluations_per_s")  # timings differ run to run
 
 
 def check(what, ok):

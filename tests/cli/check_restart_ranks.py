@@ -23,7 +23,7 @@ def run(n, extra):
 
 def metrics(path):
     with open(path) as f:
-        return [line for line in f if not line.startswith(("wall_s", "particle_steps_per_s", "pair_evaluations_per_s"))]
+        return [line for line in f if not line.startswith(("wall_s", "cpu_s", "setup_s", "monitor_s", "particle_steps_per_s", "pair_evaluations_per_s"))]
 
 
 def check(what, ok):
