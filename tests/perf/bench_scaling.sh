@@ -39,7 +39,7 @@ for dx in "${spacings[@]}"; do
       }
       printf "  strong-scaling efficiency 1 -> 2 ranks: %.0f%% (speed-up %.2f)\n", 100 * wall[1] / (2 * wall[2]), wall[1] / wall[2]
     }' "$out/m_${dx}_1.txt" "$out/m_${dx}_2.txt" "$out/log_${dx}_1.txt" "$out/log_${dx}_2.txt"
-  if diff <(grep -v -E "wall_s|_per_s" "$out/m_${dx}_1.txt") <(grep -v -E "wall_s|_per_s" "$out/m_${dx}_2.txt") > /dev/null; then
+  if diff <(grep -v -E "wall_s|_per_s|cpu_s|setup_s|monitor_s" "$out/m_${dx}_1.txt") <(grep -v -E "wall_s|_per_s|cpu_s|setup_s|monitor_s" "$out/m_${dx}_2.txt") > /dev/null; then
     echo "  metrics of the 2-rank run identical to the 1-rank run: yes"
   else
     echo "  metrics of the 2-rank run identical to the 1-rank run: NO"
