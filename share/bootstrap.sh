@@ -1,7 +1,8 @@
 #!/bin/bash
 # mcsph quick start on Debian 12 as root (README "Quick start"):
 #   bash share/bootstrap.sh run    install what is missing, build, run -mcsph_case high_velocity
-#   bash share/bootstrap.sh test   install what is missing, build, run the whole test suite (what .ci/run does)
+#   bash share/bootstrap.sh test   install what is missing, build, run the whole test suite, then the sanitizer run
+#                                  (what .ci/run does; MCSPH_SANITIZE_RUN=0 skips the sanitizer run)
 # Extra arguments after "run" go to mcsph; MCSPH_BUILD_DIR overrides the build directory (default build/).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -26,6 +27,18 @@ build_mcsph() {
   cmake --build "$build" -j "$(nproc)"
 }
 
+# The sanitizer run: a second tree built with -DMCSPH_SANITIZE=ON (AddressSanitizer + UndefinedBehaviorSanitizer),
+# only mcsph and the unit tests, running the tests labelled sanitize (unit tests, one short case, the bad-input
+# table). Leak detection is off: Open MPI keeps allocations alive to exit by design, and their stacks cannot be
+# unwound through the system libraries, so a suppression file cannot name them; mcsph's PETSc objects are checked
+# by -malloc_dump instead. UBSan halts on the first report, so any report fails the test.
+sanitize_suite() {
+  local sb="$build-sanitize"
+  cmake -S "$here" -B "$sb" -DCMAKE_BUILD_TYPE=Release -DMCSPH_SANITIZE=ON > "$sb.configure.log" 2>&1 || { cat "$sb.configure.log"; exit 1; }
+  cmake --build "$sb" -j "$(nproc)" --target mcsph_sanitize_targets
+  (cd "$sb" && ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ctest --output-on-failure -j "$(nproc)" -L sanitize)
+}
+
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 cmd="${1:-}"
 shift || true
@@ -39,8 +52,8 @@ case "$cmd" in
   test)
     install_missing
     build_mcsph
-    cd "$build"
-    exec ctest --output-on-failure -j "$(nproc)" "$@"
+    (cd "$build" && ctest --output-on-failure -j "$(nproc)" "$@")
+    if [ "${MCSPH_SANITIZE_RUN:-1}" != 0 ]; then sanitize_suite; fi
     ;;
   *)
     echo "usage: bash share/bootstrap.sh run|test [args]" >&2

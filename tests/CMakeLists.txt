@@ -2,10 +2,14 @@
 # tests/harness/petsc_test.py turns into CTest entries compared with PETSc's petscdiff.
 include(${CMAKE_SOURCE_DIR}/tests/harness/PetscTests.cmake)
 
-foreach(t kernel eos strength neighbours migrate)
+set(unit_targets)
+set(unit_tests)
+foreach(t kernel eos strength neighbours migrate artificial_stress)
   add_executable(test_${t} unit/test_${t}.cpp)
   target_link_libraries(test_${t} PRIVATE mcsph_core)
-  mcsph_add_petsc_tests(EXE test_${t} FILES unit/test_${t}.cpp LABELS unit TIMEOUT 120)
+  mcsph_add_petsc_tests(EXE test_${t} FILES unit/test_${t}.cpp LABELS unit TIMEOUT 120 TESTS_VARIABLE names)
+  list(APPEND unit_targets test_${t})
+  list(APPEND unit_tests ${names})
 endforeach()
 
 file(GLOB MCSPH_RUN_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/runs/*.test)
@@ -13,25 +17,56 @@ if(MCSPH_RUN_TESTS)
   mcsph_add_petsc_tests(EXE mcsph FILES ${MCSPH_RUN_TESTS} LABELS runs TIMEOUT 600)
 endif()
 
+# Full-resolution hard cases (README "Numerical stability"): minutes each, so registered only on request:
+#   cmake -DMCSPH_PERF_TESTS=ON <build> && ctest -L perf     (one at a time on a shared machine: -j1)
+option(MCSPH_PERF_TESTS "Register the full-resolution hard-case runs (label perf)" OFF)
+if(MCSPH_PERF_TESTS)
+  mcsph_add_petsc_tests(EXE mcsph FILES perf/hard_cases_full.test LABELS perf TIMEOUT 3600)
+endif()
+
 add_subdirectory(harness/selftest)
 
 add_test(NAME plot_scripts COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/share/scripts/selftest_plots.py)
 set_tests_properties(plot_scripts PROPERTIES SKIP_RETURN_CODE 77 LABELS scripts)
 
-# Bad input: a clear message and a non-zero exit.
+# Bad input: a clear message and a non-zero exit, never a crash. One test per row of cli/bad_input.table
+# ("name | regex | args"; see its header), so adding a case is adding a line.
 set(expect_error ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_error.sh)
-add_test(NAME cli_unknown_case COMMAND ${expect_error} "Unknown case 'nope'.*valid cases: low_velocity, high_velocity, plate_impact" $<TARGET_FILE:mcsph> -mcsph_case nope)
-add_test(NAME cli_unknown_material COMMAND ${expect_error} "Unknown material 'unobtainium'; valid materials: aluminium, copper, steel" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_target_material unobtainium)
-add_test(NAME cli_unused_option_strict COMMAND ${expect_error} "1 option\\(s\\) were not used \\(see above\\) and -mcsph_strict is set" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_dx 0.5e-3 -ts_max_steps 1 -mcsph_dxx 1e-3 -mcsph_strict)
-add_test(NAME cli_bad_cfl COMMAND ${expect_error} "-mcsph_cfl must lie in" $<TARGET_FILE:mcsph> -mcsph_cfl 3)
-add_test(NAME cli_negative_dx COMMAND ${expect_error} "-mcsph_dx must be positive" $<TARGET_FILE:mcsph> -mcsph_case low_velocity -mcsph_dx -1)
-add_test(NAME cli_bad_material_override COMMAND ${expect_error} "-mcsph_projectile_rho0 must be positive" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_projectile_rho0 -5)
-add_test(NAME cli_missing_material_file COMMAND ${expect_error} "Cannot open material table /nonexistent" $<TARGET_FILE:mcsph> -mcsph_material_file /nonexistent)
-add_test(NAME cli_bad_view COMMAND ${expect_error} "-mcsph_view_swarm takes hdf5:FILE" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_dx 0.5e-3 -ts_max_steps 1 -mcsph_view_swarm out.h5)
-add_test(NAME cli_gauges_without_gauges COMMAND ${expect_error} "defines no gauge points" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_dx 0.5e-3 -ts_max_steps 1 -mcsph_monitor_gauges)
-add_test(NAME cli_diverged_reason COMMAND ${expect_error} "TS diverged \\(DIVERGED_STEP_REJECTED\\): non-finite.*particle id [0-9]+ \\(x, y\\) = .* t = " $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_dx 0.2e-3 -ts_max_time 2e-6 -ts_dt 2e-7)
+set(bad_input_table ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.table)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${bad_input_table})
+# Semicolons and square brackets would upset CMake's list splitting: carry them as placeholders (a row itself may
+# not hold a semicolon, which would split its arguments).
+file(READ ${bad_input_table} bad_input_text)
+string(REPLACE ";" "<sc>" bad_input_text "${bad_input_text}")
+string(REPLACE "[" "<lb>" bad_input_text "${bad_input_text}")
+string(REPLACE "]" "<rb>" bad_input_text "${bad_input_text}")
+string(REPLACE "\n" ";" bad_input_rows "${bad_input_text}")
+set(bad_input_tests)
+foreach(row IN LISTS bad_input_rows)
+  string(REPLACE "<lb>" "[" row "${row}")
+  string(REPLACE "<rb>" "]" row "${row}")
+  if(row MATCHES "^[ \t]*(#|$)")
+    continue()
+  endif()
+  if(row MATCHES "<sc>")
+    message(FATAL_ERROR "${bad_input_table}: no semicolon in a row (write . in a regex): ${row}")
+  endif()
+  if(NOT row MATCHES "^([A-Za-z0-9_]+) \\| (.+) \\| (.+)$")
+    message(FATAL_ERROR "${bad_input_table}: expected 'name | regex | args', got: ${row}")
+  endif()
+  set(name cli_${CMAKE_MATCH_1})
+  string(STRIP "${CMAKE_MATCH_2}" regex)
+  separate_arguments(args UNIX_COMMAND "${CMAKE_MATCH_3}")
+  if(TEST ${name})
+    message(FATAL_ERROR "${bad_input_table}: duplicate row ${name}")
+  endif()
+  add_test(NAME ${name} COMMAND ${expect_error} "${regex}" $<TARGET_FILE:mcsph> ${args})
+  list(APPEND bad_input_tests ${name})
+endforeach()
+set_tests_properties(${bad_input_tests} PROPERTIES LABELS "cli;bad_input" TIMEOUT 30)
+
 add_test(NAME cli_help_lists_options COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/help_lists.sh $<TARGET_FILE:mcsph>)
-set_tests_properties(cli_unknown_case cli_unknown_material cli_unused_option_strict cli_bad_cfl cli_negative_dx cli_bad_material_override cli_missing_material_file cli_bad_view cli_gauges_without_gauges cli_diverged_reason cli_help_lists_options PROPERTIES LABELS cli)
+set_tests_properties(cli_help_lists_options PROPERTIES LABELS cli)
 
 add_test(NAME output_hdf5_xdmf COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_output.py $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/output_check)
 set_tests_properties(output_hdf5_xdmf PROPERTIES SKIP_RETURN_CODE 77 LABELS cli)
@@ -39,7 +74,7 @@ set_tests_properties(output_hdf5_xdmf PROPERTIES SKIP_RETURN_CODE 77 LABELS cli)
 add_test(NAME lint_clang_format COMMAND ${CMAKE_SOURCE_DIR}/tests/harness/lint.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(lint_clang_format PROPERTIES SKIP_RETURN_CODE 77 LABELS lint)
 
-# An output path that cannot be written is caught at set-up, before any step (not after hours of running).
-add_test(NAME cli_unwritable_metrics_path COMMAND ${expect_error} "Cannot open PetscViewer file: /nonexistent_dir/m.txt" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_metrics_view ascii:/nonexistent_dir/m.txt)
-add_test(NAME cli_unwritable_output_path COMMAND ${expect_error} "Cannot write the -mcsph_view_swarm file /nonexistent_dir/o.h5: No such file or directory" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_view_swarm hdf5:/nonexistent_dir/o.h5)
-set_tests_properties(cli_unwritable_metrics_path cli_unwritable_output_path PROPERTIES LABELS cli TIMEOUT 20)
+# The sanitizer run (share/bootstrap.sh test builds a second tree with -DMCSPH_SANITIZE=ON and runs ctest -L sanitize
+# there): the unit tests, one short end-to-end run and the bad-input table, which exercises the error paths.
+add_custom_target(mcsph_sanitize_targets DEPENDS mcsph ${unit_targets})
+set_property(TEST ${unit_tests} high_velocity_coarse ${bad_input_tests} APPEND PROPERTY LABELS sanitize)

@@ -1,6 +1,7 @@
 #pragma once
 // Monitors and measurements: the conservation and gauge monitors (-mcsph_monitor_*), the case metrics reported at
 // the end of a run (-mcsph_metrics_view) and their optional checks against stated bounds (-mcsph_metrics_expect).
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -12,9 +13,12 @@ typedef std::vector<std::pair<std::string, PetscReal>> MetricList;
 
 // Case-specific measurements, observed after every step and reported at the end.
 struct Metrics {
-  virtual ~Metrics()                                                   = default;
-  virtual PetscErrorCode Observe(Sim sim, PetscReal t)                 = 0;
-  virtual PetscErrorCode Report(Sim sim, PetscReal t, MetricList &out) = 0;
+  virtual ~Metrics()                                                            = default;
+  virtual PetscErrorCode          Observe(Sim sim, PetscReal t)                 = 0;
+  virtual PetscErrorCode          Report(Sim sim, PetscReal t, MetricList &out) = 0;
+  // Overshoot of the stress behind the front over the post-shock plateau, (peak - plateau)/plateau, for a case with
+  // a plateau (plate_impact), from the last observed state; NaN otherwise or before a plateau has formed.
+  [[nodiscard]] virtual PetscReal PlateauOvershoot() const { return NAN; }
 };
 PetscErrorCode MetricsCreate(Sim sim, const Scene &scene, Metrics **m);
 PetscErrorCode MetricsDestroy(Metrics **m);
@@ -26,13 +30,24 @@ struct PointSample {
 };
 PetscErrorCode SampleAtPoint(Sim sim, Vec2 x, PetscInt body, PointSample *s);
 
-// Stability diagnostics of the current state: smallest pair distance over the local spacing dx_ij = h_ij / hdx
-// (clumping), fraction of particles with fewer than a quarter of full_neighbours interacting neighbours (numerical
-// fracture; full_neighbours <= 0 is set from this call, the initial lattice), largest rho/rho0. Collective.
+// Stability diagnostics of the current state (README "Numerical stability"): smallest pair distance over the local
+// spacing dx_ij = h_ij / hdx (clumping), fraction of particles with fewer than low_fraction * full_neighbours
+// interacting neighbours (numerical fracture; full_neighbours <= 0 is set from this call, the initial lattice),
+// largest rho/rho0 (over-compression), the energy error (E - E0)/E0, the particles that left the domain, and the
+// overshoot of sigma_xx behind the front over its post-shock plateau where the case has one (else NaN).
+// Collective.
 struct StabilitySample {
-  PetscReal min_pair_distance_rel, low_neighbour_fraction, max_density_ratio;
+  PetscReal min_pair_distance_rel, low_neighbour_fraction, max_density_ratio, energy_error_rel, overshoot_rel;
+  PetscInt  escaped;
 };
-PetscErrorCode StabilityEvaluate(Sim sim, PetscInt *full_neighbours, StabilitySample *s);
+PetscErrorCode                       StabilityEvaluate(Sim sim, PetscReal low_fraction, PetscInt *full_neighbours, StabilitySample *s);
+// Folds s into the run's extremes: smallest pair distance, largest fraction, ratio, overshoot and escaped count, and
+// the energy error of largest magnitude (signed). A NaN overshoot (no plateau yet) leaves the extreme unchanged.
+void                                 StabilityAccumulate(StabilitySample &worst, const StabilitySample &s);
+[[nodiscard]] inline StabilitySample StabilityWorstInit()
+{
+  return {PETSC_MAX_REAL, 0.0, 0.0, 0.0, NAN, 0};
+}
 
 PetscErrorCode MonitorsSetFromOptions(Sim sim, TS ts);
 PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal wall);

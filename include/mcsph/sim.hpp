@@ -23,15 +23,17 @@ struct Body {
 };
 
 struct Scheme {
-  PetscReal         hdx                = 1.3;  // h = hdx * spacing (README "Choice of h")
-  PetscReal         cfl                = 0.05; // dt = cfl * min h / (c + |v|) (README "Energy and the time step")
-  PetscReal         skin               = 0.2;  // pair-list skin, in units of the largest h
-  strength::Limiter limiter            = strength::Limiter::RadialReturn;
-  KernelType        kernel             = KernelType::CubicSpline; // -mcsph_kernel
-  EnergyVelocity    energy_velocity    = EnergyVelocity::New;
-  PetscBool         predicted_geometry = PETSC_TRUE; // Eq. 24-25.1 evaluated on r* of Eq. 23.3
-  PetscBool         keep_szz           = PETSC_TRUE;
-  PetscBool         strength           = PETSC_TRUE;
+  PetscReal         hdx                 = 1.3;  // h = hdx * spacing (README "Choice of h")
+  PetscReal         cfl                 = 0.05; // dt = cfl * min h / (c + |v|) (README "Energy and the time step")
+  PetscReal         skin                = 0.2;  // pair-list skin, in units of the largest h
+  strength::Limiter limiter             = strength::Limiter::RadialReturn;
+  KernelType        kernel              = KernelType::CubicSpline; // -mcsph_kernel
+  EnergyVelocity    energy_velocity     = EnergyVelocity::New;
+  PetscBool         predicted_geometry  = PETSC_TRUE; // Eq. 24-25.1 evaluated on r* of Eq. 23.3
+  PetscBool         keep_szz            = PETSC_TRUE;
+  PetscBool         strength            = PETSC_TRUE;
+  PetscReal         artificial_stress   = 0.0; // eps of Gray et al. (2001); 0: off (README "Numerical stability")
+  PetscReal         artificial_stress_n = 4.0; // exponent n of f_ij^n
   Vec2              g{0.0, 0.0};
 };
 
@@ -47,6 +49,7 @@ struct Scratch {
   std::vector<PetscReal> pr;     // p / rho^2
   std::vector<Stress>    Sr_n;   // S / rho^2 of the deviatoric force, kept for the energy equation
   std::vector<PetscReal> rate;   // max(|a|/h, (div v)^2) of the last step, for the next step's limit
+  std::vector<Stress>    R;      // artificial stress of each particle (when -mcsph_artificial_stress > 0)
 };
 
 struct Metrics;  // case-specific measurements (monitor.hpp)

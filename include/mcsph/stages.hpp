@@ -5,6 +5,7 @@
 
 namespace mcsph {
 PetscErrorCode StageBodyForce(Sim sim, PetscReal dt);          // Eq. 22: v* = v(t - dt) + g dt
+PetscErrorCode StageArtificialStress(Sim sim, PetscReal dt);   // not MCSPH: Monaghan 2000 / Gray et al. 2001, off by default
 PetscErrorCode StageDeviatoric(Sim sim, PetscReal dt);         // Eq. 23: v** = v* + (1/rho) div S dt, r* = r + v** dt
 PetscErrorCode StageContinuity(Sim sim, PetscReal dt);         // Eq. 24: rho* = rho - rho div v** dt
 PetscErrorCode StageEOS(Sim sim);                              // Eqs. 30-32: P = P(rho*, e)

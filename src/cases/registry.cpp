@@ -113,7 +113,7 @@ PetscErrorCode ImpactSetFromOptions(Sim sim, const char casename[], Impact *imp)
   PetscOptionsEnd();
   PetscCheck(imp->v > 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_velocity must be positive, got %g", (double)imp->v);
   PetscCheck(imp->dx > 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_dx must be positive, got %g", (double)imp->dx);
-  PetscCheck(imp->gap >= 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_gap must be non-negative, got %g", (double)imp->gap);
+  PetscCheck(imp->gap >= 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_gap must be non-negative (a negative gap makes the bodies overlap), got %g", (double)imp->gap);
   PetscFunctionReturn(0);
 }
 

@@ -2,7 +2,7 @@
 
 namespace mcsph {
 PetscClassId  MCSPH_CLASSID;
-PetscLogEvent MCSPH_Neighbours, MCSPH_Geometry, MCSPH_BodyForce, MCSPH_Deviatoric, MCSPH_Continuity, MCSPH_EOS, MCSPH_PressureCorrection, MCSPH_PositionUpdate, MCSPH_Energy, MCSPH_Jaumann, MCSPH_Plasticity, MCSPH_Migrate, MCSPH_StableStep, MCSPH_FiniteCheck, MCSPH_Monitor, MCSPH_Output;
+PetscLogEvent MCSPH_Neighbours, MCSPH_Geometry, MCSPH_BodyForce, MCSPH_Deviatoric, MCSPH_Continuity, MCSPH_EOS, MCSPH_PressureCorrection, MCSPH_PositionUpdate, MCSPH_Energy, MCSPH_Jaumann, MCSPH_Plasticity, MCSPH_Migrate, MCSPH_StableStep, MCSPH_FiniteCheck, MCSPH_Monitor, MCSPH_Output, MCSPH_ArtificialStress;
 
 PetscErrorCode LogRegisterAll()
 {
@@ -14,6 +14,7 @@ PetscErrorCode LogRegisterAll()
   PetscCall(PetscLogEventRegister("MCSPHNeighbours", MCSPH_CLASSID, &MCSPH_Neighbours));
   PetscCall(PetscLogEventRegister("MCSPHGeometry", MCSPH_CLASSID, &MCSPH_Geometry));
   PetscCall(PetscLogEventRegister("MCSPHBodyForce", MCSPH_CLASSID, &MCSPH_BodyForce));
+  PetscCall(PetscLogEventRegister("MCSPHArtStress", MCSPH_CLASSID, &MCSPH_ArtificialStress));
   PetscCall(PetscLogEventRegister("MCSPHDeviatoric", MCSPH_CLASSID, &MCSPH_Deviatoric));
   PetscCall(PetscLogEventRegister("MCSPHContinuity", MCSPH_CLASSID, &MCSPH_Continuity));
   PetscCall(PetscLogEventRegister("MCSPHEOS", MCSPH_CLASSID, &MCSPH_EOS));

@@ -58,12 +58,16 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   PetscCall(PetscOptionsBool("-mcsph_predicted_geometry", "Evaluate continuity and pressure correction on r* of Eq. 23.3 (else on r(t - dt))", "SimSetFromOptions", sim->scheme.predicted_geometry, &sim->scheme.predicted_geometry, NULL));
   PetscCall(PetscOptionsBool("-mcsph_plane_strain_szz", "Track S_zz (plane strain); false is the paper's 2D J2 without S_zz", "SimSetFromOptions", sim->scheme.keep_szz, &sim->scheme.keep_szz, NULL));
   PetscCall(PetscOptionsBool("-mcsph_strength", "Deviatoric strength (Eqs. 23, 27-29, 33-35)", "SimSetFromOptions", sim->scheme.strength, &sim->scheme.strength, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_artificial_stress", "Artificial stress eps against the tensile instability (Monaghan 2000, Gray et al. 2001; not MCSPH): 0 off, 0.3 typical", "SimSetFromOptions", sim->scheme.artificial_stress, &sim->scheme.artificial_stress, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_artificial_stress_exponent", "Exponent n of the artificial stress factor (W(r)/W(dx))^n", "SimSetFromOptions", sim->scheme.artificial_stress_n, &sim->scheme.artificial_stress_n, NULL));
   PetscCall(PetscOptionsRealArray("-mcsph_gravity", "Body force g (gx,gy) in m/s^2 (Eq. 22)", "SimSetFromOptions", g, &ng, NULL));
   PetscCall(PetscOptionsBool("-mcsph_strict", "Error on any option nobody used (tests pass it)", "SimSetFromOptions", sim->strict, &sim->strict, NULL));
   PetscOptionsEnd();
   PetscCheck(sim->scheme.hdx >= 1.0 && sim->scheme.hdx <= 2.5, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_hdx must lie in [1, 2.5], got %g", (double)sim->scheme.hdx);
   PetscCheck(sim->scheme.cfl > 0.0 && sim->scheme.cfl <= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_cfl must lie in (0, 1], got %g", (double)sim->scheme.cfl);
   PetscCheck(sim->scheme.skin >= 0.0 && sim->scheme.skin <= 2.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_skin must lie in [0, 2], got %g", (double)sim->scheme.skin);
+  PetscCheck(sim->scheme.artificial_stress >= 0.0 && sim->scheme.artificial_stress <= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_artificial_stress must lie in [0, 1], got %g", (double)sim->scheme.artificial_stress);
+  PetscCheck(sim->scheme.artificial_stress_n >= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_artificial_stress_exponent must be at least 1, got %g", (double)sim->scheme.artificial_stress_n);
   sim->scheme.limiter = (strength::Limiter)lim;
   sim->scheme.kernel  = (KernelType)kt;
   sim->geom_n.kernel = sim->geom_star.kernel = sim->scheme.kernel;
@@ -107,6 +111,7 @@ PetscErrorCode SimSetUp(Sim sim)
   const PetscReal cmin = (kernel::kSupport + sim->scheme.skin) * hmax;
   PetscReal       tmax = sim->t_end;
   PetscCall(PetscOptionsGetReal(NULL, NULL, "-ts_max_time", &tmax, NULL));
+  PetscCheck(tmax > 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_max_time (the end time after first contact) must be positive, got %g", (double)tmax);
   const PetscReal margin = 1.5 * vmax * (tmax + sim->t_contact) + 2.0 * cmin;
   for (int d = 0; d < 2; d++) {
     dom.periodic[d] = scene.periodic[d];

@@ -197,6 +197,7 @@ struct PlateImpactMetrics final : Metrics {
   PetscReal              dx = 0, h = 0, hel = 0, t_end = 0, v0 = 0;
   std::vector<PetscReal> t_s, xe_s, xp_s;
   std::vector<PetscReal> sig, xc, rho, u; // last profile
+  PetscReal              t_last = 0;      // time of the last profile
 
   PetscErrorCode Profile(Sim sim)
   {
@@ -260,6 +261,7 @@ struct PlateImpactMetrics final : Metrics {
     PetscFunctionBeginUser;
     if (t <= 0.0) PetscFunctionReturn(0);
     PetscCall(Profile(sim));
+    t_last             = t;
     const PetscReal xe = Front(0.5 * hel), xp = Front(2.0 * hel);
     // Stop sampling the fronts once the precursor is within 4 columns of the free end (reflection).
     if (std::isfinite(xe) && std::isfinite(xp) && xe < xc[ncol - 1] - 4 * dx) {
@@ -285,9 +287,14 @@ struct PlateImpactMetrics final : Metrics {
     return (k * stx - st * sx) / (k * stt - st * st);
   }
 
-  PetscErrorCode Report(Sim, PetscReal, MetricList &out) override
+  // Means over the elastic and plastic windows of the last profile (README "Metrics") and the largest stress
+  // behind the plastic front, whose excess over the plastic plateau is the overshoot (ringing behind the shock).
+  struct Plateaus {
+    PetscReal elastic = NAN, plastic = NAN, rho = NAN, u = NAN, overshoot = NAN;
+  };
+  [[nodiscard]] Plateaus Measure() const
   {
-    PetscFunctionBeginUser;
+    Plateaus        r;
     const PetscReal xe = Front(0.5 * hel), xp = Front(2.0 * hel), xi = xc[0];
     PetscReal       se = 0, ke = 0, sp = 0, rp = 0, up = 0, kp = 0, peak = PETSC_MIN_REAL;
     for (PetscInt c = 0; c < ncol; c++) {
@@ -303,13 +310,31 @@ struct PlateImpactMetrics final : Metrics {
       }
       if (xc[c] > xi + 0.3 * (xp - xi) && xc[c] < xe) peak = std::max(peak, sig[c]);
     }
+    if (ke > 0) r.elastic = se / ke;
+    if (kp > 0) {
+      r.plastic   = sp / kp;
+      r.rho       = rp / kp;
+      r.u         = up / kp;
+      r.overshoot = peak / r.plastic - 1.0;
+    }
+    return r;
+  }
+
+  // Reported once the plateau has formed: from 0.4 t_end, the window of the speed fit.
+  [[nodiscard]] PetscReal PlateauOvershoot() const override { return sig.empty() || t_last < 0.4 * t_end ? NAN : Measure().overshoot; }
+
+  PetscErrorCode Report(Sim sim, PetscReal, MetricList &out) override
+  {
+    PetscFunctionBeginUser;
+    if (sig.empty()) PetscCall(Profile(sim)); // a run that took no step after contact
+    const Plateaus m = Measure();
     out.push_back({"elastic_speed_m_s", Speed(xe_s)});
-    out.push_back({"elastic_sigma_xx_GPa", ke > 0 ? se / ke * 1e-9 : NAN});
+    out.push_back({"elastic_sigma_xx_GPa", m.elastic * 1e-9});
     out.push_back({"plastic_speed_m_s", Speed(xp_s)});
-    out.push_back({"plastic_sigma_xx_GPa", kp > 0 ? sp / kp * 1e-9 : NAN});
-    out.push_back({"plastic_rho_kg_m3", kp > 0 ? rp / kp : NAN});
-    out.push_back({"plastic_u_m_s", kp > 0 ? up / kp : NAN});
-    out.push_back({"overshoot_rel", kp > 0 ? peak / (sp / kp) - 1.0 : NAN});
+    out.push_back({"plastic_sigma_xx_GPa", m.plastic * 1e-9});
+    out.push_back({"plastic_rho_kg_m3", m.rho});
+    out.push_back({"plastic_u_m_s", m.u});
+    out.push_back({"overshoot_rel", m.overshoot});
     PetscFunctionReturn(0);
   }
 };

@@ -14,13 +14,15 @@ struct Monitors {
   PetscViewer       cons = nullptr, gauges = nullptr, stability = nullptr, metrics = nullptr;
   PetscViewerFormat cons_fmt, gauges_fmt, stability_fmt;
   PetscInt          interval = 1, stability_interval = 10, full_neighbours = 0;
-  StabilitySample   worst{PETSC_MAX_REAL, 0.0, 0.0}; // extremes over the run
-  SwarmWriter      *writer = nullptr;
-  PetscReal         t_prev = 0.0;
-  PetscBool         first  = PETSC_TRUE;
+  PetscReal         low_fraction     = 0.25;                 // -mcsph_stability_neighbour_fraction
+  PetscReal         max_energy_error = 0.5;                  // -mcsph_stability_max_energy_error
+  StabilitySample   worst            = StabilityWorstInit(); // extremes over the run
+  SwarmWriter      *writer           = nullptr;
+  PetscReal         t_prev           = 0.0;
+  PetscBool         first            = PETSC_TRUE;
 };
 
-static PetscErrorCode MonitorDriver(TS ts, PetscInt step, PetscReal t, Vec, void *ctx)
+static PetscErrorCode MonitorDriver(TS, PetscInt step, PetscReal t, Vec, void *ctx)
 {
   Sim       sim = (Sim)ctx;
   Monitors *mon = sim->monitors;
@@ -48,23 +50,24 @@ static PetscErrorCode MonitorDriver(TS ts, PetscInt step, PetscReal t, Vec, void
   }
   if (step % mon->stability_interval == 0) {
     StabilitySample st;
-    PetscCall(StabilityEvaluate(sim, &mon->full_neighbours, &st));
-    mon->worst.min_pair_distance_rel  = std::min(mon->worst.min_pair_distance_rel, st.min_pair_distance_rel);
-    mon->worst.low_neighbour_fraction = std::max(mon->worst.low_neighbour_fraction, st.low_neighbour_fraction);
-    mon->worst.max_density_ratio      = std::max(mon->worst.max_density_ratio, st.max_density_ratio);
+    PetscCall(StabilityEvaluate(sim, mon->low_fraction, &mon->full_neighbours, &st));
+    StabilityAccumulate(mon->worst, st);
+    // A run that has lost half its energy is no longer a simulation (the step can shrink towards zero there
+    // instead of producing a non-finite value): end it with a diverged reason, as for a non-finite value.
+    if (mon->max_energy_error > 0.0 && !(std::abs(st.energy_error_rel) <= mon->max_energy_error)) {
+      PetscCall(PetscSNPrintf(sim->diverged_msg, sizeof(sim->diverged_msg), "energy error %g exceeds -mcsph_stability_max_energy_error %g at step %" PetscInt_FMT ", t = %g s (smallest pair distance %g dx, max rho/rho0 %g)", (double)st.energy_error_rel,
+                              (double)mon->max_energy_error, step, (double)t, (double)st.min_pair_distance_rel, (double)st.max_density_ratio));
+    }
     if (mon->stability) {
-      Totals tot;
-      PetscCall(SimComputeTotals(sim, &tot));
-      if (mon->first) PetscCall(PetscViewerASCIIPrintf(mon->stability, "# step t_us min_pair_distance_rel low_neighbour_fraction max_density_ratio energy_error_rel escaped\n"));
-      PetscCall(PetscViewerASCIIPrintf(mon->stability, "%6" PetscInt_FMT " %12.6f %.6f %.6f %.6f %.6e %" PetscInt_FMT "\n", step, (double)(t * 1e6), (double)st.min_pair_distance_rel, (double)st.low_neighbour_fraction, (double)st.max_density_ratio,
-                                       (double)((tot.total - sim->E0) / sim->E0), sim->counters.escaped));
+      if (mon->first) PetscCall(PetscViewerASCIIPrintf(mon->stability, "# step t_us min_pair_distance_rel low_neighbour_fraction max_density_ratio energy_error_rel escaped overshoot_rel\n"));
+      PetscCall(PetscViewerASCIIPrintf(mon->stability, "%6" PetscInt_FMT " %12.6f %.6f %.6f %.6f %.6e %" PetscInt_FMT " %.4f\n", step, (double)(t * 1e6), (double)st.min_pair_distance_rel, (double)st.low_neighbour_fraction, (double)st.max_density_ratio,
+                                       (double)st.energy_error_rel, st.escaped, (double)st.overshoot_rel));
     }
   }
   if (mon->writer && mon->writer->interval > 0 && step % mon->writer->interval == 0) PetscCall(SwarmWriterWrite(sim, mon->writer, step, t));
   mon->t_prev = t;
   mon->first  = PETSC_FALSE;
   PetscCall(PetscLogEventEnd(MCSPH_Monitor, 0, 0, 0, 0));
-  (void)ts;
   PetscFunctionReturn(0);
 }
 
@@ -83,6 +86,8 @@ PetscErrorCode MonitorsSetFromOptions(Sim sim, TS ts)
   PetscCall(PetscOptionsViewer("-mcsph_metrics_view", "Metrics as 'name value' lines [ascii:FILE]", "MetricsFinish", &mon->metrics, NULL, NULL));
   PetscCall(PetscOptionsViewer("-mcsph_monitor_stability", "Stability diagnostics: smallest pair distance / dx, low-neighbour fraction, max rho/rho0, energy error, escaped particles", "MonitorsSetFromOptions", &mon->stability, &mon->stability_fmt, NULL));
   PetscCall(PetscOptionsInt("-mcsph_stability_interval", "Steps between stability evaluations (their extremes go to the metrics)", "MonitorsSetFromOptions", mon->stability_interval, &mon->stability_interval, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_stability_max_energy_error", "End the run (diverged) when |energy error| exceeds this at a stability evaluation (0: never)", "MonitorsSetFromOptions", mon->max_energy_error, &mon->max_energy_error, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_stability_neighbour_fraction", "A particle with fewer neighbours than this fraction of a full interior neighbourhood counts as fractured", "MonitorsSetFromOptions", mon->low_fraction, &mon->low_fraction, NULL));
   PetscCall(PetscOptionsViewer("-mcsph_monitor_gauges", "Gauge histories of p, rho, v_x, sigma_xx (low_velocity)", "MonitorsSetFromOptions", &mon->gauges, &mon->gauges_fmt, NULL));
   PetscCall(PetscOptionsInt("-mcsph_monitor_interval", "Steps between rows of the conservation and gauge tables", "MonitorsSetFromOptions", mon->interval, &mon->interval, NULL));
   PetscCall(PetscOptionsString("-mcsph_view_swarm", "Particle output hdf5:FILE (all fields, XDMF beside it)", "MonitorsSetFromOptions", path, path, sizeof(path), &set));
@@ -93,6 +98,8 @@ PetscErrorCode MonitorsSetFromOptions(Sim sim, TS ts)
   PetscCheck(!mon->gauges || !sim->gauges.empty(), sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_monitor_gauges: case %s defines no gauge points (low_velocity does)", sim->case_name.c_str());
   PetscCheck(mon->interval > 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_monitor_interval must be positive");
   PetscCheck(mon->stability_interval > 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_stability_interval must be positive");
+  PetscCheck(mon->max_energy_error >= 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_stability_max_energy_error must be non-negative, got %g", (double)mon->max_energy_error);
+  PetscCheck(mon->low_fraction > 0.0 && mon->low_fraction < 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_stability_neighbour_fraction must lie in (0, 1), got %g", (double)mon->low_fraction);
   PetscCheck(view_interval >= 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_view_interval must be non-negative");
   if (set) {
     const char *file = path;
@@ -157,11 +164,15 @@ PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal wall)
   ml.push_back({"energy_error_rel", (tot.total - sim->E0) / sim->E0});
   ml.push_back({"escaped_particles", (PetscReal)sim->counters.escaped});
   {
+    // The extremes over the run, the final state included (README "Numerical stability").
     StabilitySample st;
-    PetscCall(StabilityEvaluate(sim, &mon->full_neighbours, &st));
-    ml.push_back({"min_pair_distance_rel", std::min(mon->worst.min_pair_distance_rel, st.min_pair_distance_rel)});
-    ml.push_back({"low_neighbour_fraction_max", std::max(mon->worst.low_neighbour_fraction, st.low_neighbour_fraction)});
-    ml.push_back({"max_density_ratio", std::max(mon->worst.max_density_ratio, st.max_density_ratio)});
+    PetscCall(StabilityEvaluate(sim, mon->low_fraction, &mon->full_neighbours, &st));
+    StabilityAccumulate(mon->worst, st);
+    ml.push_back({"min_pair_distance_rel", mon->worst.min_pair_distance_rel});
+    ml.push_back({"low_neighbour_fraction_max", mon->worst.low_neighbour_fraction});
+    ml.push_back({"max_density_ratio", mon->worst.max_density_ratio});
+    ml.push_back({"energy_error_rel_worst", mon->worst.energy_error_rel});
+    if (std::isfinite(mon->worst.overshoot_rel)) ml.push_back({"overshoot_rel_max", mon->worst.overshoot_rel});
   }
   PetscCall(sim->metrics->Report(sim, t, ml));
   PetscCall(PetscPrintf(sim->comm, "mcsph metrics (%s):\n", sim->case_name.c_str()));

@@ -1,6 +1,7 @@
-// Stability diagnostics (README "Stability diagnostics"): clumping (the smallest pair distance over the local
-// spacing), numerical fracture (the fraction of particles whose neighbour count fell below a quarter of a full
-// interior neighbourhood), over-compression (the largest rho/rho0), from the current positions.
+// Stability diagnostics (README "Numerical stability"): clumping (the smallest pair distance over the local
+// spacing), numerical fracture (the fraction of particles whose neighbour count fell below a fraction, by default a
+// quarter, of a full interior neighbourhood), over-compression (the largest rho/rho0), from the current positions;
+// the energy error, the escaped particles and the case's plateau overshoot from the books and the case metrics.
 #include <algorithm>
 #include <cmath>
 #include "mcsph/monitor.hpp"
@@ -8,7 +9,7 @@
 #include "mcsph/kernels/cubic_spline.hpp"
 
 namespace mcsph {
-PetscErrorCode StabilityEvaluate(Sim sim, PetscInt *full_neighbours, StabilitySample *s)
+PetscErrorCode StabilityEvaluate(Sim sim, PetscReal low_fraction, PetscInt *full_neighbours, StabilitySample *s)
 {
   PetscInt              n;
   Field<Vec2>           x;
@@ -44,7 +45,7 @@ PetscErrorCode StabilityEvaluate(Sim sim, PetscInt *full_neighbours, StabilitySa
   // The first evaluation (the initial lattice) fixes the full interior neighbourhood.
   if (*full_neighbours <= 0) *full_neighbours = gred[0];
   for (PetscInt i = 0; i < n; i++)
-    if (4 * count[i] < *full_neighbours) low++;
+    if (count[i] < low_fraction * *full_neighbours) low++;
   PetscCall(body.Restore());
   PetscCall(rho.Restore());
   PetscCall(h.Restore());
@@ -57,6 +58,21 @@ PetscErrorCode StabilityEvaluate(Sim sim, PetscInt *full_neighbours, StabilitySa
   s->min_pair_distance_rel  = glob[0] < PETSC_MAX_REAL ? std::sqrt(glob[0]) : NAN;
   s->low_neighbour_fraction = gred[1] ? (PetscReal)gred[0] / gred[1] : 0.0;
   s->max_density_ratio      = glob[1];
+  Totals tot;
+  PetscCall(SimComputeTotals(sim, &tot));
+  s->energy_error_rel = (tot.total - sim->E0) / sim->E0;
+  s->escaped          = sim->counters.escaped;
+  s->overshoot_rel    = sim->metrics ? sim->metrics->PlateauOvershoot() : NAN;
   PetscFunctionReturn(0);
+}
+
+void StabilityAccumulate(StabilitySample &w, const StabilitySample &s)
+{
+  w.min_pair_distance_rel  = std::min(w.min_pair_distance_rel, s.min_pair_distance_rel);
+  w.low_neighbour_fraction = std::max(w.low_neighbour_fraction, s.low_neighbour_fraction);
+  w.max_density_ratio      = std::max(w.max_density_ratio, s.max_density_ratio);
+  if (std::abs(s.energy_error_rel) > std::abs(w.energy_error_rel)) w.energy_error_rel = s.energy_error_rel;
+  if (std::isfinite(s.overshoot_rel) && !(w.overshoot_rel >= s.overshoot_rel)) w.overshoot_rel = s.overshoot_rel;
+  w.escaped = std::max(w.escaped, s.escaped);
 }
 } // namespace mcsph

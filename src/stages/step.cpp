@@ -46,6 +46,12 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
   Scratch  &s = sim->scratch;
 
   PetscFunctionBeginUser;
+  // A monitor that found the run diverged (the stability bound on the energy error) leaves its message here: end the
+  // solve as for a non-finite value, before the step (TSSolve resets a reason set from a monitor).
+  if (sim->diverged_msg[0]) {
+    *ok = PETSC_FALSE;
+    PetscFunctionReturn(0);
+  }
   PetscCall(SwarmGetLocalSize(sim, &n));
   s.acc.resize(n);
   s.divv.resize(n);
@@ -56,6 +62,7 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
   s.vol.resize(n);
   s.pr.resize(n);
   s.Sr_n.resize(n);
+  if (sim->scheme.artificial_stress > 0.0) s.R.resize(n);
   {
     Field<Vec2>      x, v, vp;
     Field<PetscReal> h, rho;
@@ -80,6 +87,7 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
     PetscCall(x.Restore());
   }
   PetscCall(StageBodyForce(sim, dt));
+  PetscCall(StageArtificialStress(sim, dt));
   PetscCall(StageDeviatoric(sim, dt));
   if (sim->scheme.predicted_geometry) {
     Field<Vec2>      xs;

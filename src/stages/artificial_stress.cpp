@@ -1,0 +1,59 @@
+// Artificial stress (Monaghan 2000; Gray, Monaghan & Swift 2001), a remedy for the tensile instability that plain
+// MCSPH does not have (README "Numerical stability"). Off by default (-mcsph_artificial_stress 0). When on, it runs
+// between the body force (Eq. 22) and the deviatoric step (Eq. 23) and adds its acceleration to v*, from the stress
+// state and the geometry at the start of the step; pairwise antisymmetric, so linear momentum stays exact. Its work
+// is not in the energy equation: the energy error shows what it costs.
+#include <cmath>
+#include "mcsph/stages.hpp"
+#include "mcsph/swarm.hpp"
+#include "mcsph/log.hpp"
+#include "mcsph/stages/artificial_stress.hpp"
+#include "mcsph/stages/pair_terms.hpp"
+
+namespace mcsph {
+PetscErrorCode StageArtificialStress(Sim sim, PetscReal dt)
+{
+  PetscInt             n;
+  Field<Vec2>          x, vs;
+  Field<PetscReal>     m, rho, p, h;
+  Field<Stress>        S;
+  std::vector<Vec2>   &acc = sim->scratch.acc;
+  std::vector<Stress> &R   = sim->scratch.R;
+  const PairGeometry  &g   = sim->geom_n;
+  const PetscReal      eps = sim->scheme.artificial_stress, nexp = sim->scheme.artificial_stress_n, hdx = sim->scheme.hdx;
+
+  PetscFunctionBeginUser;
+  if (eps <= 0.0) PetscFunctionReturn(0);
+  PetscCall(PetscLogEventBegin(MCSPH_ArtificialStress, 0, 0, 0, 0));
+  PetscCall(SwarmGetLocalSize(sim, &n));
+  PetscCall(x.Get(sim->swarm, field::x));
+  PetscCall(vs.Get(sim->swarm, field::v_star));
+  PetscCall(m.Get(sim->swarm, field::m));
+  PetscCall(rho.Get(sim->swarm, field::rho));
+  PetscCall(p.Get(sim->swarm, field::p));
+  PetscCall(h.Get(sim->swarm, field::h));
+  PetscCall(S.Get(sim->swarm, field::S));
+  for (PetscInt i = 0; i < n; i++) R[i] = pair::ArtificialStress(S[i], p[i], rho[i], eps);
+  std::fill(acc.begin(), acc.begin() + n, Vec2{0.0, 0.0});
+  for (size_t k = 0; k < g.i.size(); k++) {
+    const PetscInt i = g.i[k], j = g.j[k];
+    const Stress  &Ri = R[i], &Rj = R[j];
+    if (Ri.xx == 0.0 && Ri.xy == 0.0 && Ri.yy == 0.0 && Rj.xx == 0.0 && Rj.xy == 0.0 && Rj.yy == 0.0) continue;
+    const PetscReal hij = 0.5 * (h[i] + h[j]), r = std::sqrt(Norm2(sim->domain.Separation(x[i], x[j])));
+    const PetscReal f = pair::ArtificialStressFactor(KernelW(sim->scheme.kernel, r, hij), KernelW(sim->scheme.kernel, hij / hdx, hij), nexp);
+    const Vec2      b = f * pair::StressBracket(Ri, Rj, g.gradW[k]);
+    acc[i]            = acc[i] + m[j] * b;
+    acc[j]            = acc[j] - m[i] * b;
+  }
+  for (PetscInt i = 0; i < n; i++) vs[i] = vs[i] + dt * acc[i];
+  PetscCall(S.Restore());
+  PetscCall(h.Restore());
+  PetscCall(p.Restore());
+  PetscCall(rho.Restore());
+  PetscCall(m.Restore());
+  PetscCall(vs.Restore());
+  PetscCall(x.Restore());
+  PetscCall(PetscLogEventEnd(MCSPH_ArtificialStress, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+} // namespace mcsph

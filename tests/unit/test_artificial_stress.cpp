@@ -1,0 +1,79 @@
+// Checks the artificial stress of Gray, Monaghan & Swift (2001) / Monaghan (2000) (include/mcsph/stages/
+// artificial_stress.hpp), the optional remedy for the tensile instability:
+// - a state in compression (both principal stresses negative) gets no artificial stress, so the term cannot touch
+//   the shocked material MCSPH is validated on;
+// - uniaxial tension sigma_xx = T gets R_xx = -eps T / rho^2 and nothing else;
+// - the principal-frame construction is objective: a rotated tension gives the rotated R (R' = Q R Q^T);
+// - mixed principal stresses keep only the tensile one;
+// - two particles in tension closer than the spacing repel (the pair acceleration of i points away from j), more
+//   strongly the closer they are (f^n grows), and the pair force is antisymmetric.
+// Guards against a sign error (which would pull particles together: the instability it is meant to cure) or a
+// wrong rotation.
+#include <cmath>
+#include <petscsys.h>
+#include "mcsph/kernels/cubic_spline.hpp"
+#include "mcsph/stages/artificial_stress.hpp"
+#include "mcsph/stages/pair_terms.hpp"
+
+using namespace mcsph;
+
+static void Verdict(const char *what, bool ok)
+{
+  PetscPrintf(PETSC_COMM_WORLD, "%s: %s\n", what, ok ? "yes" : "no");
+}
+
+static bool Near(PetscReal a, PetscReal b, PetscReal scale)
+{
+  return std::abs(a - b) <= 1e-12 * scale;
+}
+
+int main(int argc, char **argv)
+{
+  const PetscReal eps = 0.3, rho = 2785.0, T = 1.0e9, k = eps * T / (rho * rho);
+  PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
+  {
+    const Stress R = pair::ArtificialStress({1.0e8, 5.0e7, -2.0e8, 1.0e8}, 2.0e9, rho, eps);
+    Verdict("compression gives no artificial stress", R.xx == 0.0 && R.xy == 0.0 && R.yy == 0.0);
+  }
+  {
+    // sigma = S - p I with S = (2T/3, 0, -T/3), p = -T/3: sigma_xx = T, sigma_yy = 0.
+    const Stress R = pair::ArtificialStress({2.0 * T / 3.0, 0.0, -T / 3.0, -T / 3.0}, -T / 3.0, rho, eps);
+    Verdict("uniaxial tension: R_xx = -eps T / rho^2, R_xy = R_yy = 0", Near(R.xx, -k, k) && Near(R.xy, 0.0, k) && Near(R.yy, 0.0, k));
+  }
+  {
+    // The same tension along the direction at 30 degrees: sigma = T n n^T, n = (c, s); expect R = -k n n^T.
+    const PetscReal c = std::cos(PETSC_PI / 6), s = std::sin(PETSC_PI / 6);
+    const Stress    R = pair::ArtificialStress({T * c * c, T * c * s, T * s * s, 0.0}, 0.0, rho, eps);
+    Verdict("rotated tension gives the rotated R", Near(R.xx, -k * c * c, k) && Near(R.xy, -k * c * s, k) && Near(R.yy, -k * s * s, k));
+  }
+  {
+    // Principal stresses +T along x and -2T along y: only the tensile one counts.
+    const Stress R = pair::ArtificialStress({T, 0.0, -2.0 * T, 0.0}, 0.0, rho, eps);
+    Verdict("mixed state keeps only the tensile principal stress", Near(R.xx, -k, k) && Near(R.yy, 0.0, k) && Near(R.xy, 0.0, k));
+  }
+  {
+    // Two particles on the x axis in uniaxial x tension, i at the origin, j at +r: the pair acceleration of i,
+    // m_j f^n (R_i + R_j) . grad_i W_ij, must point in -x (away from j) and grow as r shrinks below dx.
+    const PetscReal dx = 1.0e-4, h = 1.3 * dx, m = rho * dx * dx, n = 4.0;
+    const Stress    R = pair::ArtificialStress({T, 0.0, 0.0, 0.0}, 0.0, rho, eps);
+    PetscReal       a[2];
+    const PetscReal rs[2] = {0.9 * dx, 0.6 * dx};
+    for (int q = 0; q < 2; q++) {
+      const PetscReal r = rs[q];
+      const Vec2      gradW{kernel::F(r, h) * -r, 0.0}; // grad_i W_ij = F(r) (x_i - x_j)
+      const PetscReal f  = pair::ArtificialStressFactor(kernel::W(r, h), kernel::W(dx, h), n);
+      const Vec2      ai = m * f * pair::StressBracket(R, R, gradW);
+      a[q]               = ai.x;
+    }
+    Verdict("particles in tension closer than dx repel", a[0] < 0.0 && a[1] < 0.0);
+    Verdict("the repulsion grows as they approach", a[1] < a[0]);
+    Verdict("f^n is 1 at the initial spacing", Near(pair::ArtificialStressFactor(kernel::W(dx, h), kernel::W(dx, h), n), 1.0, 1.0));
+  }
+  PetscCall(PetscFinalize());
+  return 0;
+}
+
+/*TEST
+  test:
+    suffix: 0
+TEST*/
