@@ -32,8 +32,9 @@ struct Scheme {
   PetscBool         predicted_geometry  = PETSC_TRUE; // Eq. 24-25.1 evaluated on r* of Eq. 23.3
   PetscBool         keep_szz            = PETSC_TRUE;
   PetscBool         strength            = PETSC_TRUE;
-  PetscReal         artificial_stress   = 0.0; // eps of Gray et al. (2001); 0: off (README "Numerical stability")
-  PetscReal         artificial_stress_n = 4.0; // exponent n of f_ij^n
+  PetscReal         artificial_stress   = 0.0;     // eps of Gray et al. (2001); 0: off (README "Numerical stability")
+  PetscReal         artificial_stress_n = 4.0;     // exponent n of f_ij^n
+  PetscReal         av_alpha = 0.0, av_beta = 0.0; // artificial viscosity (Monaghan 1992); 0, 0: off
   Vec2              g{0.0, 0.0};
 };
 

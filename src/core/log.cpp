@@ -2,7 +2,7 @@
 
 namespace mcsph {
 PetscClassId  MCSPH_CLASSID;
-PetscLogEvent MCSPH_Neighbours, MCSPH_Geometry, MCSPH_BodyForce, MCSPH_Deviatoric, MCSPH_Continuity, MCSPH_EOS, MCSPH_PressureCorrection, MCSPH_PositionUpdate, MCSPH_Energy, MCSPH_Jaumann, MCSPH_Plasticity, MCSPH_Migrate, MCSPH_StableStep, MCSPH_FiniteCheck, MCSPH_Monitor, MCSPH_Output, MCSPH_ArtificialStress;
+PetscLogEvent MCSPH_Neighbours, MCSPH_Geometry, MCSPH_BodyForce, MCSPH_Deviatoric, MCSPH_Continuity, MCSPH_EOS, MCSPH_PressureCorrection, MCSPH_PositionUpdate, MCSPH_Energy, MCSPH_Jaumann, MCSPH_Plasticity, MCSPH_Migrate, MCSPH_StableStep, MCSPH_FiniteCheck, MCSPH_Monitor, MCSPH_Output, MCSPH_ArtificialStress, MCSPH_ArtificialViscosity;
 
 PetscErrorCode LogRegisterAll()
 {
@@ -19,6 +19,7 @@ PetscErrorCode LogRegisterAll()
   PetscCall(PetscLogEventRegister("MCSPHContinuity", MCSPH_CLASSID, &MCSPH_Continuity));
   PetscCall(PetscLogEventRegister("MCSPHEOS", MCSPH_CLASSID, &MCSPH_EOS));
   PetscCall(PetscLogEventRegister("MCSPHPressCorr", MCSPH_CLASSID, &MCSPH_PressureCorrection));
+  PetscCall(PetscLogEventRegister("MCSPHArtVisc", MCSPH_CLASSID, &MCSPH_ArtificialViscosity));
   PetscCall(PetscLogEventRegister("MCSPHPosition", MCSPH_CLASSID, &MCSPH_PositionUpdate));
   PetscCall(PetscLogEventRegister("MCSPHEnergy", MCSPH_CLASSID, &MCSPH_Energy));
   PetscCall(PetscLogEventRegister("MCSPHJaumann", MCSPH_CLASSID, &MCSPH_Jaumann));

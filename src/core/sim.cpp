@@ -60,6 +60,8 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   PetscCall(PetscOptionsBool("-mcsph_strength", "Deviatoric strength (Eqs. 23, 27-29, 33-35)", "SimSetFromOptions", sim->scheme.strength, &sim->scheme.strength, NULL));
   PetscCall(PetscOptionsReal("-mcsph_artificial_stress", "Artificial stress eps against the tensile instability (Monaghan 2000, Gray et al. 2001; not MCSPH): 0 off, 0.3 typical", "SimSetFromOptions", sim->scheme.artificial_stress, &sim->scheme.artificial_stress, NULL));
   PetscCall(PetscOptionsReal("-mcsph_artificial_stress_exponent", "Exponent n of the artificial stress factor (W(r)/W(dx))^n", "SimSetFromOptions", sim->scheme.artificial_stress_n, &sim->scheme.artificial_stress_n, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_artificial_viscosity", "Artificial viscosity alpha (Monaghan 1992 Eq. 4.1; not MCSPH): 0 off, 1 typical for impacts", "SimSetFromOptions", sim->scheme.av_alpha, &sim->scheme.av_alpha, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_artificial_viscosity_beta", "Artificial viscosity beta (quadratic term), used with -mcsph_artificial_viscosity", "SimSetFromOptions", sim->scheme.av_beta, &sim->scheme.av_beta, NULL));
   PetscCall(PetscOptionsRealArray("-mcsph_gravity", "Body force g (gx,gy) in m/s^2 (Eq. 22)", "SimSetFromOptions", g, &ng, NULL));
   PetscCall(PetscOptionsBool("-mcsph_strict", "Error on any option nobody used (tests pass it)", "SimSetFromOptions", sim->strict, &sim->strict, NULL));
   PetscOptionsEnd();
@@ -68,6 +70,7 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   PetscCheck(sim->scheme.skin >= 0.0 && sim->scheme.skin <= 2.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_skin must lie in [0, 2], got %g", (double)sim->scheme.skin);
   PetscCheck(sim->scheme.artificial_stress >= 0.0 && sim->scheme.artificial_stress <= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_artificial_stress must lie in [0, 1], got %g", (double)sim->scheme.artificial_stress);
   PetscCheck(sim->scheme.artificial_stress_n >= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_artificial_stress_exponent must be at least 1, got %g", (double)sim->scheme.artificial_stress_n);
+  PetscCheck(sim->scheme.av_alpha >= 0.0 && sim->scheme.av_beta >= 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_artificial_viscosity and _beta must be non-negative, got %g, %g", (double)sim->scheme.av_alpha, (double)sim->scheme.av_beta);
   sim->scheme.limiter = (strength::Limiter)lim;
   sim->scheme.kernel  = (KernelType)kt;
   sim->geom_n.kernel = sim->geom_star.kernel = sim->scheme.kernel;

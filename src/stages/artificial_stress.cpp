@@ -7,7 +7,7 @@
 #include "mcsph/stages.hpp"
 #include "mcsph/swarm.hpp"
 #include "mcsph/log.hpp"
-#include "mcsph/stages/artificial_stress.hpp"
+#include "mcsph/stages/remedies.hpp"
 #include "mcsph/stages/pair_terms.hpp"
 
 namespace mcsph {

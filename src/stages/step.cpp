@@ -105,6 +105,7 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
   PetscCall(StageContinuity(sim, dt));
   PetscCall(StageEOS(sim));
   PetscCall(StagePressureCorrection(sim, dt));
+  PetscCall(StageArtificialViscosity(sim, dt));
   PetscCall(StagePositionUpdate(sim, dt));
   PetscCall(StageEnergy(sim, dt));
   PetscCall(StageJaumann(sim, dt));

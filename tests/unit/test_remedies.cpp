@@ -1,5 +1,5 @@
-// Checks the artificial stress of Gray, Monaghan & Swift (2001) / Monaghan (2000) (include/mcsph/stages/
-// artificial_stress.hpp), the optional remedy for the tensile instability:
+// Checks the optional remedies outside MCSPH (include/mcsph/stages/remedies.hpp).
+// The artificial stress of Gray, Monaghan & Swift (2001) / Monaghan (2000), against the tensile instability:
 // - a state in compression (both principal stresses negative) gets no artificial stress, so the term cannot touch
 //   the shocked material MCSPH is validated on;
 // - uniaxial tension sigma_xx = T gets R_xx = -eps T / rho^2 and nothing else;
@@ -7,12 +7,16 @@
 // - mixed principal stresses keep only the tensile one;
 // - two particles in tension closer than the spacing repel (the pair acceleration of i points away from j), more
 //   strongly the closer they are (f^n grows), and the pair force is antisymmetric.
-// Guards against a sign error (which would pull particles together: the instability it is meant to cure) or a
-// wrong rotation.
+// The artificial viscosity of Monaghan (1992), Eq. 4.1, against shock interpenetration:
+// - a receding pair gets none (no force where the flow expands), an approaching pair a positive Pi that grows with
+//   the closing speed (linear term alpha c mu, quadratic beta mu^2);
+// - its heating m_j Pi_ij v_ij . grad_i W_ij / 2 is non-negative for an approaching pair (viscosity only dissipates);
+// - its force slows the approach: the acceleration of i points away from j.
+// Guards against a sign error (which would pull particles together, or heat by accelerating) or a wrong rotation.
 #include <cmath>
 #include <petscsys.h>
 #include "mcsph/kernels/cubic_spline.hpp"
-#include "mcsph/stages/artificial_stress.hpp"
+#include "mcsph/stages/remedies.hpp"
 #include "mcsph/stages/pair_terms.hpp"
 
 using namespace mcsph;
@@ -68,6 +72,22 @@ int main(int argc, char **argv)
     Verdict("particles in tension closer than dx repel", a[0] < 0.0 && a[1] < 0.0);
     Verdict("the repulsion grows as they approach", a[1] < a[0]);
     Verdict("f^n is 1 at the initial spacing", Near(pair::ArtificialStressFactor(kernel::W(dx, h), kernel::W(dx, h), n), 1.0, 1.0));
+  }
+  {
+    // i at the origin, j at +r along x; v_ij = v_i - v_j, x_ij = x_i - x_j = (-r, 0).
+    const PetscReal dx = 1.0e-4, h = 1.3 * dx, r = dx, c = 5000.0, m = rho * dx * dx;
+    const Vec2      xij{-r, 0.0}, gradW{kernel::F(r, h) * -r, 0.0};
+    const PetscReal recede = pair::ArtificialViscosity(xij, {-100.0, 0.0}, h, c, rho, 1.0, 2.0);
+    const PetscReal slow = pair::ArtificialViscosity(xij, {100.0, 0.0}, h, c, rho, 1.0, 2.0), fast = pair::ArtificialViscosity(xij, {1000.0, 0.0}, h, c, rho, 1.0, 2.0);
+    Verdict("artificial viscosity: none for a receding pair", recede == 0.0);
+    Verdict("artificial viscosity: positive for an approaching pair, growing with the closing speed", slow > 0.0 && fast > slow);
+    const PetscReal mu = h * -100.0 * r / (r * r + 0.01 * h * h);
+    Verdict("artificial viscosity: Pi = (-alpha c mu + beta mu^2) / rho", Near(slow, (-c * mu + 2.0 * mu * mu) / rho, slow));
+    const Vec2      vij{100.0, 0.0};
+    const PetscReal heat = 0.5 * m * slow * Dot(vij, gradW);
+    const Vec2      ai   = -(m * slow) * gradW;
+    Verdict("artificial viscosity: heating is non-negative", heat > 0.0);
+    Verdict("artificial viscosity: slows the approach (a_i points away from j)", ai.x < 0.0);
   }
   PetscCall(PetscFinalize());
   return 0;

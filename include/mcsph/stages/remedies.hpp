@@ -1,4 +1,5 @@
 #pragma once
+// Remedies outside MCSPH, each off by default (README "Numerical stability").
 // Artificial stress against the tensile instability (Monaghan 2000, J. Comput. Phys. 159:290; Gray, Monaghan &
 // Swift 2001, Comput. Methods Appl. Mech. Engrg. 190:6641, section 4). Not part of MCSPH: off by default, selected
 // with -mcsph_artificial_stress EPS. Each particle gets R_i, built in the principal frame of its in-plane Cauchy
@@ -29,5 +30,19 @@ namespace mcsph::pair {
 [[nodiscard]] inline PetscReal ArtificialStressFactor(PetscReal W_r, PetscReal W_dx, PetscReal n) noexcept
 {
   return W_dx > 0.0 ? std::pow(W_r / W_dx, n) : 0.0;
+}
+} // namespace mcsph::pair
+
+namespace mcsph::pair {
+// Artificial viscosity of Monaghan & Gingold (1983) in the form of Monaghan (1992), Ann. Rev. Astron. Astrophys.
+// 30:543, Eq. 4.1 (not MCSPH, whose point is to do without it; the remedy for strong shocks, README "Numerical
+// stability"): for an approaching pair (v_ij . x_ij < 0), mu_ij = h v_ij . x_ij / (|x_ij|^2 + 0.01 h^2) and
+// Pi_ij = (-alpha c_ij mu_ij + beta mu_ij^2) / rho_ij with pair means c_ij, rho_ij; zero for a receding pair.
+[[nodiscard]] inline PetscReal ArtificialViscosity(Vec2 xij, Vec2 vij, PetscReal h, PetscReal c, PetscReal rho, PetscReal alpha, PetscReal beta) noexcept
+{
+  const PetscReal vr = Dot(vij, xij);
+  if (vr >= 0.0) return 0.0;
+  const PetscReal mu = h * vr / (Norm2(xij) + 0.01 * h * h);
+  return (-alpha * c * mu + beta * mu * mu) / rho;
 }
 } // namespace mcsph::pair
