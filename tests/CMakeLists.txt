@@ -65,6 +65,12 @@ foreach(row IN LISTS bad_input_rows)
 endforeach()
 set_tests_properties(${bad_input_tests} PROPERTIES LABELS "cli;bad_input" TIMEOUT 30)
 
+# Evidence that plain MCSPH is not stable at 6 km/s (README "Numerical stability"): at dL = 0.18 mm the default
+# scheme loses half its energy (measured at 4.24 us, with rho up to 12 rho0 and particles 5e-4 dx apart) and the run
+# ends diverged. If this starts passing the README is wrong; the remedy is tested in runs/hard_cases.test.
+add_test(NAME hard_high_velocity_6000_mcsph_fails COMMAND ${expect_error} "TS diverged \\(DIVERGED_STEP_REJECTED\\): (energy error .* exceeds -mcsph_stability_max_energy_error|non-finite)" $<TARGET_FILE:mcsph> -mcsph_case high_velocity -mcsph_velocity 6000 -mcsph_dx 0.18e-3 -mcsph_strict)
+set_tests_properties(hard_high_velocity_6000_mcsph_fails PROPERTIES LABELS "runs;hard" TIMEOUT 600)
+
 add_test(NAME cli_help_lists_options COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/help_lists.sh $<TARGET_FILE:mcsph>)
 set_tests_properties(cli_help_lists_options PROPERTIES LABELS cli)
 
