@@ -81,6 +81,7 @@ add_test(NAME lint_clang_format COMMAND ${CMAKE_SOURCE_DIR}/tests/harness/lint.s
 set_tests_properties(lint_clang_format PROPERTIES SKIP_RETURN_CODE 77 LABELS lint)
 
 # The sanitizer run (share/bootstrap.sh test builds a second tree with -DMCSPH_SANITIZE=ON and runs ctest -L sanitize
-# there): the unit tests, one short end-to-end run and the bad-input table, which exercises the error paths.
+# there): the unit tests, two short end-to-end runs (plain MCSPH and the remedies) and the bad-input table, which
+# exercises the error paths.
 add_custom_target(mcsph_sanitize_targets DEPENDS mcsph ${unit_targets})
-set_property(TEST ${unit_tests} high_velocity_coarse ${bad_input_tests} APPEND PROPERTY LABELS sanitize)
+set_property(TEST ${unit_tests} high_velocity_coarse hard_cases_remedy_coarse_1us ${bad_input_tests} APPEND PROPERTY LABELS sanitize)
