@@ -5,17 +5,20 @@
 
 namespace mcsph {
 // Every stage has the signature of StageFn (pipeline.hpp) so that the pipeline lists them.
-PetscErrorCode StageBodyForce(Sim sim, PetscReal dt);          // Eq. 22: v* = v(t - dt) + g dt
-PetscErrorCode StageDeviatoric(Sim sim, PetscReal dt);         // Eq. 23.2: v** = v* + (1/rho) div S dt
-PetscErrorCode StageHold(Sim sim, PetscReal dt);               // held bodies: v* and v(t) = v_hold
-PetscErrorCode StagePredictedGeometry(Sim sim, PetscReal dt);  // Eq. 23.3: r* = r + v** dt, kernel gradients on r*
-PetscErrorCode StageContinuity(Sim sim, PetscReal dt);         // Eq. 24: rho* = rho - rho div v** dt
-PetscErrorCode StageEOS(Sim sim, PetscReal dt);                // Eqs. 30-32 (or the material's EOS): P = P(rho*, e)
-PetscErrorCode StagePressureCorrection(Sim sim, PetscReal dt); // Eq. 25.1-25.2: v(t) = v** - (1/rho) grad P dt
-PetscErrorCode StagePositionUpdate(Sim sim, PetscReal dt);     // Eq. 25.3: r(t) = r(t - dt) + dt/2 (v(t) + v(t - dt))
-PetscErrorCode StageEnergy(Sim sim, PetscReal dt);             // Eqs. 19, 26 with Eq. 16: e += dt (1/rho) sigma : grad v
-PetscErrorCode StageJaumann(Sim sim, PetscReal dt);            // Eqs. 27-29 (plane strain: S_zz with eps_zz = 0)
-PetscErrorCode StagePlasticity(Sim sim, PetscReal dt);         // Eqs. 33-35 von Mises limit
+PetscErrorCode StageBodyForce(Sim sim, PetscReal dt); // Eq. 22: v* = v(t - dt) + g dt
+// Remedies outside MCSPH, off by default (README "Numerical stability"); the pipeline lists them when their option is on.
+PetscErrorCode StageRemedyArtificialStress(Sim sim, PetscReal dt);    // Monaghan 2000 / Gray et al. 2001, after Eq. 22
+PetscErrorCode StageRemedyArtificialViscosity(Sim sim, PetscReal dt); // Monaghan 1992 Eq. 4.1 (Eqs. 20-21), after Eq. 25.2
+PetscErrorCode StageDeviatoric(Sim sim, PetscReal dt);                // Eq. 23.2: v** = v* + (1/rho) div S dt
+PetscErrorCode StageHold(Sim sim, PetscReal dt);                      // held bodies: v* and v(t) = v_hold
+PetscErrorCode StagePredictedGeometry(Sim sim, PetscReal dt);         // Eq. 23.3: r* = r + v** dt, kernel gradients on r*
+PetscErrorCode StageContinuity(Sim sim, PetscReal dt);                // Eq. 24: rho* = rho - rho div v** dt
+PetscErrorCode StageEOS(Sim sim, PetscReal dt);                       // Eqs. 30-32 (or the material's EOS): P = P(rho*, e)
+PetscErrorCode StagePressureCorrection(Sim sim, PetscReal dt);        // Eq. 25.1-25.2: v(t) = v** - (1/rho) grad P dt
+PetscErrorCode StagePositionUpdate(Sim sim, PetscReal dt);            // Eq. 25.3: r(t) = r(t - dt) + dt/2 (v(t) + v(t - dt))
+PetscErrorCode StageEnergy(Sim sim, PetscReal dt);                    // Eqs. 19, 26 with Eq. 16: e += dt (1/rho) sigma : grad v
+PetscErrorCode StageJaumann(Sim sim, PetscReal dt);                   // Eqs. 27-29 (plane strain: S_zz with eps_zz = 0)
+PetscErrorCode StagePlasticity(Sim sim, PetscReal dt);                // Eqs. 33-35 von Mises limit
 // Collective: the halo refresh the stage needs before it runs (PipelineApply calls it before each stage).
 PetscErrorCode StageHaloRefresh(Sim sim, StageFn stage);
 PetscErrorCode StageCheckFinite(Sim sim, PetscReal t, PetscBool *ok);

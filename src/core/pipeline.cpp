@@ -8,20 +8,23 @@ namespace mcsph {
 const char *const        EffectNames[]     = {"body_force", "strength", "plasticity", "energy", "hold", NULL};
 static const char *const EffectModeNames[] = {"auto", "on", "off", "EffectMode", "MCSPH_EFFECT_", NULL};
 
-// The MCSPH step in the paper's order (section 5). Entries of an effect that is off are left out of the list.
+// The MCSPH step in the paper's order (section 5). Entries of an effect that is off are left out of the list; the two
+// remedies outside MCSPH (README "Numerical stability") only when their option is on.
 static const StageEntry MCSPHStages[] = {
-  {"BodyForce",  "Eq. 22: v* = v(t - dt) + g dt",                                       (int)Effect::BodyForce,  StageBodyForce         },
-  {"Deviatoric", "Eq. 23.2: v** = v* + (1/rho) div S dt",                               (int)Effect::Strength,   StageDeviatoric        },
-  {"Hold",       "held bodies: v** = v_hold",                                           (int)Effect::Hold,       StageHold              },
-  {"Geometry",   "Eq. 23.3: r* = r + v** dt and the kernel gradients on r*",            -1,                      StagePredictedGeometry },
-  {"Continuity", "Eq. 24: rho* = rho - rho div v** dt",                                 -1,                      StageContinuity        },
-  {"EOS",        "p = p(rho*, e) (Eqs. 30-32 or the material's EOS)",                   -1,                      StageEOS               },
-  {"PressCorr",  "Eqs. 25.1-25.2: v(t) = v** - (1/rho) grad p dt",                      -1,                      StagePressureCorrection},
-  {"Hold",       "held bodies: v(t) = v_hold",                                          (int)Effect::Hold,       StageHold              },
-  {"Position",   "Eq. 25.3: r(t) = r(t - dt) + dt/2 (v(t) + v(t - dt))",                -1,                      StagePositionUpdate    },
-  {"Energy",     "Eqs. 19, 26: e += dt (1/rho) sigma : grad v",                         (int)Effect::Energy,     StageEnergy            },
-  {"Jaumann",    "Eqs. 27-29: S += dt (2 mu (eps' - tr eps'/3) + S Omega^T + Omega S)", (int)Effect::Strength,   StageJaumann           },
-  {"Plasticity", "Eqs. 33-35: von Mises limit S -> f S",                                (int)Effect::Plasticity, StagePlasticity        },
+  {"BodyForce",  "Eq. 22: v* = v(t - dt) + g dt",                                             (int)Effect::BodyForce,  StageBodyForce                },
+  {"ArtStress",  "not MCSPH: artificial stress (Monaghan 2000, Gray et al. 2001) into v*, e", -1,                      StageRemedyArtificialStress   },
+  {"Deviatoric", "Eq. 23.2: v** = v* + (1/rho) div S dt",                                     (int)Effect::Strength,   StageDeviatoric               },
+  {"Hold",       "held bodies: v** = v_hold",                                                 (int)Effect::Hold,       StageHold                     },
+  {"Geometry",   "Eq. 23.3: r* = r + v** dt and the kernel gradients on r*",                  -1,                      StagePredictedGeometry        },
+  {"Continuity", "Eq. 24: rho* = rho - rho div v** dt",                                       -1,                      StageContinuity               },
+  {"EOS",        "p = p(rho*, e) (Eqs. 30-32 or the material's EOS)",                         -1,                      StageEOS                      },
+  {"PressCorr",  "Eqs. 25.1-25.2: v(t) = v** - (1/rho) grad p dt",                            -1,                      StagePressureCorrection       },
+  {"ArtVisc",    "not MCSPH: artificial viscosity (Monaghan 1992, Eqs. 20-21) into v(t), e",  -1,                      StageRemedyArtificialViscosity},
+  {"Hold",       "held bodies: v(t) = v_hold",                                                (int)Effect::Hold,       StageHold                     },
+  {"Position",   "Eq. 25.3: r(t) = r(t - dt) + dt/2 (v(t) + v(t - dt))",                      -1,                      StagePositionUpdate           },
+  {"Energy",     "Eqs. 19, 26: e += dt (1/rho) sigma : grad v",                               (int)Effect::Energy,     StageEnergy                   },
+  {"Jaumann",    "Eqs. 27-29: S += dt (2 mu (eps' - tr eps'/3) + S Omega^T + Omega S)",       (int)Effect::Strength,   StageJaumann                  },
+  {"Plasticity", "Eqs. 33-35: von Mises limit S -> f S",                                      (int)Effect::Plasticity, StagePlasticity               },
 };
 
 PetscErrorCode PipelineSetUp(Sim sim)
@@ -37,12 +40,17 @@ PetscErrorCode PipelineSetUp(Sim sim)
     who[(int)e] += (who[(int)e].empty() ? "" : ", ") + name;
   };
   if (sim->scheme.g.x != 0.0 || sim->scheme.g.y != 0.0) add(Effect::BodyForce, "g is non-zero");
+  // The MCSPH remedies put their work into e (Monaghan 2000 Eq. 4.12, Monaghan 1992 Eq. 4.4): they need the energy.
+  const bool mcsph      = sim->scheme.type == SchemeType::MCSPH;
+  const bool art_stress = mcsph && sim->scheme.art_stress_eps > 0.0, art_visc = mcsph && (sim->scheme.av_alpha > 0.0 || sim->scheme.av_beta > 0.0);
   for (const Body &b : sim->bodies) {
     if (b.material.HasStrength()) add(Effect::Strength, b.name);
     if (b.material.HasPlasticity()) add(Effect::Plasticity, b.name);
     if (eos::DependsOnEnergy(b.material.eos)) add(Effect::Energy, b.name);
     if (b.hold) add(Effect::Hold, b.name);
   }
+  if (art_stress) add(Effect::Energy, "-mcsph_artificial_stress (its work)");
+  if (art_visc) add(Effect::Energy, "-mcsph_av_alpha/-mcsph_av_beta (viscous heating)");
   static const char *const hint[] = {"set -mcsph_gravity 0,0", "make those bodies fluids with -mcsph_<body>_strength none", "make those bodies elastic with -mcsph_<body>_strength elastic", "their EOS depends on e: choose one that does not (-mcsph_<body>_eos linear -mcsph_<body>_gamma 0)", "release those bodies with -mcsph_<body>_hold 0"};
   static const char *const help[] = {"Body force, Eq. 22: auto (when g is non-zero), on or off", "Deviatoric strength, Eqs. 23 and 27-29: auto (bodies with a strength model), on or off", "von Mises plasticity, Eqs. 33-35: auto (elastic_plastic bodies), on or off", "Energy equation, Eqs. 19 and 26: auto (an EOS depends on e), on or off", "Held (fixed or prescribed-velocity) bodies: auto, on or off"};
   PetscOptionsBegin(sim->comm, NULL, "Effects of the pipeline (README \"Effects and the pipeline\")", "mcsph");
@@ -68,6 +76,8 @@ PetscErrorCode PipelineSetUp(Sim sim)
     for (const StageEntry &s : MCSPHStages) {
       if (s.effect >= 0 && !pl.on[s.effect]) continue;
       if (s.apply == StagePredictedGeometry && !sim->scheme.predicted_geometry) continue;
+      if (s.apply == StageRemedyArtificialStress && !art_stress) continue;
+      if (s.apply == StageRemedyArtificialViscosity && !art_visc) continue;
       pl.stages.push_back(s);
     }
   PetscFunctionReturn(0);

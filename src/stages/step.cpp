@@ -71,7 +71,7 @@ PetscErrorCode StageHaloRefresh(Sim sim, StageFn stage)
 
   PetscFunctionBeginUser;
   const bool wants_vstar = stage == StagePredictedGeometry || stage == StageContinuity;
-  const bool wants_rhop  = stage == StagePressureCorrection || stage == StageJaumann;
+  const bool wants_rhop  = stage == StagePressureCorrection || stage == StageRemedyArtificialViscosity || stage == StageJaumann;
   const bool wants_v     = stage == StagePositionUpdate || stage == StageEnergy || stage == StageJaumann;
   if (wants_vstar && !sim->halo.fresh_vstar)
     PetscCall(HaloUpdateFields(sim,
@@ -89,6 +89,20 @@ PetscErrorCode StageHaloRefresh(Sim sim, StageFn stage)
                                {
                                  {field::v, g.v}
     })); // v(t) of Eq. 25.2, after holds
+  // The remedies (off by default) read a field at a neighbour and then change it: their refresh is their own and
+  // leaves the field to be refreshed again for the stages after them.
+  if (stage == StageRemedyArtificialStress)
+    PetscCall(HaloUpdateFields(sim,
+                               {
+                                 {field::v_star, g.v_star},
+                                 {field::p,      g.p     }
+    })); // v* after the body force, P at t - dt
+  if (stage == StageRemedyArtificialViscosity)
+    PetscCall(HaloUpdateFields(sim,
+                               {
+                                 {field::v, g.v},
+                                 {field::e, g.e}
+    })); // v(t) of Eq. 25.2, e (sound speed)
   sim->halo.fresh_vstar = (PetscBool)(sim->halo.fresh_vstar || wants_vstar);
   sim->halo.fresh_rhop  = (PetscBool)(sim->halo.fresh_rhop || wants_rhop);
   sim->halo.fresh_v     = (PetscBool)(sim->halo.fresh_v || wants_v);
@@ -102,6 +116,12 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
   Ghosted &g = sim->ghost;
 
   PetscFunctionBeginUser;
+  // A monitor that found the run diverged (the stability bound on the energy error) leaves its message here: end the
+  // solve as for a non-finite value, before the step (TSSolve resets a reason set from a monitor).
+  if (sim->diverged_msg[0]) {
+    *ok = PETSC_FALSE;
+    PetscFunctionReturn(0);
+  }
   PetscCall(SimUpdateNeighbours(sim));
   PetscCall(SwarmGetLocalSize(sim, &n));
   nx = n + sim->halo.ng;
@@ -131,6 +151,10 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
                                  {field::rho, g.rho   }
     }));
   sim->halo.fresh_vstar = sim->halo.fresh_rhop = sim->halo.fresh_v = PETSC_FALSE;
+  if (sim->scheme.type == SchemeType::MCSPH) {
+    s.R.resize(nx);  // StageRemedyArtificialStress
+    s.cs.resize(nx); // StageRemedyArtificialViscosity
+  }
   {
     Field<Vec2>      x, v, vp, vs;
     Field<PetscReal> rho;

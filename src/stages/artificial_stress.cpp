@@ -1,0 +1,64 @@
+// Artificial stress (Monaghan 2000; Gray, Monaghan & Swift 2001), a remedy for the tensile instability that plain
+// MCSPH does not have (README "Numerical stability"). Off by default (-mcsph_artificial_stress 0). When on, the
+// pipeline runs it between the body force (Eq. 22) and the deviatoric step (Eq. 23.2) and it adds its acceleration to
+// v*, from the stress state and the geometry at the start of the step; pairwise antisymmetric, so linear momentum
+// stays exact. Its work goes into the energy equation as in Monaghan (2000), Eq. 4.12: de_i += dt/2 sum_j m_j
+// (v_j - v_i) . b_ij with b_ij = f_ij^n (R_i + R_j) . grad_i W_ij (the form of Eq. 16), so the term cannot pump
+// kinetic energy into the run (without it a run at 6 km/s gained 95 times its energy within 50 steps at 7 us); the
+// pipeline turns the energy effect on for it. The pair physics is that of the conventional scheme
+// (conventional_terms.hpp); neighbours are read through the halo (sim->ghost; StageHaloRefresh refreshes v*, p).
+#include <cmath>
+#include "mcsph/stages.hpp"
+#include "mcsph/swarm.hpp"
+#include "mcsph/halo.hpp"
+#include "mcsph/kernels/kernel.hpp"
+#include "mcsph/log.hpp"
+#include "mcsph/stages/conventional_terms.hpp"
+#include "mcsph/stages/pair_terms.hpp"
+
+namespace mcsph {
+PetscErrorCode StageRemedyArtificialStress(Sim sim, PetscReal dt)
+{
+  PetscInt                n;
+  Field<Vec2>             vs;
+  Field<PetscReal>        e;
+  const Ghosted          &gh   = sim->ghost; // x, m, h, rho, p, v*, S of owned and ghost particles (halo.hpp)
+  std::vector<Vec2>      &acc  = sim->scratch.acc;
+  std::vector<Stress>    &R    = sim->scratch.R;
+  std::vector<PetscReal> &dedt = sim->scratch.dedt;
+  const PairGeometry     &g    = sim->geom_n;
+  const Scheme           &sc   = sim->scheme;
+  const bool              hasS = sim->pipeline.has_S;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(MCSPH_ArtificialStress, 0, 0, 0, 0));
+  PetscCall(SwarmGetLocalSize(sim, &n));
+  const PetscInt nx = n + sim->halo.ng;
+  PetscCall(vs.Get(sim->swarm, field::v_star));
+  PetscCall(e.Get(sim->swarm, field::e));
+  for (PetscInt i = 0; i < nx; i++) R[i] = pair::ArtificialStressTensor(hasS ? gh.S[i] : Stress{0.0, 0.0, 0.0, 0.0}, gh.p[i], gh.rho[i], sc.art_stress_eps);
+  std::fill(acc.begin(), acc.begin() + nx, Vec2{0.0, 0.0});
+  std::fill(dedt.begin(), dedt.begin() + nx, 0.0);
+  for (size_t k = 0; k < g.i.size(); k++) {
+    const PetscInt i = g.i[k], j = g.j[k];
+    const Stress  &Ri = R[i], &Rj = R[j];
+    if (Ri.xx == 0.0 && Ri.xy == 0.0 && Ri.yy == 0.0 && Rj.xx == 0.0 && Rj.xy == 0.0 && Rj.yy == 0.0) continue;
+    const PetscReal hij = 0.5 * (gh.h[i] + gh.h[j]), r = std::sqrt(Norm2(sim->domain.Separation(gh.x[i], gh.x[j])));
+    const PetscReal f = pair::ArtificialStressWeight(KernelW(sc.kernel, r, hij), KernelW(sc.kernel, hij / sc.hdx, hij), sc.art_stress_n);
+    const Vec2      b = f * pair::StressBracket(Ri, Rj, g.gradW[k]);
+    const PetscReal w = pair::EnergyTerm(gh.v_star[i], gh.v_star[j], b);
+    acc[i]            = acc[i] + gh.m[j] * b;
+    acc[j]            = acc[j] - gh.m[i] * b;
+    dedt[i] += gh.m[j] * w;
+    dedt[j] += gh.m[i] * w;
+  }
+  for (PetscInt i = 0; i < n; i++) {
+    vs[i] = vs[i] + dt * acc[i];
+    e[i] += dt * dedt[i];
+  }
+  PetscCall(e.Restore());
+  PetscCall(vs.Restore());
+  PetscCall(PetscLogEventEnd(MCSPH_ArtificialStress, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+} // namespace mcsph
