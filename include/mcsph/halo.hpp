@@ -43,7 +43,7 @@ struct Halo {
 // when the halo is built (they do not change between builds); the rest when a stage needs them (SimStep).
 struct Ghosted {
   std::vector<Vec2>       x, x_star, v, v_prev, v_star;
-  std::vector<PetscReal>  m, h, rho, p;
+  std::vector<PetscReal>  m, h, rho, p, e; // e: read at a neighbour only by the artificial viscosity remedy
   std::vector<Stress>     S;
   std::vector<PetscInt>   body;
   std::vector<PetscInt64> pid;

@@ -54,8 +54,10 @@ struct Scheme {
   PetscBool         predicted_geometry = PETSC_TRUE; // Eq. 24-25.1 evaluated on r* of Eq. 23.3
   PetscBool         keep_szz           = PETSC_TRUE;
   Vec2              g{0.0, 0.0};
-  // Conventional scheme only: Monaghan artificial viscosity (Eqs. 20-21), artificial stress (Monaghan 2000,
-  // Gray et al. 2001; eps 0 is off) and XSPH (Monaghan 1989; eps 0 is off).
+  // Monaghan artificial viscosity (Eqs. 20-21), artificial stress (Monaghan 2000, Gray et al. 2001; eps 0 is off)
+  // and XSPH (Monaghan 1989; eps 0 is off, conventional scheme only). The conventional scheme has the viscosity on
+  // (alpha = beta = 1 unless set); for MCSPH both are remedies outside the method, off unless set (README
+  // "Numerical stability"): alpha = beta = 0 unless -mcsph_av_alpha / -mcsph_av_beta are given.
   PetscReal         av_alpha = 1.0, av_beta = 1.0, av_eta = 0.1; // eta^2 = (av_eta h)^2 in Eq. 21
   PetscReal         art_stress_eps = 0.0, art_stress_n = 4.0;
   PetscReal         xsph_eps = 0.0;

@@ -60,11 +60,13 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   // The conventional scheme's midpoint integrator is stable at a larger CFL than the split's energy budget allows.
   if (st == (PetscInt)SchemeType::Conventional) sim->scheme.cfl = 0.2;
   PetscCall(PetscOptionsReal("-mcsph_cfl", "CFL number of the adaptive step dt = cfl min h/(c + |v|) (default 0.05 for mcsph, 0.2 for conventional)", "SimSetFromOptions", sim->scheme.cfl, &sim->scheme.cfl, NULL));
-  PetscCall(PetscOptionsReal("-mcsph_av_alpha", "Conventional scheme: alpha of Monaghan's artificial viscosity (Eq. 20)", "SimSetFromOptions", sim->scheme.av_alpha, &sim->scheme.av_alpha, &avset[0]));
-  PetscCall(PetscOptionsReal("-mcsph_av_beta", "Conventional scheme: beta of Monaghan's artificial viscosity (Eq. 20)", "SimSetFromOptions", sim->scheme.av_beta, &sim->scheme.av_beta, &avset[1]));
-  PetscCall(PetscOptionsReal("-mcsph_av_eta", "Conventional scheme: eta/h of Eq. 21 (eta^2 = (av_eta h)^2 keeps phi finite)", "SimSetFromOptions", sim->scheme.av_eta, &sim->scheme.av_eta, &avset[2]));
-  PetscCall(PetscOptionsReal("-mcsph_artificial_stress", "Conventional scheme: epsilon of Monaghan's artificial stress (0 off; 0.3 usual)", "SimSetFromOptions", sim->scheme.art_stress_eps, &sim->scheme.art_stress_eps, &avset[3]));
-  PetscCall(PetscOptionsReal("-mcsph_artificial_stress_n", "Conventional scheme: exponent n of the artificial-stress weight (W/W(dp))^n", "SimSetFromOptions", sim->scheme.art_stress_n, &sim->scheme.art_stress_n, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_av_alpha", "alpha of Monaghan's artificial viscosity (Eq. 20; Monaghan 1992 Eq. 4.1): conventional scheme default 1; MCSPH: a remedy, off (0) unless set, 1 typical for impacts", "SimSetFromOptions", sim->scheme.av_alpha,
+                             &sim->scheme.av_alpha, &avset[0]));
+  PetscCall(PetscOptionsReal("-mcsph_av_beta", "beta (quadratic term) of Monaghan's artificial viscosity (Eq. 20): conventional scheme default 1; MCSPH: off (0) unless set", "SimSetFromOptions", sim->scheme.av_beta, &sim->scheme.av_beta, &avset[1]));
+  PetscCall(PetscOptionsReal("-mcsph_av_eta", "Artificial viscosity: eta/h of Eq. 21 (eta^2 = (av_eta h)^2 keeps phi finite)", "SimSetFromOptions", sim->scheme.av_eta, &sim->scheme.av_eta, &avset[2]));
+  PetscCall(PetscOptionsReal("-mcsph_artificial_stress", "epsilon of the artificial stress against the tensile instability (Monaghan 2000, Gray et al. 2001; either scheme, for MCSPH a remedy outside the method): 0 off, 0.3 usual", "SimSetFromOptions",
+                             sim->scheme.art_stress_eps, &sim->scheme.art_stress_eps, &avset[3]));
+  PetscCall(PetscOptionsReal("-mcsph_artificial_stress_n", "Artificial stress: exponent n of the artificial-stress weight (W/W(dp))^n", "SimSetFromOptions", sim->scheme.art_stress_n, &sim->scheme.art_stress_n, NULL));
   PetscCall(PetscOptionsReal("-mcsph_xsph", "Conventional scheme: XSPH epsilon (0 off; 0.5 usual)", "SimSetFromOptions", sim->scheme.xsph_eps, &sim->scheme.xsph_eps, &avset[4]));
   PetscCall(PetscOptionsReal("-mcsph_skin", "Pair-list skin in units of the largest h", "SimSetFromOptions", sim->scheme.skin, &sim->scheme.skin, NULL));
   PetscCall(PetscOptionsEList("-mcsph_yield_limiter", "von Mises limiter: radial_return f = min(Y0/sqrt(3 J2), 1) or paper_eq34 f = min(Y0^2/(3 J2), 1)", "SimSetFromOptions", LimiterTypes, 2, LimiterTypes[lim], &lim, NULL));
@@ -82,9 +84,16 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   PetscCheck(sim->scheme.cfl > 0.0 && sim->scheme.cfl <= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_cfl must lie in (0, 1], got %g", (double)sim->scheme.cfl);
   PetscCheck(sim->scheme.skin >= 0.0 && sim->scheme.skin <= 2.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_skin must lie in [0, 2], got %g", (double)sim->scheme.skin);
   sim->scheme.type = (SchemeType)st;
-  PetscCheck(sim->scheme.type == SchemeType::Conventional || !(avset[0] || avset[1] || avset[2] || avset[3] || avset[4]), sim->comm, PETSC_ERR_ARG_INCOMP, "-mcsph_av_*, -mcsph_artificial_stress and -mcsph_xsph belong to -mcsph_scheme conventional; MCSPH uses none of them");
+  // -mcsph_artificial_stress and the artificial viscosity serve both schemes (README "Numerical stability"); XSPH
+  // belongs to the conventional scheme. MCSPH has no artificial viscosity unless it is asked for.
+  PetscCheck(sim->scheme.type == SchemeType::Conventional || !avset[4], sim->comm, PETSC_ERR_ARG_INCOMP, "-mcsph_xsph belongs to -mcsph_scheme conventional; MCSPH does not use it");
+  if (sim->scheme.type == SchemeType::MCSPH) {
+    if (!avset[0]) sim->scheme.av_alpha = 0.0;
+    if (!avset[1]) sim->scheme.av_beta = 0.0;
+  }
   PetscCheck(sim->scheme.av_alpha >= 0.0 && sim->scheme.av_beta >= 0.0 && sim->scheme.av_eta > 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_av_alpha and -mcsph_av_beta must be non-negative and -mcsph_av_eta positive");
-  PetscCheck(sim->scheme.art_stress_eps >= 0.0 && sim->scheme.art_stress_n > 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_artificial_stress must be non-negative and -mcsph_artificial_stress_n positive");
+  PetscCheck(sim->scheme.art_stress_eps >= 0.0 && sim->scheme.art_stress_eps <= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_artificial_stress must lie in [0, 1], got %g", (double)sim->scheme.art_stress_eps);
+  PetscCheck(sim->scheme.art_stress_n >= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_artificial_stress_n must be at least 1, got %g", (double)sim->scheme.art_stress_n);
   PetscCheck(sim->scheme.xsph_eps >= 0.0 && sim->scheme.xsph_eps <= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_xsph must lie in [0, 1], got %g", (double)sim->scheme.xsph_eps);
   PetscCheck(sim->scheme.type == SchemeType::MCSPH || !evset, sim->comm, PETSC_ERR_ARG_INCOMP, "-mcsph_energy_velocity belongs to -mcsph_scheme mcsph (the conventional scheme integrates Eq. 16 with its own stages)");
   sim->scheme.limiter = (strength::Limiter)lim;
@@ -132,6 +141,7 @@ PetscErrorCode SimSetUp(Sim sim)
   const PetscReal cmin = (kernel::kSupport + sim->scheme.skin) * hmax;
   PetscReal       tmax = sim->t_end;
   PetscCall(PetscOptionsGetReal(NULL, NULL, "-ts_max_time", &tmax, NULL));
+  PetscCheck(tmax > 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_max_time (the end time after first contact) must be positive, got %g", (double)tmax);
   const PetscReal margin = 1.5 * vmax * (tmax + sim->t_contact) + 2.0 * cmin;
   for (int d = 0; d < 2; d++) {
     dom.periodic[d] = scene.periodic[d];

@@ -469,6 +469,11 @@ PetscErrorCode CheckpointSetUpScene(Sim sim, const Scene &scene)
   add("-mcsph_plane_strain_szz", std::to_string((int)sc.keep_szz));
   add("-mcsph_jaumann_velocity", std::to_string((int)sc.jaumann_velocity));
   add("-mcsph_scheme", std::to_string((int)sc.type));
+  add("-mcsph_artificial_stress", Num(sc.art_stress_eps));
+  add("-mcsph_artificial_stress_n", Num(sc.art_stress_n));
+  add("-mcsph_av_alpha", Num(sc.av_alpha));
+  add("-mcsph_av_beta", Num(sc.av_beta));
+  add("-mcsph_av_eta", Num(sc.av_eta));
   for (int k = 0; k < (int)Effect::Count; k++) add(std::string("-mcsph_effect_") + EffectNames[k], sim->pipeline.on[k] ? "on" : "off");
   add("-mcsph_gravity", Num(sc.g.x) + "," + Num(sc.g.y));
   add("first-contact time (-mcsph_gap)", Num(scene.t_contact));

@@ -1,0 +1,63 @@
+// Artificial viscosity (Monaghan & Gingold 1983; Monaghan 1992, Eq. 4.1; the paper's Eqs. 20-21), a remedy outside
+// MCSPH for strong shocks (README "Numerical stability"). Off by default for MCSPH (-mcsph_av_alpha, -mcsph_av_beta
+// unset). When on, the pipeline runs it right after the pressure correction (Eq. 25.1-25.2) and before the holds and
+// the positions (Eq. 25.3): v(t) -= dt sum_j m_j Pi_ij grad_i W_ij, pairwise antisymmetric (momentum exact), and the
+// viscous heating e_i += dt/2 sum_j m_j Pi_ij v_ij . grad_i W_ij (Monaghan 1992, Eq. 4.4), so the energy it takes
+// from the motion goes into internal energy (the pipeline turns the energy effect on for it). The pair physics is
+// that of the conventional scheme (conventional_terms.hpp); neighbours are read through the halo (sim->ghost;
+// StageHaloRefresh refreshes v(t), e and rho*).
+#include <cmath>
+#include "mcsph/eos.hpp"
+#include "mcsph/stages.hpp"
+#include "mcsph/swarm.hpp"
+#include "mcsph/halo.hpp"
+#include "mcsph/log.hpp"
+#include "mcsph/stages/conventional_terms.hpp"
+
+namespace mcsph {
+PetscErrorCode StageRemedyArtificialViscosity(Sim sim, PetscReal dt)
+{
+  PetscInt                n;
+  Field<Vec2>             v;
+  Field<PetscReal>        e;
+  const Ghosted          &gh  = sim->ghost; // x, m, h, rho*, v(t), e, body of owned and ghost particles (halo.hpp)
+  std::vector<Vec2>      &acc = sim->scratch.acc;
+  std::vector<PetscReal> &c = sim->scratch.cs, &heat = sim->scratch.dedt;
+  const PairGeometry     &g  = sim->geom_n;
+  const Scheme           &sc = sim->scheme;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(MCSPH_ArtificialViscosity, 0, 0, 0, 0));
+  PetscCall(SwarmGetLocalSize(sim, &n));
+  const PetscInt nx = n + sim->halo.ng;
+  PetscCall(v.Get(sim->swarm, field::v));
+  PetscCall(e.Get(sim->swarm, field::e));
+  // Bulk sound speed of the EOS, floored as in the step-size limit (a state in deep tension keeps some viscosity).
+  for (PetscInt i = 0; i < nx; i++) {
+    const Material &mat = sim->bodies[gh.body[i]].material;
+    c[i]                = std::sqrt(std::max(eos::SoundSpeed2(mat.eos, gh.rho[i], gh.e[i]), 0.01 * eos::ReferenceSoundSpeed2(mat.eos)));
+  }
+  std::fill(acc.begin(), acc.begin() + nx, Vec2{0.0, 0.0});
+  std::fill(heat.begin(), heat.begin() + nx, 0.0);
+  for (size_t k = 0; k < g.i.size(); k++) {
+    const PetscInt  i = g.i[k], j = g.j[k];
+    const Vec2      vij = gh.v[i] - gh.v[j];
+    const PetscReal phi = pair::ViscosityPhi(vij, sim->domain.Separation(gh.x[i], gh.x[j]), 0.5 * (gh.h[i] + gh.h[j]), sc.av_eta);
+    if (phi == 0.0) continue;
+    const PetscReal Pi = pair::ArtificialViscosity(phi, 0.5 * (c[i] + c[j]), 0.5 * (gh.rho[i] + gh.rho[j]), sc.av_alpha, sc.av_beta);
+    const PetscReal w  = 0.5 * Pi * Dot(vij, g.gradW[k]);
+    acc[i]             = acc[i] - (gh.m[j] * Pi) * g.gradW[k];
+    acc[j]             = acc[j] + (gh.m[i] * Pi) * g.gradW[k];
+    heat[i] += gh.m[j] * w;
+    heat[j] += gh.m[i] * w;
+  }
+  for (PetscInt i = 0; i < n; i++) {
+    v[i] = v[i] + dt * acc[i];
+    e[i] += dt * heat[i];
+  }
+  PetscCall(e.Restore());
+  PetscCall(v.Restore());
+  PetscCall(PetscLogEventEnd(MCSPH_ArtificialViscosity, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+} // namespace mcsph
