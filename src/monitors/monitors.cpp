@@ -79,7 +79,8 @@ static PetscErrorCode MonitorDriver(TS ts, PetscInt step, PetscReal t, Vec, void
                                        (double)st.energy_error_rel, st.escaped, (double)st.overshoot_rel));
     }
   }
-  if (mon->writer && mon->writer->interval > 0 && step % mon->writer->interval == 0) PetscCall(SwarmWriterWrite(sim, mon->writer, step, t));
+  // Interval 0: the first frame here (step 0 of a fresh run) and the last one when the run ends.
+  if (mon->writer && (mon->writer->interval > 0 ? step % mon->writer->interval == 0 : step == 0)) PetscCall(SwarmWriterWrite(sim, mon->writer, step, t));
   mon->t_prev    = t;
   mon->have_prev = PETSC_TRUE;
   PetscCall(PetscLogEventEnd(MCSPH_Monitor, 0, 0, 0, 0));
