@@ -15,8 +15,8 @@ tend="${2:-1.0e-6}"
 shift 2 || shift $# || true
 spacings=("$@")
 [ ${#spacings[@]} -gt 0 ] || spacings=(0.12e-3)
-out="$(mktemp -d)"
-trap 'rm -rf "$out"' EXIT
+out="${MCSPH_BENCH_KEEP:-$(mktemp -d)}"; mkdir -p "$out"
+[ -n "${MCSPH_BENCH_KEEP:-}" ] || trap 'rm -rf "$out"' EXIT
 mpiexec=${MPIEXEC:-mpiexec}
 echo "high_velocity strong scaling to t = $tend s; load average before: $(cut -d' ' -f1-3 /proc/loadavg), $(nproc) cores"
 for dx in "${spacings[@]}"; do
