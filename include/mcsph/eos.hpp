@@ -115,6 +115,16 @@ struct Model {
   return m.type == Type::IdealGas ? 0.0 : m.mg.c0 * m.mg.c0;
 }
 
+// Specific internal energy stored by compression in a barotropic EOS (one whose p does not depend on e: linear with
+// Gamma = 0), w(rho) = int_rho0^rho p/rho'^2 drho' = c0^2 (ln(rho/rho0) + rho0/rho - 1), exact for p = c0^2 (rho -
+// rho0). Without the energy equation e is not evolved, and this is the volumetric part of the internal energy the
+// energy books count. Zero for the other types (their p needs e, so e is a field and books the work itself).
+[[nodiscard]] inline PetscReal BarotropicEnergy(const Model &m, PetscReal rho) noexcept
+{
+  if (m.type != Type::Linear || m.mg.gamma != 0.0) return 0.0;
+  return m.mg.c0 * m.mg.c0 * (std::log(rho / m.mg.rho0) + m.mg.rho0 / rho - 1.0);
+}
+
 // Whether p depends on e (then the energy equation, Eq. 19, is part of the scene's physics).
 [[nodiscard]] inline bool DependsOnEnergy(const Model &m) noexcept
 {

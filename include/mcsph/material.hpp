@@ -5,6 +5,7 @@
 #include <vector>
 #include <petscsys.h>
 #include "mcsph/eos.hpp"
+#include "mcsph/strength.hpp"
 
 namespace mcsph {
 // Strength model: None is a fluid (no deviatoric stress), Elastic a hypoelastic solid (Eqs. 27-29) and
@@ -28,6 +29,16 @@ struct Material {
   [[nodiscard]] bool      HasStrength() const noexcept { return strength != StrengthModel::None; }
   [[nodiscard]] bool      HasPlasticity() const noexcept { return strength == StrengthModel::ElasticPlastic; }
 };
+
+// Specific internal energy of a particle when the energy equation is off (e is then not a field): the energy
+// stored by compression in the barotropic EOS (eos::BarotropicEnergy) plus the elastic shear energy J2 / (2 mu rho)
+// of its deviatoric stress (Eq. 35's J2, S_zz included). Both are exact for small strains of a linear elastic solid
+// and turn the books' total (kinetic + internal) into the conserved one for an elastic scene without Eq. 19.
+[[nodiscard]] inline PetscReal StoredElasticEnergy(const Material &m, PetscReal rho, const Stress &S) noexcept
+{
+  const PetscReal shear = m.HasStrength() && m.mu > 0.0 ? strength::J2(S) / (2.0 * m.mu * rho) : 0.0;
+  return eos::BarotropicEnergy(m.eos, rho) + shear;
+}
 
 // Reads every material of the table: one material a line, `name key=value ...` ('#' comments); keys eos, rho0, c0, s,
 // Gamma, gas_gamma, strength, mu, Y0 (share/materials.dat documents them). Each material is validated.

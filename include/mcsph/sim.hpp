@@ -21,6 +21,17 @@ enum class JaumannVelocity {
   New  = 1
 };
 
+// Density at the end of the step. Star: rho(t) = rho* of Eq. 24 (the paper's Eq. 25.4), from the divergence of v**,
+// which lacks the step's pressure correction although the particles move with it (Eq. 25.3). Motion: rho(t) from the
+// divergence of the velocity that moves the particles, (v(t) + v(t - dt))/2, so that the density follows the
+// positions; rho* still gives the pressure of the correction. Where the pressure and deviatoric kicks nearly cancel
+// (a free surface under tension) the paper's density drifts from the geometry by O(CFL) per unit time and the
+// surface rows close in unresisted (README "The density update").
+enum class DensityUpdate {
+  Star   = 0,
+  Motion = 1
+};
+
 enum class EnergyVelocity {
   New     = 0,
   Centred = 1
@@ -51,6 +62,7 @@ struct Scheme {
   KernelType        kernel             = KernelType::CubicSpline; // -mcsph_kernel
   EnergyVelocity    energy_velocity    = EnergyVelocity::New;
   JaumannVelocity   jaumann_velocity   = JaumannVelocity::Star;
+  DensityUpdate     density_update     = DensityUpdate::Star;
   PetscBool         predicted_geometry = PETSC_TRUE; // Eq. 24-25.1 evaluated on r* of Eq. 23.3
   PetscBool         keep_szz           = PETSC_TRUE;
   Vec2              g{0.0, 0.0};
@@ -66,16 +78,17 @@ struct Scheme {
 // Per-particle quantities that live only within one step (not migrated). The ones read at a neighbour (acc, divv,
 // dedt, L are accumulated there too and discarded) span owned plus ghost particles; xstart, rho_n, rate the owned.
 struct Scratch {
-  std::vector<Vec2>      acc;    // accelerations of the current stage
-  std::vector<PetscReal> divv;   // velocity divergence (Eq. 7)
-  std::vector<PetscReal> dedt;   // energy rate (Eq. 16)
-  std::vector<Grad2>     L;      // velocity gradient (Eqs. 7-8)
-  std::vector<Vec2>      xstart; // positions at the start of the step
-  std::vector<PetscReal> rho_n;  // densities at the start of the step (the deviatoric force used them)
-  std::vector<PetscReal> vol;    // m / rho of the current stage
-  std::vector<PetscReal> pr;     // p / rho^2
-  std::vector<Stress>    Sr_n;   // S / rho^2 of the deviatoric force, kept for the energy equation
-  std::vector<PetscReal> rate;   // max(|a|/h, (div v)^2) of the last step, for the next step's limit
+  std::vector<Vec2>      acc;       // accelerations of the current stage
+  std::vector<PetscReal> divv;      // velocity divergence (Eq. 7)
+  std::vector<PetscReal> dedt;      // energy rate (Eq. 16)
+  std::vector<Grad2>     L;         // velocity gradient (Eqs. 7-8)
+  std::vector<Vec2>      xstart;    // positions at the start of the step
+  std::vector<PetscReal> rho_n;     // densities at the start of the step (the deviatoric force used them)
+  std::vector<PetscReal> vol;       // m / rho of the current stage
+  std::vector<PetscReal> pr;        // p / rho^2
+  std::vector<Stress>    Sr_n;      // S / rho^2 of the deviatoric force, kept for the energy equation
+  std::vector<PetscReal> rate;      // max(|a|/h, (div v)^2) of the last step, for the next step's limit
+  std::vector<PetscReal> av_signal; // MCSPH artificial viscosity: its signal speed 0.6 (alpha c + beta max|phi|), owned
   // Conventional scheme: the state at the start of the step (xstart, rho_n above and these), the rates of one
   // right-hand side, the velocity that moves the particles (XSPH), sound speeds and artificial-stress tensors.
   std::vector<Vec2>      v_n, vpos;

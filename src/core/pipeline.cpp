@@ -11,20 +11,21 @@ static const char *const EffectModeNames[] = {"auto", "on", "off", "EffectMode",
 // The MCSPH step in the paper's order (section 5). Entries of an effect that is off are left out of the list; the two
 // remedies outside MCSPH (README "Numerical stability") only when their option is on.
 static const StageEntry MCSPHStages[] = {
-  {"BodyForce",  "Eq. 22: v* = v(t - dt) + g dt",                                             (int)Effect::BodyForce,  StageBodyForce                },
-  {"ArtStress",  "not MCSPH: artificial stress (Monaghan 2000, Gray et al. 2001) into v*, e", -1,                      StageRemedyArtificialStress   },
-  {"Deviatoric", "Eq. 23.2: v** = v* + (1/rho) div S dt",                                     (int)Effect::Strength,   StageDeviatoric               },
-  {"Hold",       "held bodies: v** = v_hold",                                                 (int)Effect::Hold,       StageHold                     },
-  {"Geometry",   "Eq. 23.3: r* = r + v** dt and the kernel gradients on r*",                  -1,                      StagePredictedGeometry        },
-  {"Continuity", "Eq. 24: rho* = rho - rho div v** dt",                                       -1,                      StageContinuity               },
-  {"EOS",        "p = p(rho*, e) (Eqs. 30-32 or the material's EOS)",                         -1,                      StageEOS                      },
-  {"PressCorr",  "Eqs. 25.1-25.2: v(t) = v** - (1/rho) grad p dt",                            -1,                      StagePressureCorrection       },
-  {"ArtVisc",    "not MCSPH: artificial viscosity (Monaghan 1992, Eqs. 20-21) into v(t), e",  -1,                      StageRemedyArtificialViscosity},
-  {"Hold",       "held bodies: v(t) = v_hold",                                                (int)Effect::Hold,       StageHold                     },
-  {"Position",   "Eq. 25.3: r(t) = r(t - dt) + dt/2 (v(t) + v(t - dt))",                      -1,                      StagePositionUpdate           },
-  {"Energy",     "Eqs. 19, 26: e += dt (1/rho) sigma : grad v",                               (int)Effect::Energy,     StageEnergy                   },
-  {"Jaumann",    "Eqs. 27-29: S += dt (2 mu (eps' - tr eps'/3) + S Omega^T + Omega S)",       (int)Effect::Strength,   StageJaumann                  },
-  {"Plasticity", "Eqs. 33-35: von Mises limit S -> f S",                                      (int)Effect::Plasticity, StagePlasticity               },
+  {"BodyForce",  "Eq. 22: v* = v(t - dt) + g dt",                                                     (int)Effect::BodyForce,  StageBodyForce                },
+  {"ArtStress",  "not MCSPH: artificial stress (Monaghan 2000, Gray et al. 2001) into v*, e",         -1,                      StageRemedyArtificialStress   },
+  {"Deviatoric", "Eq. 23.2: v** = v* + (1/rho) div S dt",                                             (int)Effect::Strength,   StageDeviatoric               },
+  {"Hold",       "held bodies: v** = v_hold",                                                         (int)Effect::Hold,       StageHold                     },
+  {"Geometry",   "Eq. 23.3: r* = r + v** dt and the kernel gradients on r*",                          -1,                      StagePredictedGeometry        },
+  {"Continuity", "Eq. 24: rho* = rho - rho div v** dt",                                               -1,                      StageContinuity               },
+  {"EOS",        "p = p(rho*, e) (Eqs. 30-32 or the material's EOS)",                                 -1,                      StageEOS                      },
+  {"PressCorr",  "Eqs. 25.1-25.2: v(t) = v** - (1/rho) grad p dt",                                    -1,                      StagePressureCorrection       },
+  {"ArtVisc",    "not MCSPH: artificial viscosity (Monaghan 1992, Eqs. 20-21) into v(t), e",          -1,                      StageRemedyArtificialViscosity},
+  {"Hold",       "held bodies: v(t) = v_hold",                                                        (int)Effect::Hold,       StageHold                     },
+  {"Position",   "Eq. 25.3: r(t) = r(t - dt) + dt/2 (v(t) + v(t - dt))",                              -1,                      StagePositionUpdate           },
+  {"Energy",     "Eqs. 19, 26: e += dt (1/rho) sigma : grad v",                                       (int)Effect::Energy,     StageEnergy                   },
+  {"Jaumann",    "Eqs. 27-29: S += dt (2 mu (eps' - tr eps'/3) + S Omega^T + Omega S)",               (int)Effect::Strength,   StageJaumann                  },
+  {"Plasticity", "Eqs. 33-35: von Mises limit S -> f S",                                              (int)Effect::Plasticity, StagePlasticity               },
+  {"Density",    "not the paper's Eq. 25.4: rho(t) = rho(t - dt) (1 - div((v(t) + v(t - dt))/2) dt)", -1,                      StageDensity                  },
 };
 
 PetscErrorCode PipelineSetUp(Sim sim)
@@ -77,6 +78,7 @@ PetscErrorCode PipelineSetUp(Sim sim)
       if (s.effect >= 0 && !pl.on[s.effect]) continue;
       if (s.apply == StagePredictedGeometry && !sim->scheme.predicted_geometry) continue;
       if (s.apply == StageRemedyArtificialStress && !art_stress) continue;
+      if (s.apply == StageDensity && sim->scheme.density_update != DensityUpdate::Motion) continue;
       if (s.apply == StageRemedyArtificialViscosity && !art_visc) continue;
       pl.stages.push_back(s);
     }

@@ -468,6 +468,7 @@ PetscErrorCode CheckpointSetUpScene(Sim sim, const Scene &scene)
   add("-mcsph_predicted_geometry", std::to_string((int)sc.predicted_geometry));
   add("-mcsph_plane_strain_szz", std::to_string((int)sc.keep_szz));
   add("-mcsph_jaumann_velocity", std::to_string((int)sc.jaumann_velocity));
+  add("-mcsph_density_update", std::to_string((int)sc.density_update));
   add("-mcsph_scheme", std::to_string((int)sc.type));
   add("-mcsph_artificial_stress", Num(sc.art_stress_eps));
   add("-mcsph_artificial_stress_n", Num(sc.art_stress_n));

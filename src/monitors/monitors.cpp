@@ -234,6 +234,10 @@ PetscErrorCode MonitorsSaveState(Sim sim, StateList &out)
     "stability_worst", {mon->worst.min_pair_distance_rel, mon->worst.low_neighbour_fraction, mon->worst.max_density_ratio, mon->worst.energy_error_rel, mon->worst.overshoot_rel, (PetscReal)mon->worst.escaped}
   });
   out.push_back({"full_neighbours", {(PetscReal)mon->full_neighbours}});
+  // The options that shape the stability extremes above: a restart must evaluate them the same way.
+  out.push_back({
+    "stability_options", {(PetscReal)mon->stability_interval, mon->low_fraction, mon->max_energy_error}
+  });
   out.push_back({
     "t_prev", {mon->have_prev ? 1.0 : 0.0, mon->t_prev}
   });
@@ -256,6 +260,9 @@ PetscErrorCode MonitorsLoadState(Sim sim, const StateList &in)
   mon->worst = {a[0], a[1], a[2], a[3], a[4], (PetscInt)a[5]}; // overshoot NaN: no plateau yet
   PetscCall(StateGet(sim->comm, in, "full_neighbours", 1, a));
   mon->full_neighbours = (PetscInt)a[0];
+  PetscCall(StateGet(sim->comm, in, "stability_options", 3, a));
+  PetscCheck(a[0] == (PetscReal)mon->stability_interval && a[1] == mon->low_fraction && a[2] == mon->max_energy_error, sim->comm, PETSC_ERR_FILE_UNEXPECTED, "The restart file was written with -mcsph_stability_interval %d -mcsph_stability_neighbour_fraction %g -mcsph_stability_max_energy_error %g, this run has %" PetscInt_FMT " %g %g; a restart must use the options of the run it continues", (int)a[0], (double)a[1], (double)a[2],
+             mon->stability_interval, (double)mon->low_fraction, (double)mon->max_energy_error);
   PetscCall(StateGet(sim->comm, in, "t_prev", 2, a));
   mon->have_prev = a[0] != 0.0 ? PETSC_TRUE : PETSC_FALSE;
   mon->t_prev    = a[1];

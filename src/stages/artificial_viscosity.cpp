@@ -5,7 +5,8 @@
 // viscous heating e_i += dt/2 sum_j m_j Pi_ij v_ij . grad_i W_ij (Monaghan 1992, Eq. 4.4), so the energy it takes
 // from the motion goes into internal energy (the pipeline turns the energy effect on for it). The pair physics is
 // that of the conventional scheme (conventional_terms.hpp); neighbours are read through the halo (sim->ghost;
-// StageHaloRefresh refreshes v(t), e and rho*).
+// StageHaloRefresh refreshes v(t), e and rho*). Its signal speed 0.6 (alpha c + beta max_j |phi_ij|) (Monaghan 1992)
+// enters the next step's limit through the rates of the step (SimStep), which the checkpoint keeps.
 #include <cmath>
 #include "mcsph/eos.hpp"
 #include "mcsph/stages.hpp"
@@ -39,11 +40,15 @@ PetscErrorCode StageRemedyArtificialViscosity(Sim sim, PetscReal dt)
   }
   std::fill(acc.begin(), acc.begin() + nx, Vec2{0.0, 0.0});
   std::fill(heat.begin(), heat.begin() + nx, 0.0);
+  std::vector<PetscReal> &phimax = sim->scratch.av_signal; // largest |phi_ij| of each particle, then its signal speed
+  phimax.assign(nx, 0.0);
   for (size_t k = 0; k < g.i.size(); k++) {
     const PetscInt  i = g.i[k], j = g.j[k];
     const Vec2      vij = gh.v[i] - gh.v[j];
     const PetscReal phi = pair::ViscosityPhi(vij, sim->domain.Separation(gh.x[i], gh.x[j]), 0.5 * (gh.h[i] + gh.h[j]), sc.av_eta);
     if (phi == 0.0) continue;
+    phimax[i]          = std::max(phimax[i], std::abs(phi));
+    phimax[j]          = std::max(phimax[j], std::abs(phi));
     const PetscReal Pi = pair::ArtificialViscosity(phi, 0.5 * (c[i] + c[j]), 0.5 * (gh.rho[i] + gh.rho[j]), sc.av_alpha, sc.av_beta);
     const PetscReal w  = 0.5 * Pi * Dot(vij, g.gradW[k]);
     acc[i]             = acc[i] - (gh.m[j] * Pi) * g.gradW[k];
@@ -54,7 +59,9 @@ PetscErrorCode StageRemedyArtificialViscosity(Sim sim, PetscReal dt)
   for (PetscInt i = 0; i < n; i++) {
     v[i] = v[i] + dt * acc[i];
     e[i] += dt * heat[i];
+    phimax[i] = pair::ViscositySignalSpeed(c[i], phimax[i], sc.av_alpha, sc.av_beta);
   }
+  phimax.resize(n); // the step limit adds it to the wave speed (SimStep: the rates of the step just taken)
   PetscCall(e.Restore());
   PetscCall(v.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_ArtificialViscosity, 0, 0, 0, 0));

@@ -72,7 +72,7 @@ PetscErrorCode StageHaloRefresh(Sim sim, StageFn stage)
   PetscFunctionBeginUser;
   const bool wants_vstar = stage == StagePredictedGeometry || stage == StageContinuity;
   const bool wants_rhop  = stage == StagePressureCorrection || stage == StageRemedyArtificialViscosity || stage == StageJaumann;
-  const bool wants_v     = stage == StagePositionUpdate || stage == StageEnergy || stage == StageJaumann;
+  const bool wants_v     = stage == StagePositionUpdate || stage == StageEnergy || stage == StageJaumann || stage == StageDensity;
   if (wants_vstar && !sim->halo.fresh_vstar)
     PetscCall(HaloUpdateFields(sim,
                                {
@@ -107,6 +107,14 @@ PetscErrorCode StageHaloRefresh(Sim sim, StageFn stage)
   sim->halo.fresh_rhop  = (PetscBool)(sim->halo.fresh_rhop || wants_rhop);
   sim->halo.fresh_v     = (PetscBool)(sim->halo.fresh_v || wants_v);
   PetscFunctionReturn(0);
+}
+
+// Longitudinal wave speed of the step limit: the EOS sound speed (floored at 10% of the reference sound speed, so a
+// state in deep tension cannot make the step unbounded) plus the shear stiffness 4 mu / (3 rho) of a body with strength.
+static PetscReal WaveSpeed(Sim sim, const Material &mat, PetscReal rho, PetscReal e)
+{
+  const PetscReal c2 = std::max(eos::SoundSpeed2(mat.eos, rho, e), 0.01 * eos::ReferenceSoundSpeed2(mat.eos));
+  return std::sqrt(c2 + (sim->pipeline.has_S && mat.HasStrength() ? 4.0 * mat.mu / (3.0 * rho) : 0.0));
 }
 
 PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
@@ -188,6 +196,21 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
     PetscCall(vp.Get(sim->swarm, field::v_prev));
     PetscCall(h.Get(sim->swarm, field::h));
     for (PetscInt i = 0; i < n; i++) s.rate[i] = std::max(std::sqrt(Norm2(v[i] - vp[i])) / (dt * h[i]), s.divv[i] * s.divv[i]);
+    if ((PetscInt)s.av_signal.size() == n) { // the MCSPH artificial viscosity ran: h / (c + its signal speed + |v|)
+      Field<PetscReal> rho, e;
+      Field<PetscInt>  body;
+      PetscCall(rho.Get(sim->swarm, field::rho));
+      PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
+      PetscCall(body.Get(sim->swarm, field::body));
+      for (PetscInt i = 0; i < n; i++) {
+        const PetscReal w = (WaveSpeed(sim, sim->bodies[body[i]].material, rho[i], e.Value(i)) + s.av_signal[i] + std::sqrt(Norm2(v[i]))) / h[i];
+        s.rate[i]         = std::max(s.rate[i], w * w);
+      }
+      PetscCall(body.Restore());
+      PetscCall(e.Restore());
+      PetscCall(rho.Restore());
+      s.av_signal.clear();
+    }
     PetscCall(h.Restore());
     PetscCall(vp.Restore());
     PetscCall(v.Restore());
@@ -271,11 +294,9 @@ PetscErrorCode SimComputeStableStep(Sim sim, PetscReal *dt)
   PetscCall(body.Get(sim->swarm, field::body));
   for (PetscInt i = 0; i < n; i++) {
     const Material &mat = sim->bodies[body[i]].material;
-    // Longitudinal wave speed: EOS sound speed (floored at 10% of the reference sound speed, so a state in deep
-    // tension cannot make the step unbounded) plus the shear stiffness 4 mu / (3 rho) of a body with strength.
-    const PetscReal c2  = std::max(eos::SoundSpeed2(mat.eos, rho[i], e.Value(i)), 0.01 * eos::ReferenceSoundSpeed2(mat.eos));
-    const PetscReal c   = std::sqrt(c2 + (sim->pipeline.has_S && mat.HasStrength() ? 4.0 * mat.mu / (3.0 * rho[i]) : 0.0));
-    // The conventional scheme's artificial viscosity adds its signal speed (Monaghan 1992), from the last step's phi.
+    const PetscReal c   = WaveSpeed(sim, mat, rho[i], e.Value(i));
+    // The conventional scheme's artificial viscosity adds its signal speed (Monaghan 1992), from the last step's phi
+    // (the MCSPH remedy's enters through the rates below).
     const bool      av  = sim->scheme.type == SchemeType::Conventional;
     const PetscReal phm = (PetscInt)sim->scratch.av_phimax.size() == n ? sim->scratch.av_phimax[i] : 0.0;
     const PetscReal cav = av ? pair::ViscositySignalSpeed(c, phm, sim->scheme.av_alpha, sim->scheme.av_beta) : 0.0;
@@ -300,7 +321,9 @@ PetscErrorCode SimComputeTotals(Sim sim, Totals *tot)
   PetscInt         n;
   PetscReal        glob[9];
   Field<Vec2>      v;
-  Field<PetscReal> m, e;
+  Field<PetscReal> m, e, rho;
+  Field<Stress>    S;
+  Field<PetscInt>  body;
   ExactSum         sum(9); // the same totals on any number of ranks (reduce.hpp)
 
   PetscFunctionBeginUser;
@@ -308,6 +331,9 @@ PetscErrorCode SimComputeTotals(Sim sim, Totals *tot)
   PetscCall(v.Get(sim->swarm, field::v));
   PetscCall(m.Get(sim->swarm, field::m));
   PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
+  PetscCall(rho.Get(sim->swarm, field::rho));
+  PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
+  PetscCall(body.Get(sim->swarm, field::body));
   if (sim->counters.escaped_mass != 0.0) {
     sum.Add(0, sim->counters.escaped_mass);
     sum.Add(1, sim->counters.escaped_px);
@@ -319,8 +345,12 @@ PetscErrorCode SimComputeTotals(Sim sim, Totals *tot)
     sum.Add(4, m[i] * v[i].x);
     sum.Add(5, m[i] * v[i].y);
     sum.Add(6, 0.5 * m[i] * Norm2(v[i]));
-    sum.Add(7, m[i] * e.Value(i));
+    // Without the energy equation the internal energy is the elastic energy stored in the particle (material.hpp).
+    sum.Add(7, m[i] * (e.Present() ? e[i] : StoredElasticEnergy(sim->bodies[body[i]].material, rho[i], S.Value(i))));
   }
+  PetscCall(body.Restore());
+  PetscCall(S.Restore());
+  PetscCall(rho.Restore());
   PetscCall(e.Restore());
   PetscCall(m.Restore());
   PetscCall(v.Restore());

@@ -165,21 +165,29 @@ PetscErrorCode SwarmMigrate(_p_Sim *sim, PetscBool *reordered)
     // A particle outside the cell DM's domain would be deleted silently by DMSwarmMigrate: remove it here, report
     // it and keep its mass, momentum and energy in the books so the conservation monitor stays honest.
     Field<Vec2>       x, v;
-    Field<PetscReal>  m, e;
+    Field<PetscReal>  m, e, rho;
+    Field<Stress>     S;
+    Field<PetscInt>   body;
     Field<PetscInt64> pid;
     PetscCall(x.Get(sim->swarm, field::x));
     PetscCall(v.Get(sim->swarm, field::v));
     PetscCall(m.Get(sim->swarm, field::m));
     PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
+    PetscCall(rho.Get(sim->swarm, field::rho));
+    PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
+    PetscCall(body.Get(sim->swarm, field::body));
     PetscCall(pid.Get(sim->swarm, field::pid));
     for (PetscInt q : out) {
       PetscCall(PetscPrintf(PETSC_COMM_SELF, "mcsph: particle %" PetscInt64_FMT " left the domain at (%g, %g) m with velocity (%g, %g) m/s; removed and accounted\n", (PetscInt64)pid[q], (double)x[q].x, (double)x[q].y, (double)v[q].x, (double)v[q].y));
       sim->counters.escaped_mass += m[q];
       sim->counters.escaped_px += m[q] * v[q].x;
       sim->counters.escaped_py += m[q] * v[q].y;
-      sim->counters.escaped_energy += m[q] * (0.5 * Norm2(v[q]) + e.Value(q));
+      sim->counters.escaped_energy += m[q] * (0.5 * Norm2(v[q]) + (e.Present() ? e[q] : StoredElasticEnergy(sim->bodies[body[q]].material, rho[q], S.Value(q))));
     }
     PetscCall(pid.Restore());
+    PetscCall(body.Restore());
+    PetscCall(S.Restore());
+    PetscCall(rho.Restore());
     PetscCall(e.Restore());
     PetscCall(m.Restore());
     PetscCall(v.Restore());

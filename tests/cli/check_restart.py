@@ -206,6 +206,7 @@ def bad():
         ("another particle count", ["-mcsph_case", "plate_impact", "-mcsph_dx", "0.25e-3", "-mcsph_restart", "ck.h5"], "holds a run of 1440 particles, this setup makes"),
         ("another option", base + ["-mcsph_cfl", "0.1", "-mcsph_restart", "ck.h5"], "written with -mcsph_cfl 0.05, this run has 0.1"),
         ("another material constant", base + ["-mcsph_target_Y0", "1e8", "-mcsph_restart", "ck.h5"], "written with -mcsph_target_Y0 3e\\+?0?8, this run has 1e\\+?0?8"),
+        ("another stability option", base + ["-mcsph_stability_neighbour_fraction", "0.5", "-mcsph_restart", "ck.h5"], "written with -mcsph_stability_interval 10 -mcsph_stability_neighbour_fraction 0.25 -mcsph_stability_max_energy_error 0.5, this run has 10 0.5 0.5"),
         ("a fixed step", base + ["-ts_dt", "1e-9", "-mcsph_restart", "ck.h5"], "written with the CFL step, this run has -ts_dt 1e-09"),
         ("another layout, same count", base + ["-mcsph_plate_impact_flyer_length", "12e-3", "-mcsph_plate_impact_target_length", "6e-3", "-mcsph_restart", "ck.h5"], "another initial particle layout"),
         ("unwritable checkpoint path", base + ["-mcsph_checkpoint", "/nonexistent_dir/ck.h5", "-mcsph_checkpoint_interval", "10"], "Cannot write the checkpoint file /nonexistent_dir/ck.h5.tmp"),

@@ -2,9 +2,12 @@
 // REFERENCE.md section 1, P on the Hugoniot at the 3.1 km/s state (31.87 GPa, REFERENCE.md section 3), a tension
 // point, the energy term, and the sound speed (c = c0 at the reference state; c^2 against a finite difference).
 // Guards against a wrong Eq. 32 (e.g. xi mixed up with Gamma) or a sign error in the compression branch.
+// Also the energy an elastic scene without the energy equation stores (material.hpp): dw/drho = p/rho^2 for the
+// barotropic linear EOS, zero for an EOS whose p needs e, and the shear part J2/(2 mu rho).
 #include <cmath>
 #include <petscsys.h>
 #include "mcsph/eos.hpp"
+#include "mcsph/material.hpp"
 
 using namespace mcsph;
 
@@ -63,6 +66,27 @@ int main(int argc, char **argv)
     const double dpde = (eos::Pressure(mm, a, r, en + de) - eos::Pressure(mm, a, r, en - de)) / (2 * de);
     const double c2   = dpdr + eos::Pressure(mm, a, r, en) / (r * r) * dpde;
     Verdict("c^2 = dP/drho + P/rho^2 dP/de (finite difference, 1e-5)", Near(eos::SoundSpeed2(mm, a, r, en), c2, 1e-5));
+  }
+  {
+    // The oscillating plate's gel (share/materials.dat): p = c0^2 (rho - rho0), w(rho) = int p/rho^2 drho.
+    Material gel;
+    gel.eos.type = eos::Type::Linear;
+    gel.eos.mg   = {1000.0, 57.03, 0.0, 0.0};
+    gel.strength = StrengthModel::Elastic;
+    gel.mu       = 7.156e5;
+    bool ok      = eos::BarotropicEnergy(gel.eos, 1000.0) == 0.0;
+    for (double r : {990.0, 1000.5, 1030.0}) {
+      const double d = 1e-4 * r, dw = (eos::BarotropicEnergy(gel.eos, r + d) - eos::BarotropicEnergy(gel.eos, r - d)) / (2 * d);
+      ok = ok && Near(dw, eos::Pressure(gel.eos, r, 0.0) / (r * r), 1e-4) && eos::BarotropicEnergy(gel.eos, r) > 0.0;
+    }
+    Verdict("barotropic energy: w(rho0) = 0, w > 0 and dw/drho = p/rho^2 (finite difference, 1e-4)", ok);
+    eos::Model mg_model;
+    mg_model.mg = m;
+    Verdict("barotropic energy is zero for an EOS that needs e (Mie-Grueneisen; e books the work)", eos::BarotropicEnergy(mg_model, 1.1 * m.rho0) == 0.0);
+    const Stress S{2.0e4, 1.0e4, -3.0e4, 1.0e4}; // J2 = (4 + 9 + 1 + 2) e8 / 2 = 8e8
+    Verdict("stored elastic energy: shear part J2 / (2 mu rho) plus the compression part", Near(StoredElasticEnergy(gel, 1010.0, S), 8.0e8 / (2.0 * gel.mu * 1010.0) + eos::BarotropicEnergy(gel.eos, 1010.0), 1e-14));
+    gel.strength = StrengthModel::None;
+    Verdict("stored elastic energy of a fluid: no shear part", StoredElasticEnergy(gel, 1010.0, S) == eos::BarotropicEnergy(gel.eos, 1010.0));
   }
   PetscCall(PetscFinalize());
   return 0;

@@ -1,0 +1,47 @@
+// Density at the end of the step with -mcsph_density_update motion (off by default: the paper's Eq. 25.4 sets
+// rho(t) = rho*). The continuity equation (Eq. 17) integrated with the velocity that moves the particles in Eq. 25.3,
+// vbar = (v(t) + v(t - dt))/2: rho(t) = rho(t - dt) - rho(t - dt) div(vbar) dt, div by Eq. 7 on the geometry of the
+// continuity step (r*, or r(t - dt) with -mcsph_predicted_geometry 0) with the volumes m/rho* of this step. rho* of
+// Eq. 24 still gives the pressure of the correction (Eq. 25.1). Linearised (one acoustic mode, a = c k dt) the
+// paper's update is neutral (determinant 1) and this one damps as det = 1 - a^2/2 per step: negligible for the
+// resolved waves (a << 1), strong for the lattice-scale modes (README "The density update"). The stage runs last, so
+// no later stage of the step reads the new density (each rank's ghosts keep rho* until the next step's refresh).
+#include "mcsph/stages.hpp"
+#include "mcsph/swarm.hpp"
+#include "mcsph/log.hpp"
+
+namespace mcsph {
+PetscErrorCode StageDensity(Sim sim, PetscReal dt)
+{
+  PetscInt               n;
+  Field<PetscReal>       rho;
+  const Ghosted         &gh    = sim->ghost; // m, rho*, v(t), v(t - dt) of owned and ghost particles (halo.hpp)
+  const PairGeometry    &g     = sim->scheme.predicted_geometry ? sim->geom_star : sim->geom_n;
+  const PairGeometry    &pairs = sim->geom_n; // the interacting pairs (both geometries share them)
+  std::vector<PetscReal> divv, V;
+
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(MCSPH_Density, 0, 0, 0, 0));
+  PetscCall(SwarmGetLocalSize(sim, &n));
+  const PetscInt nx = n + sim->halo.ng;
+  PetscCall(rho.Get(sim->swarm, field::rho));
+  divv.assign(nx, 0.0);
+  V.resize(nx);
+  std::vector<Vec2> &vbar = sim->scratch.acc; // free after the pressure correction and the energy equation
+  for (PetscInt i = 0; i < nx; i++) {
+    V[i]    = gh.m[i] / gh.rho[i];
+    vbar[i] = 0.5 * (gh.v[i] + gh.v_prev[i]);
+  }
+  for (size_t k = 0; k < pairs.i.size(); k++) {
+    const PetscInt  i = pairs.i[k], j = pairs.j[k];
+    const PetscReal d = Dot(vbar[j] - vbar[i], g.gradW[k]);
+    divv[i] += V[j] * d;
+    divv[j] += V[i] * d;
+  }
+  const std::vector<PetscReal> &rho_n = sim->scratch.rho_n;
+  for (PetscInt i = 0; i < n; i++) rho[i] = rho_n[i] - rho_n[i] * divv[i] * dt;
+  PetscCall(rho.Restore());
+  PetscCall(PetscLogEventEnd(MCSPH_Density, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+} // namespace mcsph
