@@ -2,6 +2,7 @@
 // Monitors and measurements: the conservation and gauge monitors (-mcsph_monitor_*), the case metrics reported at
 // the end of a run (-mcsph_metrics_view) and their optional checks against stated bounds (-mcsph_metrics_expect).
 #include <cmath>
+#include <initializer_list>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,6 +17,8 @@ typedef std::vector<std::pair<std::string, PetscReal>> MetricList;
 typedef std::vector<std::pair<std::string, std::vector<PetscReal>>> StateList;
 // The entry called name, which must hold n values (n < 0: any number); a missing entry is an error.
 PetscErrorCode                                                      StateGet(MPI_Comm comm, const StateList &in, const char name[], PetscInt n, std::vector<PetscReal> &v);
+// The entry `name` of exactly dst.size() scalars, read into *dst[0], *dst[1], ... (the Save side lists them in order).
+PetscErrorCode                                                      StateGetScalars(MPI_Comm comm, const StateList &in, const char name[], std::initializer_list<PetscReal *> dst);
 
 // Case-specific measurements, observed after every step and reported at the end.
 struct Metrics {

@@ -150,14 +150,8 @@ struct HighVelocityMetrics final : Metrics {
   }
   PetscErrorCode Load(MPI_Comm comm, const StateList &in) override
   {
-    std::vector<PetscReal> a;
     PetscFunctionBeginUser;
-    PetscCall(StateGet(comm, in, "high_velocity", 5, a));
-    t_prev = a[0];
-    p_prev = a[1];
-    P1     = a[2];
-    P2     = a[3];
-    P2_all = a[4];
+    PetscCall(StateGetScalars(comm, in, "high_velocity", {&t_prev, &p_prev, &P1, &P2, &P2_all}));
     PetscFunctionReturn(0);
   }
 };
@@ -226,12 +220,8 @@ struct LowVelocityMetrics final : Metrics {
   }
   PetscErrorCode Load(MPI_Comm comm, const StateList &in) override
   {
-    std::vector<PetscReal> a;
     PetscFunctionBeginUser;
-    PetscCall(StateGet(comm, in, "low_velocity", 3, a));
-    peak   = a[0];
-    t_peak = a[1];
-    x_peak = a[2];
+    PetscCall(StateGetScalars(comm, in, "low_velocity", {&peak, &t_peak, &x_peak}));
     PetscFunctionReturn(0);
   }
 };
@@ -409,9 +399,7 @@ struct PlateImpactMetrics final : Metrics {
     PetscCall(StateGet(comm, in, "plate_impact_xc", (PetscInt)sig.size(), xc));
     PetscCall(StateGet(comm, in, "plate_impact_rho", (PetscInt)sig.size(), rho));
     PetscCall(StateGet(comm, in, "plate_impact_u", (PetscInt)sig.size(), u));
-    std::vector<PetscReal> tl;
-    PetscCall(StateGet(comm, in, "plate_impact_t_last", 1, tl));
-    t_last = tl[0];
+    PetscCall(StateGetScalars(comm, in, "plate_impact_t_last", {&t_last}));
     PetscFunctionReturn(0);
   }
 };
@@ -483,6 +471,16 @@ PetscErrorCode StateGet(MPI_Comm comm, const StateList &in, const char name[], P
       PetscFunctionReturn(0);
     }
   SETERRQ(comm, PETSC_ERR_FILE_UNEXPECTED, "Restart: the checkpoint has no monitor state '%s' (written by another case or version?)", name);
+}
+
+PetscErrorCode StateGetScalars(MPI_Comm comm, const StateList &in, const char name[], std::initializer_list<PetscReal *> dst)
+{
+  std::vector<PetscReal> v;
+  PetscFunctionBeginUser;
+  PetscCall(StateGet(comm, in, name, (PetscInt)dst.size(), v));
+  size_t k = 0;
+  for (PetscReal *d : dst) *d = v[k++];
+  PetscFunctionReturn(0);
 }
 
 PetscErrorCode MetricsDestroy(Metrics **m)

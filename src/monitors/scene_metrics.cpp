@@ -75,12 +75,8 @@ struct OscillatingPlateMetrics final : Metrics {
   }
   PetscErrorCode Load(MPI_Comm comm, const StateList &in) override
   {
-    std::vector<PetscReal> a;
     PetscFunctionBeginUser;
-    PetscCall(StateGet(comm, in, "plate_tip", 3, a));
-    d_prev = a[0];
-    t_prev = a[1];
-    amp    = a[2];
+    PetscCall(StateGetScalars(comm, in, "plate_tip", {&d_prev, &t_prev, &amp}));
     PetscCall(StateGet(comm, in, "plate_crossings", -1, crossings));
     PetscFunctionReturn(0);
   }
