@@ -13,13 +13,16 @@ PetscErrorCode StageDeviatoric(Sim sim, PetscReal dt);                // Eq. 23.
 PetscErrorCode StageHold(Sim sim, PetscReal dt);                      // held bodies: v* and v(t) = v_hold
 PetscErrorCode StagePredictedGeometry(Sim sim, PetscReal dt);         // Eq. 23.3: r* = r + v** dt, kernel gradients on r*
 PetscErrorCode StageContinuity(Sim sim, PetscReal dt);                // Eq. 24: rho* = rho - rho div v** dt
-PetscErrorCode StageEOS(Sim sim, PetscReal dt);                       // Eqs. 30-32 (or the material's EOS): P = P(rho*, e)
-PetscErrorCode StagePressureCorrection(Sim sim, PetscReal dt);        // Eq. 25.1-25.2: v(t) = v** - (1/rho) grad P dt
-PetscErrorCode StagePositionUpdate(Sim sim, PetscReal dt);            // Eq. 25.3: r(t) = r(t - dt) + dt/2 (v(t) + v(t - dt))
-PetscErrorCode StageEnergy(Sim sim, PetscReal dt);                    // Eqs. 19, 26 with Eq. 16: e += dt (1/rho) sigma : grad v
-PetscErrorCode StageDensity(Sim sim, PetscReal dt);                   // -mcsph_density_update motion: rho(t) from the motion
-PetscErrorCode StageJaumann(Sim sim, PetscReal dt);                   // Eqs. 27-29 (plane strain: S_zz with eps_zz = 0)
-PetscErrorCode StagePlasticity(Sim sim, PetscReal dt);                // Eqs. 33-35 von Mises limit
+// The velocity divergence of Eq. 7, div_i = sum_j V_j (v_j - v_i) . grad_i W_ij, over the pairs of `pairs` with the
+// kernel gradients of `g` (which shares them), into divv[0, nx); shared by the continuity and density stages.
+void           PairDivergence(const PairGeometry &pairs, const PairGeometry &g, const std::vector<PetscReal> &V, const std::vector<Vec2> &v, PetscInt nx, std::vector<PetscReal> &divv);
+PetscErrorCode StageEOS(Sim sim, PetscReal dt);                // Eqs. 30-32 (or the material's EOS): P = P(rho*, e)
+PetscErrorCode StagePressureCorrection(Sim sim, PetscReal dt); // Eq. 25.1-25.2: v(t) = v** - (1/rho) grad P dt
+PetscErrorCode StagePositionUpdate(Sim sim, PetscReal dt);     // Eq. 25.3: r(t) = r(t - dt) + dt/2 (v(t) + v(t - dt))
+PetscErrorCode StageEnergy(Sim sim, PetscReal dt);             // Eqs. 19, 26 with Eq. 16: e += dt (1/rho) sigma : grad v
+PetscErrorCode StageDensity(Sim sim, PetscReal dt);            // -mcsph_density_update motion: rho(t) from the motion
+PetscErrorCode StageJaumann(Sim sim, PetscReal dt);            // Eqs. 27-29 (plane strain: S_zz with eps_zz = 0)
+PetscErrorCode StagePlasticity(Sim sim, PetscReal dt);         // Eqs. 33-35 von Mises limit
 // Collective: the halo refresh the stage needs before it runs (PipelineApply calls it before each stage).
 PetscErrorCode StageHaloRefresh(Sim sim, StageFn stage);
 PetscErrorCode StageCheckFinite(Sim sim, PetscReal t, PetscBool *ok);

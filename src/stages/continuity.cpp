@@ -6,6 +6,17 @@
 #include "mcsph/stages/pair_terms.hpp"
 
 namespace mcsph {
+void PairDivergence(const PairGeometry &pairs, const PairGeometry &g, const std::vector<PetscReal> &V, const std::vector<Vec2> &v, PetscInt nx, std::vector<PetscReal> &divv)
+{
+  std::fill(divv.begin(), divv.begin() + nx, 0.0);
+  for (size_t k = 0; k < pairs.i.size(); k++) {
+    const PetscInt  i = pairs.i[k], j = pairs.j[k];
+    const PetscReal d = Dot(v[j] - v[i], g.gradW[k]);
+    divv[i] += V[j] * d;
+    divv[j] += V[i] * d;
+  }
+}
+
 PetscErrorCode StageContinuity(Sim sim, PetscReal dt)
 {
   PetscInt                n;
@@ -21,15 +32,9 @@ PetscErrorCode StageContinuity(Sim sim, PetscReal dt)
   PetscCall(SwarmGetLocalSize(sim, &n));
   const PetscInt nx = n + sim->halo.ng;
   PetscCall(rho.Get(sim->swarm, field::rho));
-  std::fill(divv.begin(), divv.begin() + nx, 0.0);
   std::vector<PetscReal> &V = sim->scratch.vol;
   for (PetscInt i = 0; i < nx; i++) V[i] = gh.m[i] / gh.rho[i];
-  for (size_t k = 0; k < pairs.i.size(); k++) {
-    const PetscInt  i = pairs.i[k], j = pairs.j[k];
-    const PetscReal d = Dot(vs[j] - vs[i], g.gradW[k]);
-    divv[i] += V[j] * d;
-    divv[j] += V[i] * d;
-  }
+  PairDivergence(pairs, g, V, vs, nx, divv);
   for (PetscInt i = 0; i < n; i++) rho[i] -= rho[i] * divv[i] * dt;
   PetscCall(rho.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_Continuity, 0, 0, 0, 0));

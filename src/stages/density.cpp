@@ -18,26 +18,21 @@ PetscErrorCode StageDensity(Sim sim, PetscReal dt)
   const Ghosted         &gh    = sim->ghost; // m, rho*, v(t), v(t - dt) of owned and ghost particles (halo.hpp)
   const PairGeometry    &g     = sim->scheme.predicted_geometry ? sim->geom_star : sim->geom_n;
   const PairGeometry    &pairs = sim->geom_n; // the interacting pairs (both geometries share them)
-  std::vector<PetscReal> divv, V;
+  std::vector<PetscReal> divv;                // not scratch.divv: that one is div v** of the continuity step, for the step limit
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_Density, 0, 0, 0, 0));
   PetscCall(SwarmGetLocalSize(sim, &n));
   const PetscInt nx = n + sim->halo.ng;
   PetscCall(rho.Get(sim->swarm, field::rho));
-  divv.assign(nx, 0.0);
-  V.resize(nx);
-  std::vector<Vec2> &vbar = sim->scratch.acc; // free after the pressure correction and the energy equation
+  divv.resize(nx);
+  std::vector<PetscReal> &V    = sim->scratch.vol; // free after the Jaumann update
+  std::vector<Vec2>      &vbar = sim->scratch.acc; // free after the pressure correction and the energy equation
   for (PetscInt i = 0; i < nx; i++) {
     V[i]    = gh.m[i] / gh.rho[i];
     vbar[i] = 0.5 * (gh.v[i] + gh.v_prev[i]);
   }
-  for (size_t k = 0; k < pairs.i.size(); k++) {
-    const PetscInt  i = pairs.i[k], j = pairs.j[k];
-    const PetscReal d = Dot(vbar[j] - vbar[i], g.gradW[k]);
-    divv[i] += V[j] * d;
-    divv[j] += V[i] * d;
-  }
+  PairDivergence(pairs, g, V, vbar, nx, divv);
   const std::vector<PetscReal> &rho_n = sim->scratch.rho_n;
   for (PetscInt i = 0; i < n; i++) rho[i] = rho_n[i] - rho_n[i] * divv[i] * dt;
   PetscCall(rho.Restore());
