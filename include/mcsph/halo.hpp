@@ -82,6 +82,11 @@ inline MPI_Datatype HaloUnit<Stress>(const Halo &h)
   return h.stress;
 }
 template <>
+inline MPI_Datatype HaloUnit<Grad2>(const Halo &h)
+{
+  return h.stress; // four contiguous reals, as Stress
+}
+template <>
 inline MPI_Datatype HaloUnit<PetscInt>(const Halo &)
 {
   return MPIU_INT;

@@ -43,8 +43,9 @@ struct PairList {
 // stage loops over these, so the list's skin costs only in this pass.
 struct PairGeometry {
   std::vector<PetscInt>  i, j;
-  std::vector<Vec2>      gradW;
-  std::vector<PetscReal> inv_h; // 1/h of every particle, for the pass that reuses these pairs
+  std::vector<Vec2>      gradW;  // grad_i W_ij: the gradient in particle i's sums (B_i^-T grad_i W_ij when corrected)
+  std::vector<Vec2>      gradWj; // empty, or (-mcsph_gradient_correction linear) B_j^-T grad_i W_ij for j's sums
+  std::vector<PetscReal> inv_h;  // 1/h of every particle, for the pass that reuses these pairs
   KernelType             kernel = KernelType::CubicSpline;
   PetscInt               active = 0;
 };
@@ -64,4 +65,15 @@ PetscErrorCode     PairGeometryCompute(const Domain &dom, const PairList &pl, co
 // a pair entering the support within the step is left out; its kernel gradient is O(((|v| dt)/h)^2) of the peak.
 // g holds only the gradients, indexed like base (g.i and g.j stay empty).
 PetscErrorCode     PairGeometryUpdate(const Domain &dom, const PairGeometry &base, const Vec2 *x, const PetscReal *h, PairGeometry &g);
+
+// Whether g carries a gradient per particle (-mcsph_gradient_correction linear), and the gradient particle j's sums
+// use for pair k, in i's convention (so that every stage keeps its signs): grad_i W_ij itself when not corrected.
+[[nodiscard]] inline bool PairGeometryCorrected(const PairGeometry &g) noexcept
+{
+  return !g.gradWj.empty();
+}
+[[nodiscard]] inline Vec2 GradJ(const PairGeometry &g, size_t k) noexcept
+{
+  return g.gradWj.empty() ? g.gradW[k] : g.gradWj[k];
+}
 } // namespace mcsph

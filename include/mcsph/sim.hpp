@@ -32,6 +32,16 @@ enum class DensityUpdate {
   Motion = 1
 };
 
+// Kernel gradient. None: grad_i W_ij as in every equation of the paper. Linear: the corrected gradient of Bonet & Lok
+// (CMAME 180 (1999) 97), B_i^-T grad_i W_ij with B_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij, which makes every SPH
+// gradient exact for a linear field, also at a free surface where the kernel support is cut off. Each particle's
+// sums use its own B; the pair forces use both (a_i += m_j (A_i B_i^-T + A_j B_j^-T) grad_i W_ij), so linear momentum
+// stays exact and each stage's work is booked by the particle that does it (README "The oscillating plate").
+enum class GradientCorrection {
+  None   = 0,
+  Linear = 1
+};
+
 enum class EnergyVelocity {
   New     = 0,
   Centred = 1
@@ -54,25 +64,26 @@ struct Body {
 };
 
 struct Scheme {
-  SchemeType        type               = SchemeType::MCSPH;
-  PetscReal         hdx                = 1.3;  // h = hdx * spacing (README "Choice of h")
-  PetscReal         cfl                = 0.05; // dt = cfl * min h / (c + |v|) (README "Energy and the time step")
-  PetscReal         skin               = 0.2;  // pair-list skin, in units of the largest h
-  strength::Limiter limiter            = strength::Limiter::RadialReturn;
-  KernelType        kernel             = KernelType::CubicSpline; // -mcsph_kernel
-  EnergyVelocity    energy_velocity    = EnergyVelocity::New;
-  JaumannVelocity   jaumann_velocity   = JaumannVelocity::Star;
-  DensityUpdate     density_update     = DensityUpdate::Star;
-  PetscBool         predicted_geometry = PETSC_TRUE; // Eq. 24-25.1 evaluated on r* of Eq. 23.3
-  PetscBool         keep_szz           = PETSC_TRUE;
-  Vec2              g{0.0, 0.0};
+  SchemeType         type                = SchemeType::MCSPH;
+  PetscReal          hdx                 = 1.3;  // h = hdx * spacing (README "Choice of h")
+  PetscReal          cfl                 = 0.05; // dt = cfl * min h / (c + |v|) (README "Energy and the time step")
+  PetscReal          skin                = 0.2;  // pair-list skin, in units of the largest h
+  strength::Limiter  limiter             = strength::Limiter::RadialReturn;
+  KernelType         kernel              = KernelType::CubicSpline; // -mcsph_kernel
+  EnergyVelocity     energy_velocity     = EnergyVelocity::New;
+  JaumannVelocity    jaumann_velocity    = JaumannVelocity::Star;
+  DensityUpdate      density_update      = DensityUpdate::Star;
+  GradientCorrection gradient_correction = GradientCorrection::None;
+  PetscBool          predicted_geometry  = PETSC_TRUE; // Eq. 24-25.1 evaluated on r* of Eq. 23.3
+  PetscBool          keep_szz            = PETSC_TRUE;
+  Vec2               g{0.0, 0.0};
   // Monaghan artificial viscosity (Eqs. 20-21), artificial stress (Monaghan 2000, Gray et al. 2001; eps 0 is off)
   // and XSPH (Monaghan 1989; eps 0 is off, conventional scheme only). The conventional scheme has the viscosity on
   // (alpha = beta = 1 unless set); for MCSPH both are remedies outside the method, off unless set (README
   // "Numerical stability"): alpha = beta = 0 unless -mcsph_av_alpha / -mcsph_av_beta are given.
-  PetscReal         av_alpha = 1.0, av_beta = 1.0, av_eta = 0.1; // eta^2 = (av_eta h)^2 in Eq. 21
-  PetscReal         art_stress_eps = 0.0, art_stress_n = 4.0;
-  PetscReal         xsph_eps = 0.0;
+  PetscReal          av_alpha = 1.0, av_beta = 1.0, av_eta = 0.1; // eta^2 = (av_eta h)^2 in Eq. 21
+  PetscReal          art_stress_eps = 0.0, art_stress_n = 4.0;
+  PetscReal          xsph_eps = 0.0;
 };
 
 // Per-particle quantities that live only within one step (not migrated). The ones read at a neighbour (acc, divv,
@@ -82,6 +93,7 @@ struct Scratch {
   std::vector<PetscReal> divv;      // velocity divergence (Eq. 7)
   std::vector<PetscReal> dedt;      // energy rate (Eq. 16)
   std::vector<Grad2>     L;         // velocity gradient (Eqs. 7-8)
+  std::vector<Grad2>     Binv;      // B_i^-1 of the gradient correction (owned and ghost; -mcsph_gradient_correction linear)
   std::vector<Vec2>      xstart;    // positions at the start of the step
   std::vector<PetscReal> rho_n;     // densities at the start of the step (the deviatoric force used them)
   std::vector<PetscReal> vol;       // m / rho of the current stage

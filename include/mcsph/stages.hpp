@@ -12,7 +12,10 @@ PetscErrorCode StageRemedyArtificialViscosity(Sim sim, PetscReal dt); // Monagha
 PetscErrorCode StageDeviatoric(Sim sim, PetscReal dt);                // Eq. 23.2: v** = v* + (1/rho) div S dt
 PetscErrorCode StageHold(Sim sim, PetscReal dt);                      // held bodies: v* and v(t) = v_hold
 PetscErrorCode StagePredictedGeometry(Sim sim, PetscReal dt);         // Eq. 23.3: r* = r + v** dt, kernel gradients on r*
-PetscErrorCode StageContinuity(Sim sim, PetscReal dt);                // Eq. 24: rho* = rho - rho div v** dt
+// Collective. -mcsph_gradient_correction linear: replaces g's kernel gradients (on positions x, owned and ghost) by
+// each particle's corrected one, B_i^-T grad_i W_ij in g.gradW and B_j^-T grad_i W_ij in g.gradWj (gradient_correction.cpp).
+PetscErrorCode PairGeometryCorrect(Sim sim, const Vec2 *x, PairGeometry &g);
+PetscErrorCode StageContinuity(Sim sim, PetscReal dt); // Eq. 24: rho* = rho - rho div v** dt
 // The velocity divergence of Eq. 7, div_i = sum_j V_j (v_j - v_i) . grad_i W_ij, over the pairs of `pairs` with the
 // kernel gradients of `g` (which shares them), into divv[0, nx); shared by the continuity and density stages.
 void           PairDivergence(const PairGeometry &pairs, const PairGeometry &g, const std::vector<PetscReal> &V, const std::vector<Vec2> &v, PetscInt nx, std::vector<PetscReal> &divv);

@@ -106,6 +106,7 @@ PetscErrorCode PipelineView(Sim sim, PetscViewer viewer)
   for (int e = 0; e < (int)Effect::Count; e++) PetscCall(PetscViewerASCIIPrintf(viewer, "effect %-10s %-3s  %s\n", EffectNames[e], pl.on[e] ? "on" : "off", pl.why[e].c_str()));
   if (sim->scheme.type == SchemeType::Conventional) PetscCall(PetscViewerASCIIPrintf(viewer, "scheme conventional: stages, in order, run twice per step (predictor dt/2, corrector dt):\n"));
   else PetscCall(PetscViewerASCIIPrintf(viewer, "stages, in order:\n"));
+  if (sim->scheme.gradient_correction == GradientCorrection::Linear) PetscCall(PetscViewerASCIIPrintf(viewer, "  kernel gradient of every stage: corrected, B_i^-T grad_i W_ij (Bonet & Lok 1999), on r(t - dt) and on r* (event MCSPHGradCorrect)\n"));
   for (size_t k = 0; k < pl.stages.size(); k++) PetscCall(PetscViewerASCIIPrintf(viewer, "  stage %2d %-10s %s\n", (int)k + 1, pl.stages[k].name, pl.stages[k].equations));
   for (const auto &f : pl.fields) fields += (fields.empty() ? "" : " ") + f;
   PetscCall(PetscViewerASCIIPrintf(viewer, "fields: %s\n", fields.c_str()));

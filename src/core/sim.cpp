@@ -10,13 +10,14 @@
 #include "mcsph/kernels/cubic_spline.hpp"
 
 namespace mcsph {
-static const char *const LimiterTypes[]         = {"radial_return", "paper_eq34", "Limiter", "MCSPH_LIMITER_", NULL};
-static const char *const KernelTypes[]          = {"cubic_spline", "wendland_c2", "KernelType", "MCSPH_KERNEL_", NULL};
-static const char *const GruneisenForms[]       = {"gamma_rho_constant", "paper_eq30", "GruneisenForm", "MCSPH_GRUNEISEN_", NULL};
-static const char *const SchemeTypes[]          = {"mcsph", "conventional", "SchemeType", "MCSPH_SCHEME_", NULL};
-static const char *const EnergyVelocityTypes[]  = {"new", "centred", "EnergyVelocity", "MCSPH_ENERGY_VELOCITY_", NULL};
-static const char *const JaumannVelocityTypes[] = {"star", "new", "JaumannVelocity", "MCSPH_JAUMANN_VELOCITY_", NULL};
-static const char *const DensityUpdateTypes[]   = {"star", "motion", "DensityUpdate", "MCSPH_DENSITY_UPDATE_", NULL};
+static const char *const LimiterTypes[]            = {"radial_return", "paper_eq34", "Limiter", "MCSPH_LIMITER_", NULL};
+static const char *const KernelTypes[]             = {"cubic_spline", "wendland_c2", "KernelType", "MCSPH_KERNEL_", NULL};
+static const char *const GruneisenForms[]          = {"gamma_rho_constant", "paper_eq30", "GruneisenForm", "MCSPH_GRUNEISEN_", NULL};
+static const char *const SchemeTypes[]             = {"mcsph", "conventional", "SchemeType", "MCSPH_SCHEME_", NULL};
+static const char *const EnergyVelocityTypes[]     = {"new", "centred", "EnergyVelocity", "MCSPH_ENERGY_VELOCITY_", NULL};
+static const char *const JaumannVelocityTypes[]    = {"star", "new", "JaumannVelocity", "MCSPH_JAUMANN_VELOCITY_", NULL};
+static const char *const DensityUpdateTypes[]      = {"star", "motion", "DensityUpdate", "MCSPH_DENSITY_UPDATE_", NULL};
+static const char *const GradientCorrectionTypes[] = {"none", "linear", "GradientCorrection", "MCSPH_GRADIENT_CORRECTION_", NULL};
 
 PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
 {
@@ -45,10 +46,10 @@ PetscErrorCode SimSetFromOptions(Sim sim)
 {
   char        casename[64] = "high_velocity", matfile[PETSC_MAX_PATH_LEN];
   std::string cases;
-  PetscInt    kt = 0, gf = 0, lim = (PetscInt)sim->scheme.limiter, ev = (PetscInt)sim->scheme.energy_velocity, jv = (PetscInt)sim->scheme.jaumann_velocity, du = (PetscInt)sim->scheme.density_update, ng = 2;
-  PetscInt    st   = (PetscInt)sim->scheme.type;
-  PetscReal   g[2] = {0.0, 0.0};
-  PetscBool   evset, duset, avset[5];
+  PetscInt kt = 0, gf = 0, lim = (PetscInt)sim->scheme.limiter, ev = (PetscInt)sim->scheme.energy_velocity, jv = (PetscInt)sim->scheme.jaumann_velocity, du = (PetscInt)sim->scheme.density_update, gc = (PetscInt)sim->scheme.gradient_correction, ng = 2;
+  PetscInt  st   = (PetscInt)sim->scheme.type;
+  PetscReal g[2] = {0.0, 0.0};
+  PetscBool evset, duset, gcset, avset[5];
 
   PetscFunctionBeginUser;
   PetscCall(CaseListNames(&cases));
@@ -76,6 +77,7 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   PetscCall(PetscOptionsEList("-mcsph_energy_velocity", "Velocity in the energy equation: new v(t) (paper) or centred (v(t) + v(t - dt))/2", "SimSetFromOptions", EnergyVelocityTypes, 2, EnergyVelocityTypes[ev], &ev, &evset));
   PetscCall(PetscOptionsEList("-mcsph_jaumann_velocity", "Velocity of the strain rate in the Jaumann update: star v** (as continuity; stable) or new v(t) (paper's order)", "SimSetFromOptions", JaumannVelocityTypes, 2, JaumannVelocityTypes[jv], &jv, NULL));
   PetscCall(PetscOptionsEList("-mcsph_density_update", "Density at the end of the step: star rho* of Eq. 24 (paper, Eq. 25.4) or motion (continuity with the velocity that moves the particles, (v(t) + v(t - dt))/2)", "SimSetFromOptions", DensityUpdateTypes, 2, DensityUpdateTypes[du], &du, &duset));
+  PetscCall(PetscOptionsEList("-mcsph_gradient_correction", "Kernel gradient: none (the paper) or linear (Bonet & Lok 1999: B_i^-T grad W, exact for linear fields, also at free surfaces)", "SimSetFromOptions", GradientCorrectionTypes, 2, GradientCorrectionTypes[gc], &gc, &gcset));
   PetscCall(PetscOptionsBool("-mcsph_predicted_geometry", "Evaluate continuity and pressure correction on r* of Eq. 23.3 (else on r(t - dt))", "SimSetFromOptions", sim->scheme.predicted_geometry, &sim->scheme.predicted_geometry, NULL));
   PetscCall(PetscOptionsBool("-mcsph_plane_strain_szz", "Track S_zz (plane strain); false is the paper's 2D J2 without S_zz", "SimSetFromOptions", sim->scheme.keep_szz, &sim->scheme.keep_szz, NULL));
   PetscCall(PetscOptionsRealArray("-mcsph_gravity", "Body force g (gx,gy) in m/s^2 (Eq. 22)", "SimSetFromOptions", g, &ng, NULL));
@@ -99,6 +101,7 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   PetscCheck(sim->scheme.xsph_eps >= 0.0 && sim->scheme.xsph_eps <= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_xsph must lie in [0, 1], got %g", (double)sim->scheme.xsph_eps);
   PetscCheck(!(du == (PetscInt)DensityUpdate::Motion && jv != (PetscInt)JaumannVelocity::New), sim->comm, PETSC_ERR_ARG_INCOMP, "-mcsph_density_update motion needs -mcsph_jaumann_velocity new: with v** in the Jaumann update the volumetric and deviatoric strain rates come from different velocities (measured: the oscillating plate's period doubles; README \"The density update\")");
   PetscCheck(sim->scheme.type == SchemeType::MCSPH || !duset, sim->comm, PETSC_ERR_ARG_INCOMP, "-mcsph_density_update belongs to -mcsph_scheme mcsph (the conventional scheme integrates the continuity equation with its own stages)");
+  PetscCheck(sim->scheme.type == SchemeType::MCSPH || !(gcset && gc != (PetscInt)GradientCorrection::None), sim->comm, PETSC_ERR_ARG_INCOMP, "-mcsph_gradient_correction linear belongs to -mcsph_scheme mcsph (the conventional scheme's stages use the plain kernel gradient)");
   PetscCheck(sim->scheme.type == SchemeType::MCSPH || !evset, sim->comm, PETSC_ERR_ARG_INCOMP, "-mcsph_energy_velocity belongs to -mcsph_scheme mcsph (the conventional scheme integrates Eq. 16 with its own stages)");
   sim->scheme.limiter = (strength::Limiter)lim;
   sim->scheme.kernel  = (KernelType)kt;
@@ -106,6 +109,7 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   sim->scheme.energy_velocity                = (EnergyVelocity)ev;
   sim->scheme.jaumann_velocity               = (JaumannVelocity)jv;
   sim->scheme.density_update                 = (DensityUpdate)du;
+  sim->scheme.gradient_correction            = (GradientCorrection)gc;
   sim->scheme.g                              = {g[0], g[1]};
   sim->case_name                             = casename;
   PetscCall(MaterialTableLoad(sim->comm, matfile, sim->materials));

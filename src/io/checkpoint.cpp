@@ -469,6 +469,7 @@ PetscErrorCode CheckpointSetUpScene(Sim sim, const Scene &scene)
   add("-mcsph_plane_strain_szz", std::to_string((int)sc.keep_szz));
   add("-mcsph_jaumann_velocity", std::to_string((int)sc.jaumann_velocity));
   add("-mcsph_density_update", std::to_string((int)sc.density_update));
+  add("-mcsph_gradient_correction", std::to_string((int)sc.gradient_correction));
   add("-mcsph_scheme", std::to_string((int)sc.type));
   add("-mcsph_artificial_stress", Num(sc.art_stress_eps));
   add("-mcsph_artificial_stress_n", Num(sc.art_stress_n));

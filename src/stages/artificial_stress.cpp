@@ -22,13 +22,14 @@ PetscErrorCode StageRemedyArtificialStress(Sim sim, PetscReal dt)
   PetscInt                n;
   Field<Vec2>             vs;
   Field<PetscReal>        e;
-  const Ghosted          &gh   = sim->ghost; // x, m, h, rho, p, v*, S of owned and ghost particles (halo.hpp)
-  std::vector<Vec2>      &acc  = sim->scratch.acc;
-  std::vector<Stress>    &R    = sim->scratch.R;
-  std::vector<PetscReal> &dedt = sim->scratch.dedt;
-  const PairGeometry     &g    = sim->geom_n;
-  const Scheme           &sc   = sim->scheme;
-  const bool              hasS = sim->pipeline.has_S;
+  const Ghosted          &gh        = sim->ghost; // x, m, h, rho, p, v*, S of owned and ghost particles (halo.hpp)
+  std::vector<Vec2>      &acc       = sim->scratch.acc;
+  std::vector<Stress>    &R         = sim->scratch.R;
+  std::vector<PetscReal> &dedt      = sim->scratch.dedt;
+  const PairGeometry     &g         = sim->geom_n;
+  const Scheme           &sc        = sim->scheme;
+  const bool              hasS      = sim->pipeline.has_S;
+  const bool              corrected = PairGeometryCorrected(g);
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_ArtificialStress, 0, 0, 0, 0));
@@ -45,7 +46,7 @@ PetscErrorCode StageRemedyArtificialStress(Sim sim, PetscReal dt)
     if (Ri.xx == 0.0 && Ri.xy == 0.0 && Ri.yy == 0.0 && Rj.xx == 0.0 && Rj.xy == 0.0 && Rj.yy == 0.0) continue;
     const PetscReal hij = 0.5 * (gh.h[i] + gh.h[j]), r = std::sqrt(Norm2(sim->domain.Separation(gh.x[i], gh.x[j])));
     const PetscReal f = pair::ArtificialStressWeight(KernelW(sc.kernel, r, hij), KernelW(sc.kernel, hij / sc.hdx, hij), sc.art_stress_n);
-    const Vec2      b = f * pair::StressBracket(Ri, Rj, g.gradW[k]);
+    const Vec2      b = f * (corrected ? pair::StressDot(Ri, g.gradW[k]) + pair::StressDot(Rj, g.gradWj[k]) : pair::StressBracket(Ri, Rj, g.gradW[k]));
     const PetscReal w = pair::EnergyTerm(gh.v_star[i], gh.v_star[j], b);
     acc[i]            = acc[i] + gh.m[j] * b;
     acc[j]            = acc[j] - gh.m[i] * b;

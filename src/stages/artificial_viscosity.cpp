@@ -50,9 +50,11 @@ PetscErrorCode StageRemedyArtificialViscosity(Sim sim, PetscReal dt)
     phimax[i]          = std::max(phimax[i], std::abs(phi));
     phimax[j]          = std::max(phimax[j], std::abs(phi));
     const PetscReal Pi = pair::ArtificialViscosity(phi, 0.5 * (c[i] + c[j]), 0.5 * (gh.rho[i] + gh.rho[j]), sc.av_alpha, sc.av_beta);
-    const PetscReal w  = 0.5 * Pi * Dot(vij, g.gradW[k]);
-    acc[i]             = acc[i] - (gh.m[j] * Pi) * g.gradW[k];
-    acc[j]             = acc[j] + (gh.m[i] * Pi) * g.gradW[k];
+    // With -mcsph_gradient_correction linear the scalar Pi_ij takes the mean of the two particles' gradients.
+    const Vec2      gw = PairGeometryCorrected(g) ? 0.5 * (g.gradW[k] + g.gradWj[k]) : g.gradW[k];
+    const PetscReal w  = 0.5 * Pi * Dot(vij, gw);
+    acc[i]             = acc[i] - (gh.m[j] * Pi) * gw;
+    acc[j]             = acc[j] + (gh.m[i] * Pi) * gw;
     heat[i] += gh.m[j] * w;
     heat[j] += gh.m[i] * w;
   }

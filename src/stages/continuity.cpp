@@ -13,7 +13,7 @@ void PairDivergence(const PairGeometry &pairs, const PairGeometry &g, const std:
     const PetscInt  i = pairs.i[k], j = pairs.j[k];
     const PetscReal d = Dot(v[j] - v[i], g.gradW[k]);
     divv[i] += V[j] * d;
-    divv[j] += V[i] * d;
+    divv[j] += V[i] * (g.gradWj.empty() ? d : Dot(v[j] - v[i], g.gradWj[k])); // each particle's own gradient
   }
 }
 

@@ -12,10 +12,11 @@ PetscErrorCode StageDeviatoric(Sim sim, PetscReal dt)
   Field<Vec2>         vs;
   const Ghosted      &gh = sim->ghost; // m, rho, S of owned and ghost particles (halo.hpp)
   const auto         &m = gh.m, &rho = gh.rho;
-  const auto         &S     = gh.S;
-  std::vector<Vec2>  &acc   = sim->scratch.acc;
-  const PairGeometry &g     = sim->geom_n;
-  const PairGeometry &pairs = sim->geom_n; // the interacting pairs (both geometries share them)
+  const auto         &S         = gh.S;
+  std::vector<Vec2>  &acc       = sim->scratch.acc;
+  const PairGeometry &g         = sim->geom_n;
+  const PairGeometry &pairs     = sim->geom_n; // the interacting pairs (both geometries share them)
+  const bool          corrected = PairGeometryCorrected(g);
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_Deviatoric, 0, 0, 0, 0));
@@ -27,7 +28,7 @@ PetscErrorCode StageDeviatoric(Sim sim, PetscReal dt)
   for (PetscInt i = 0; i < nx; i++) A[i] = pair::ScaledStress(S[i], rho[i]);
   for (size_t k = 0; k < pairs.i.size(); k++) {
     const PetscInt i = pairs.i[k], j = pairs.j[k];
-    const Vec2     b = pair::StressBracket(A[i], A[j], g.gradW[k]);
+    const Vec2     b = corrected ? pair::StressDot(A[i], g.gradW[k]) + pair::StressDot(A[j], g.gradWj[k]) : pair::StressBracket(A[i], A[j], g.gradW[k]);
     acc[i]           = acc[i] + m[j] * b;
     acc[j]           = acc[j] - m[i] * b;
   }

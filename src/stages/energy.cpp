@@ -33,7 +33,22 @@ PetscErrorCode StageEnergy(Sim sim, PetscReal dt)
   // left them: each work term is the work of the force that was applied.
   const std::vector<Stress>    &A  = sim->scratch.Sr_n;
   const std::vector<PetscReal> &pr = sim->scratch.pr;
-  if (sim->pipeline.has_S) {
+  if (PairGeometryCorrected(gn)) {
+    // A gradient per particle (-mcsph_gradient_correction linear): each particle books the work of its own stress,
+    // de_i += m_j (v_j - v_i) . (A_i g_i - P_i/rho_i^2 g_i*), so that the pair's two terms cancel the work of the
+    // forces A_i g_i + A_j g_j of the deviatoric step and P_i/rho_i^2 g_i* + P_j/rho_j^2 g_j* of the correction.
+    for (size_t k = 0; k < gn.i.size(); k++) {
+      const PetscInt i = gn.i[k], j = gn.j[k];
+      const Vec2     dv = vbar[j] - vbar[i];
+      Vec2           fi = -pr[i] * gs.gradW[k], fj = -pr[j] * gs.gradWj[k];
+      if (sim->pipeline.has_S) {
+        fi = fi + pair::StressDot(A[i], gn.gradW[k]);
+        fj = fj + pair::StressDot(A[j], gn.gradWj[k]);
+      }
+      dedt[i] += m[j] * Dot(dv, fi);
+      dedt[j] += m[i] * Dot(dv, fj);
+    }
+  } else if (sim->pipeline.has_S) {
     for (size_t k = 0; k < gn.i.size(); k++) {
       const PetscInt  i = gn.i[k], j = gn.j[k];
       const PetscReal w = pair::EnergyTerm(vbar[i], vbar[j], pair::StressBracket(A[i], A[j], gn.gradW[k]));
@@ -41,12 +56,13 @@ PetscErrorCode StageEnergy(Sim sim, PetscReal dt)
       dedt[j] += m[i] * w;
     }
   }
-  for (size_t k = 0; k < gn.i.size(); k++) {
-    const PetscInt  i = gn.i[k], j = gn.j[k];
-    const PetscReal w = pair::EnergyTerm(vbar[i], vbar[j], -(pr[i] + pr[j]) * gs.gradW[k]);
-    dedt[i] += m[j] * w;
-    dedt[j] += m[i] * w;
-  }
+  if (!PairGeometryCorrected(gn))
+    for (size_t k = 0; k < gn.i.size(); k++) {
+      const PetscInt  i = gn.i[k], j = gn.j[k];
+      const PetscReal w = pair::EnergyTerm(vbar[i], vbar[j], -(pr[i] + pr[j]) * gs.gradW[k]);
+      dedt[i] += m[j] * w;
+      dedt[j] += m[i] * w;
+    }
   for (PetscInt i = 0; i < n; i++) e[i] += dt * dedt[i];
   PetscCall(e.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_Energy, 0, 0, 0, 0));

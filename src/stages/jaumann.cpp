@@ -31,7 +31,7 @@ PetscErrorCode StageJaumann(Sim sim, PetscReal dt)
     const PetscInt i = pairs.i[k], j = pairs.j[k];
     const Vec2     dv = v[j] - v[i];
     pair::AddGradient(L[i], V[j], dv, g.gradW[k]);
-    pair::AddGradient(L[j], V[i], dv, g.gradW[k]);
+    pair::AddGradient(L[j], V[i], dv, GradJ(g, k));
   }
   for (PetscInt i = 0; i < n; i++) {
     const Material &mat = sim->bodies[body[i]].material;

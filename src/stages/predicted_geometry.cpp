@@ -25,6 +25,7 @@ PetscErrorCode StagePredictedGeometry(Sim sim, PetscReal dt)
   PetscCall(PairGeometryUpdate(sim->domain, sim->geom_n, gh.x_star.data(), gh.h.data(), sim->geom_star));
   PetscCall(xs.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_Geometry, 0, 0, 0, 0));
+  if (sim->scheme.gradient_correction == GradientCorrection::Linear) PetscCall(PairGeometryCorrect(sim, gh.x_star.data(), sim->geom_star));
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

@@ -12,9 +12,10 @@ PetscErrorCode StagePressureCorrection(Sim sim, PetscReal dt)
   Field<Vec2>         v, vs;
   const Ghosted      &gh = sim->ghost; // m, rho* and P of owned and ghost particles (halo.hpp)
   const auto         &m = gh.m, &rho = gh.rho, &p = gh.p;
-  std::vector<Vec2>  &acc   = sim->scratch.acc;
-  const PairGeometry &g     = sim->scheme.predicted_geometry ? sim->geom_star : sim->geom_n;
-  const PairGeometry &pairs = sim->geom_n; // the interacting pairs (both geometries share them)
+  std::vector<Vec2>  &acc       = sim->scratch.acc;
+  const PairGeometry &g         = sim->scheme.predicted_geometry ? sim->geom_star : sim->geom_n;
+  const PairGeometry &pairs     = sim->geom_n; // the interacting pairs (both geometries share them)
+  const bool          corrected = PairGeometryCorrected(g);
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_PressureCorrection, 0, 0, 0, 0));
@@ -26,7 +27,13 @@ PetscErrorCode StagePressureCorrection(Sim sim, PetscReal dt)
   std::vector<PetscReal> &pr = sim->scratch.pr;
   for (PetscInt i = 0; i < nx; i++) pr[i] = p[i] / (rho[i] * rho[i]);
   for (size_t k = 0; k < pairs.i.size(); k++) {
-    const PetscInt  i = pairs.i[k], j = pairs.j[k];
+    const PetscInt i = pairs.i[k], j = pairs.j[k];
+    if (corrected) { // a gradient per particle: P_i/rho_i^2 g_i + P_j/rho_j^2 g_j
+      const Vec2 b = pr[i] * g.gradW[k] + pr[j] * g.gradWj[k];
+      acc[i]       = acc[i] - m[j] * b;
+      acc[j]       = acc[j] + m[i] * b;
+      continue;
+    }
     const PetscReal b = pr[i] + pr[j]; // pair::PressureBracket with p/rho^2 precomputed
     acc[i]            = acc[i] - (m[j] * b) * g.gradW[k];
     acc[j]            = acc[j] + (m[i] * b) * g.gradW[k];

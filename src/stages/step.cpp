@@ -174,6 +174,7 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
     PetscCall(PetscLogEventBegin(MCSPH_Geometry, 0, 0, 0, 0));
     PetscCall(PairGeometryCompute(sim->domain, sim->pairs, g.x.data(), g.h.data(), sim->geom_n));
     PetscCall(PetscLogEventEnd(MCSPH_Geometry, 0, 0, 0, 0));
+    if (sim->scheme.gradient_correction == GradientCorrection::Linear) PetscCall(PairGeometryCorrect(sim, g.x.data(), sim->geom_n));
     for (PetscInt i = 0; i < n; i++) {
       s.xstart[i] = x[i];
       vp[i]       = v[i];

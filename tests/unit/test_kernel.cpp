@@ -2,13 +2,39 @@
 // finite difference of W, F = (1/r) dW/dr is consistent with dW/dr, and the SPH gradient of a linear field is exact
 // on a lattice up to the lattice error of the
 // cubic spline (sum_j V_j (x_j - x_i) (grad_i W_ij)^T = I: 1.0105, 1.0067, 0.9991 for hdx 1.3, 1.5, 2.0). Guards against a wrong normalisation constant or
-// a sign error in the kernel gradient, which would bias every stage.
+// a sign error in the kernel gradient, which would bias every stage. At a free surface: the plain gradient of a linear
+// field falls short, the corrected one (-mcsph_gradient_correction linear) is exact, and the bending stiffness of a
+// plate lattice that the README's account of the oscillating plate's period rests on.
 #include <cmath>
 #include <petscsys.h>
 #include "mcsph/kernels/cubic_spline.hpp"
 #include "mcsph/kernels/wendland_c2.hpp"
+#include "mcsph/stages/pair_terms.hpp"
 
 using namespace mcsph;
+
+// A plate `rows` particles thick (y = (k - (rows - 1)/2) dx), infinite along x: the SPH velocity gradient
+// sum_j V_j (v_j - v_i) (x) grad_i W_ij at a particle of row k for the field v(x), and B of the gradient correction.
+template <class Field>
+static void PlateGradient(int rows, int k, PetscReal hdx, Field v, Grad2 &L, Grad2 &B)
+{
+  const PetscReal dx = 1.0, h = hdx * dx, yi = k - 0.5 * (rows - 1);
+  L = B = Grad2{0.0, 0.0, 0.0, 0.0};
+  for (int r = 0; r < rows; r++)
+    for (int ix = -6; ix <= 6; ix++) {
+      const PetscReal x = ix * dx, y = r - 0.5 * (rows - 1);
+      const PetscReal d = std::sqrt(x * x + (y - yi) * (y - yi));
+      if (d == 0.0 || d >= 2.0 * h) continue;
+      const Vec2 g = kernel::F(d, h) * Vec2{-x, yi - y}; // grad_i W_ij = F(r) (x_i - x_j), particle i at (0, yi)
+      pair::AddGradient(L, dx * dx, v(x, y) - v(0.0, yi), g);
+      pair::AddGradient(B, dx * dx, Vec2{x, y - yi}, g);
+    }
+}
+
+static Grad2 Times(const Grad2 &L, const Grad2 &M)
+{
+  return {L.xx * M.xx + L.xy * M.yx, L.xx * M.xy + L.xy * M.yy, L.yx * M.xx + L.yy * M.yx, L.yx * M.xy + L.yy * M.yy};
+}
 
 static void Verdict(const char *what, bool ok)
 {
@@ -90,6 +116,49 @@ int main(int argc, char **argv)
         if (r > 0 && r < 2.0 * hh) gxx += dx * dx * x * (wendland::FFromR2(r * r, 1.0 / hh) * -x); // FFromR2 holds inside the support
       }
     Verdict("Wendland C2 hdx 2: lattice sum within 5e-3 of 1 and linear gradient within 1.5e-2", std::abs(sum - 1.0) < 5e-3 && std::abs(gxx - 1.0) < 1.5e-2);
+  }
+  {
+    // -mcsph_gradient_correction linear at a free surface (the top row of a plate 10 particles thick, hdx 1.3): the
+    // plain SPH gradient of a linear field misses by the cut-off support, L B^-1 (B^-T grad W) is exact.
+    const Grad2 A{0.3, -0.7, 0.45, -0.2};
+    auto        lin = [&](PetscReal x, PetscReal y) { return Vec2{A.xx * x + A.xy * y, A.yx * x + A.yy * y}; };
+    Grad2       L, B;
+    PlateGradient(10, 9, 1.3, lin, L, B);
+    const Grad2 Lc = Times(L, pair::InverseOrIdentity(B, 0.1));
+    Verdict("surface row: the plain gradient of a linear field is off by more than 10%", std::abs(L.yy / A.yy - 1.0) > 0.1 && std::abs(L.xy / A.xy - 1.0) > 0.1);
+    Verdict("surface row: the corrected gradient of a linear field is exact to 1e-12", std::abs(Lc.xx - A.xx) < 1e-12 && std::abs(Lc.xy - A.xy) < 1e-12 && std::abs(Lc.yx - A.yx) < 1e-12 && std::abs(Lc.yy - A.yy) < 1e-12);
+    // The same through CorrectGradient, as the stages apply it pair by pair: sum V_j dv (x) (B^-T g) = L B^-1.
+    const Grad2 Bi = pair::InverseOrIdentity(B, 0.1);
+    const Vec2  g{0.37, -1.1}, gc = pair::CorrectGradient(Bi, g), dv{0.2, 0.9};
+    Grad2       one{0, 0, 0, 0}, onec{0, 0, 0, 0};
+    pair::AddGradient(one, 1.0, dv, g);
+    pair::AddGradient(onec, 1.0, dv, gc);
+    const Grad2 viaM = Times(one, Bi);
+    Verdict("CorrectGradient(B^-1, g) gives dv (x) g times B^-1", std::abs(onec.xx - viaM.xx) < 1e-14 && std::abs(onec.xy - viaM.xy) < 1e-14 && std::abs(onec.yx - viaM.yx) < 1e-14 && std::abs(onec.yy - viaM.yy) < 1e-14);
+    const Grad2 I = pair::InverseOrIdentity(Grad2{0.2, 0.0, 0.0, 0.3}, 0.1);
+    Verdict("InverseOrIdentity keeps the plain gradient where det B < det_min", I.xx == 1.0 && I.xy == 0.0 && I.yx == 0.0 && I.yy == 1.0);
+    // The plate's bending stiffness (README "The oscillating plate"): pure bending v_x = -x y (unit curvature rate);
+    // each row's fibre strain rate s_k = L_xx at x = 0 against y_k. Stiffness ratio sum s_k^2 / sum y_k^2: about
+    // 0.747 plain (a period 15.7% long) and 0.929 corrected (3.8% long) for 10 rows at hdx 1.3; 0.871 plain for 20.
+    auto bend  = [](PetscReal x, PetscReal y) { return Vec2{-x * y, 0.5 * x * x}; };
+    auto ratio = [&](int rows, bool corrected) {
+      PetscReal num = 0, den = 0;
+      for (int k = 0; k < rows; k++) {
+        PlateGradient(rows, k, 1.3, bend, L, B);
+        const Grad2     Lk = corrected ? Times(L, pair::InverseOrIdentity(B, 0.1)) : L;
+        const PetscReal y  = k - 0.5 * (rows - 1);
+        num += Lk.xx * Lk.xx;
+        den += y * y;
+      }
+      return num / den;
+    };
+    const PetscReal bulk = [&] { // the lattice's own B_xx (1.0105 at hdx 1.3): the plain gradient's bulk error
+      PlateGradient(41, 20, 1.3, lin, L, B);
+      return B.xx;
+    }();
+    const PetscReal r10 = ratio(10, false) / (bulk * bulk), r10c = ratio(10, true), r20 = ratio(20, false) / (bulk * bulk);
+    Verdict("bending stiffness of 10 rows: plain 0.747 +- 0.005 (period +15.7%), corrected 0.929 +- 0.005 (+3.8%)", std::abs(r10 - 0.747) < 5e-3 && std::abs(r10c - 0.929) < 5e-3);
+    Verdict("bending stiffness of 20 rows, plain: 0.871 +- 0.005 (period +7.1%)", std::abs(r20 - 0.871) < 5e-3);
   }
   PetscCall(PetscFinalize());
   return 0;

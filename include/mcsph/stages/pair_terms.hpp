@@ -20,6 +20,30 @@ namespace mcsph::pair {
   return {bxx * gradW.x + bxy * gradW.y, bxy * gradW.x + byy * gradW.y};
 }
 
+// A . g for one particle's S/rho^2 (or any symmetric tensor in that layout) and gradient: StressBracket with a
+// gradient per particle (-mcsph_gradient_correction linear) is StressDot(A_i, g_i) + StressDot(A_j, g_j).
+[[nodiscard]] inline Vec2 StressDot(const Stress &A, Vec2 g) noexcept
+{
+  return {A.xx * g.x + A.xy * g.y, A.xy * g.x + A.yy * g.y};
+}
+
+// The corrected gradient B^-T grad W of Bonet & Lok (1999) for B = sum_j V_j (x_j - x_i) (x) grad_i W_ij (AddGradient
+// with dv = x_j - x_i): (B^-T g)^b = sum_c (B^-1)^{cb} g^c, so that L B^-1 is exact for a linear velocity field.
+[[nodiscard]] inline Vec2 CorrectGradient(const Grad2 &Binv, Vec2 g) noexcept
+{
+  return {Binv.xx * g.x + Binv.yx * g.y, Binv.xy * g.x + Binv.yy * g.y};
+}
+
+// B^-1 where B is well conditioned, else the identity (the plain gradient): a particle whose det B has fallen below
+// det_min has lost most of its neighbourhood (a fragment, a corner, a single row), where the corrected gradient would
+// amplify noise rather than restore consistency. In the bulk of a lattice B = I.
+[[nodiscard]] inline Grad2 InverseOrIdentity(const Grad2 &B, PetscReal det_min) noexcept
+{
+  const PetscReal det = B.xx * B.yy - B.xy * B.yx;
+  if (!(det >= det_min)) return {1.0, 0.0, 0.0, 1.0};
+  return {B.yy / det, -B.xy / det, -B.yx / det, B.xx / det};
+}
+
 // The pressure-gradient bracket of Eq. 9 (correction Eq. 25.1), B_ij = P_i/rho_i^2 + P_j/rho_j^2, and the velocity
 // divergence of Eq. 7, (m_j/rho_j) (v_j - v_i) . grad_i W_ij, are single products: the stages form them from
 // P/rho^2 and m/rho computed once per particle (pressure_correction.cpp, continuity.cpp).
