@@ -93,6 +93,7 @@ struct Scratch {
   std::vector<PetscReal> divv;      // velocity divergence (Eq. 7)
   std::vector<PetscReal> dedt;      // energy rate (Eq. 16)
   std::vector<Grad2>     L;         // velocity gradient (Eqs. 7-8)
+  std::vector<Vec2>      remedy_b;  // per pair: the remedies' brackets of this step, booked by StageEnergy (energy velocity centred)
   std::vector<Grad2>     Binv;      // B_i^-1 of the gradient correction (owned and ghost; -mcsph_gradient_correction linear)
   std::vector<Vec2>      xstart;    // positions at the start of the step
   std::vector<PetscReal> rho_n;     // densities at the start of the step (the deviatoric force used them)

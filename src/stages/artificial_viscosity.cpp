@@ -25,7 +25,8 @@ PetscErrorCode StageRemedyArtificialViscosity(Sim sim, PetscReal dt)
   std::vector<Vec2>      &acc = sim->scratch.acc;
   std::vector<PetscReal> &c = sim->scratch.cs, &heat = sim->scratch.dedt;
   const PairGeometry     &g  = sim->geom_n;
-  const Scheme           &sc = sim->scheme;
+  const Scheme           &sc    = sim->scheme;
+  const bool              defer = sc.energy_velocity == EnergyVelocity::Centred; // StageEnergy books the heating
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_ArtificialViscosity, 0, 0, 0, 0));
@@ -55,12 +56,16 @@ PetscErrorCode StageRemedyArtificialViscosity(Sim sim, PetscReal dt)
     const PetscReal w  = 0.5 * Pi * Dot(vij, gw);
     acc[i]             = acc[i] - (gh.m[j] * Pi) * gw;
     acc[j]             = acc[j] + (gh.m[i] * Pi) * gw;
+    if (defer) {
+      RemedyBracketAdd(sim, k, -Pi * gw);
+      continue;
+    }
     heat[i] += gh.m[j] * w;
     heat[j] += gh.m[i] * w;
   }
   for (PetscInt i = 0; i < n; i++) {
     v[i] = v[i] + dt * acc[i];
-    e[i] += dt * heat[i];
+    if (!defer) e[i] += dt * heat[i];
     phimax[i] = pair::ViscositySignalSpeed(c[i], phimax[i], sc.av_alpha, sc.av_beta);
   }
   phimax.resize(n); // the step limit adds it to the wave speed (SimStep: the rates of the step just taken)

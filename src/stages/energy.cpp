@@ -63,6 +63,16 @@ PetscErrorCode StageEnergy(Sim sim, PetscReal dt)
       dedt[i] += m[j] * w;
       dedt[j] += m[i] * w;
     }
+  // The remedies' work when they left it to this stage (-mcsph_energy_velocity centred): with the same velocity as
+  // every other force, so that the pairwise work still cancels the kinetic-energy change exactly.
+  const std::vector<Vec2> &rb = sim->scratch.remedy_b;
+  if (!rb.empty())
+    for (size_t k = 0; k < gn.i.size(); k++) {
+      const PetscInt  i = gn.i[k], j = gn.j[k];
+      const PetscReal w = pair::EnergyTerm(vbar[i], vbar[j], rb[k]);
+      dedt[i] += m[j] * w;
+      dedt[j] += m[i] * w;
+    }
   for (PetscInt i = 0; i < n; i++) e[i] += dt * dedt[i];
   PetscCall(e.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_Energy, 0, 0, 0, 0));

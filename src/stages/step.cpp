@@ -159,6 +159,7 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
                                  {field::rho, g.rho   }
     }));
   sim->halo.fresh_vstar = sim->halo.fresh_rhop = sim->halo.fresh_v = PETSC_FALSE;
+  s.remedy_b.clear(); // the remedies of this step fill it (RemedyBracketAdd)
   if (sim->scheme.type == SchemeType::MCSPH) {
     s.R.resize(nx);  // StageRemedyArtificialStress
     s.cs.resize(nx); // StageRemedyArtificialViscosity
