@@ -83,7 +83,8 @@ struct OscillatingPlateMetrics final : Metrics {
 };
 
 // Rubber rings (REFERENCE.md 4.2): fragments are the connected components of each body's interacting pairs
-// (|x_ij| < 2 h_ij); intact rings are one component each. Rebound: each ring's centre-of-mass x-velocity over its
+// (|x_ij| < 2 h_ij); intact rings are one component each, and rings_largest_fragment_rel says how much of the worse
+// ring its largest component holds (1 - a few particles / N for a ring that shed a few particles). Rebound: each ring's centre-of-mass x-velocity over its
 // initial value (negative once it has rebounded); separation: the smallest distance between particles of different
 // bodies over the spacing.
 struct RubberRingsMetrics final : Metrics {
@@ -182,11 +183,21 @@ struct RubberRingsMetrics final : Metrics {
       if (body[i] != body[j]) dmin = std::min(dmin, r / (hij / sim->scheme.hdx));
       else if (r < 2.0 * hij) parent[find(i)] = find(j);
     }
-    PetscInt fragments = 0;
-    for (PetscInt i = 0; i < n; i++)
+    PetscInt              fragments = 0;
+    std::vector<PetscInt> csize(n, 0), total(nb, 0), largest(nb, 0);
+    for (PetscInt i = 0; i < n; i++) {
       if (find(i) == i) fragments++;
+      csize[find(i)]++;
+      total[body[i]]++;
+    }
+    for (PetscInt i = 0; i < n; i++)
+      if (find(i) == i) largest[body[i]] = std::max(largest[body[i]], csize[i]);
+    PetscReal share = 1.0; // the smallest, over the rings, of the largest fragment's share of the ring's particles
+    for (PetscInt b = 0; b < nb; b++)
+      if (total[b] > 0) share = std::min(share, (PetscReal)largest[b] / (PetscReal)total[b]);
     out.push_back({"rings_fragments", (PetscReal)fragments});
     out.push_back({"rings_intact", fragments == nb ? 1.0 : 0.0});
+    out.push_back({"rings_largest_fragment_rel", share});
     for (PetscInt b = 0; b < nb && b < 2; b++) out.push_back({b ? "rings_com_vx_rel_1" : "rings_com_vx_rel_0", mom[2 * b] / mom[2 * b + 1] / vx0[b]});
     out.push_back({"rings_min_gap_rel", dmin == PETSC_MAX_REAL ? 99.0 : dmin}); // 99: no pair across bodies at all
     PetscFunctionReturn(0);
