@@ -16,7 +16,7 @@ PetscErrorCode StagePredictedGeometry(Sim sim, PetscReal dt);         // Eq. 23.
 // each particle's corrected one, B_i^-T grad_i W_ij in g.gradW and B_j^-T grad_i W_ij in g.gradWj (gradient_correction.cpp).
 PetscErrorCode PairGeometryCorrect(Sim sim, const Vec2 *x, PairGeometry &g);
 // A remedy's pair bracket b of pair k (a_i += m_j b, a_j -= m_i b) kept for StageEnergy to book with the energy velocity.
-inline void RemedyBracketAdd(Sim sim, size_t k, Vec2 b)
+inline void    RemedyBracketAdd(Sim sim, size_t k, Vec2 b)
 {
   std::vector<Vec2> &rb = sim->scratch.remedy_b;
   if (rb.empty()) rb.assign(sim->geom_n.i.size(), Vec2{0.0, 0.0});

@@ -84,7 +84,8 @@ struct OscillatingPlateMetrics final : Metrics {
 
 // Rubber rings (REFERENCE.md 4.2): fragments are the connected components of each body's interacting pairs
 // (|x_ij| < 2 h_ij); intact rings are one component each, and rings_largest_fragment_rel says how much of the worse
-// ring its largest component holds (1 - a few particles / N for a ring that shed a few particles). Rebound: each ring's centre-of-mass x-velocity over its
+// ring its largest component holds (1 - a few particles / N for a ring that shed a few particles). Rebound: each
+// ring's centre-of-mass x-velocity over its
 // initial value (negative once it has rebounded); separation: the smallest distance between particles of different
 // bodies over the spacing.
 struct RubberRingsMetrics final : Metrics {

@@ -6,8 +6,9 @@
 // (v_j - v_i) . b_ij with b_ij = f_ij^n (R_i + R_j) . grad_i W_ij (the form of Eq. 16), so the term cannot pump
 // kinetic energy into the run (without it a run at 6 km/s gained 95 times its energy within 50 steps at 7 us); the
 // pipeline turns the energy effect on for it. The velocity is v* here, except with -mcsph_energy_velocity centred:
-// then StageEnergy books b_ij with the time-centred velocity of every other force, and the books stay exact. The pair physics is that of the conventional scheme
-// (conventional_terms.hpp); neighbours are read through the halo (sim->ghost; StageHaloRefresh refreshes v*, p).
+// then StageEnergy books b_ij with the time-centred velocity of every other force, and the books stay exact. The pair
+// physics is that of the conventional scheme (conventional_terms.hpp); neighbours are read through the halo
+// (sim->ghost; StageHaloRefresh refreshes v*, p).
 #include <cmath>
 #include "mcsph/stages.hpp"
 #include "mcsph/swarm.hpp"
@@ -49,8 +50,8 @@ PetscErrorCode StageRemedyArtificialStress(Sim sim, PetscReal dt)
     const PetscReal hij = 0.5 * (gh.h[i] + gh.h[j]), r = std::sqrt(Norm2(sim->domain.Separation(gh.x[i], gh.x[j])));
     const PetscReal f = pair::ArtificialStressWeight(KernelW(sc.kernel, r, hij), KernelW(sc.kernel, hij / sc.hdx, hij), sc.art_stress_n);
     const Vec2      b = f * (corrected ? pair::StressDot(Ri, g.gradW[k]) + pair::StressDot(Rj, g.gradWj[k]) : pair::StressBracket(Ri, Rj, g.gradW[k]));
-    acc[i] = acc[i] + gh.m[j] * b;
-    acc[j] = acc[j] - gh.m[i] * b;
+    acc[i]            = acc[i] + gh.m[j] * b;
+    acc[j]            = acc[j] - gh.m[i] * b;
     if (defer) {
       RemedyBracketAdd(sim, k, b);
       continue;

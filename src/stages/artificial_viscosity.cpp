@@ -6,7 +6,9 @@
 // from the motion goes into internal energy (the pipeline turns the energy effect on for it). The pair physics is
 // that of the conventional scheme (conventional_terms.hpp); neighbours are read through the halo (sim->ghost;
 // StageHaloRefresh refreshes v(t), e and rho*). Its signal speed 0.6 (alpha c + beta max_j |phi_ij|) (Monaghan 1992)
-// enters the next step's limit through the rates of the step (SimStep), which the checkpoint keeps.
+// enters the next step's limit through the rates of the step (SimStep), which the checkpoint keeps. With
+// -mcsph_energy_velocity centred the heating is booked by StageEnergy with the time-centred velocity instead
+// (RemedyBracketAdd), so that the books stay exact.
 #include <cmath>
 #include "mcsph/eos.hpp"
 #include "mcsph/stages.hpp"
@@ -24,7 +26,7 @@ PetscErrorCode StageRemedyArtificialViscosity(Sim sim, PetscReal dt)
   const Ghosted          &gh  = sim->ghost; // x, m, h, rho*, v(t), e, body of owned and ghost particles (halo.hpp)
   std::vector<Vec2>      &acc = sim->scratch.acc;
   std::vector<PetscReal> &c = sim->scratch.cs, &heat = sim->scratch.dedt;
-  const PairGeometry     &g  = sim->geom_n;
+  const PairGeometry     &g     = sim->geom_n;
   const Scheme           &sc    = sim->scheme;
   const bool              defer = sc.energy_velocity == EnergyVelocity::Centred; // StageEnergy books the heating
 
