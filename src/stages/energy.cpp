@@ -31,8 +31,15 @@ PetscErrorCode StageEnergy(Sim sim, PetscReal dt)
   std::fill(dedt.begin(), dedt.begin() + nx, 0.0);
   // S/rho^2 of the deviatoric force (S and rho at t - dt) and p/rho^2 of the pressure correction, as those stages
   // left them: each work term is the work of the force that was applied.
-  const std::vector<Stress>    &A  = sim->scratch.Sr_n;
-  const std::vector<PetscReal> &pr = sim->scratch.pr;
+  const std::vector<Stress>    &A    = sim->scratch.Sr_n;
+  const std::vector<PetscReal> &pr   = sim->scratch.pr;
+  // One pair's share of the work of a pairwise force with bracket b (a_i += m_j b, a_j -= m_i b), split evenly.
+  auto                          book = [&](size_t k, Vec2 b) {
+    const PetscInt  i = gn.i[k], j = gn.j[k];
+    const PetscReal w = pair::EnergyTerm(vbar[i], vbar[j], b);
+    dedt[i] += m[j] * w;
+    dedt[j] += m[i] * w;
+  };
   if (PairGeometryCorrected(gn)) {
     // A gradient per particle (-mcsph_gradient_correction linear): each particle books the work of its own stress,
     // de_i += m_j (v_j - v_i) . (A_i g_i - P_i/rho_i^2 g_i*), so that the pair's two terms cancel the work of the
@@ -48,31 +55,16 @@ PetscErrorCode StageEnergy(Sim sim, PetscReal dt)
       dedt[i] += m[j] * Dot(dv, fi);
       dedt[j] += m[i] * Dot(dv, fj);
     }
-  } else if (sim->pipeline.has_S) {
-    for (size_t k = 0; k < gn.i.size(); k++) {
-      const PetscInt  i = gn.i[k], j = gn.j[k];
-      const PetscReal w = pair::EnergyTerm(vbar[i], vbar[j], pair::StressBracket(A[i], A[j], gn.gradW[k]));
-      dedt[i] += m[j] * w;
-      dedt[j] += m[i] * w;
-    }
+  } else {
+    if (sim->pipeline.has_S)
+      for (size_t k = 0; k < gn.i.size(); k++) book(k, pair::StressBracket(A[gn.i[k]], A[gn.j[k]], gn.gradW[k]));
+    for (size_t k = 0; k < gn.i.size(); k++) book(k, -(pr[gn.i[k]] + pr[gn.j[k]]) * gs.gradW[k]);
   }
-  if (!PairGeometryCorrected(gn))
-    for (size_t k = 0; k < gn.i.size(); k++) {
-      const PetscInt  i = gn.i[k], j = gn.j[k];
-      const PetscReal w = pair::EnergyTerm(vbar[i], vbar[j], -(pr[i] + pr[j]) * gs.gradW[k]);
-      dedt[i] += m[j] * w;
-      dedt[j] += m[i] * w;
-    }
   // The remedies' work when they left it to this stage (-mcsph_energy_velocity centred): with the same velocity as
   // every other force, so that the pairwise work still cancels the kinetic-energy change exactly.
   const std::vector<Vec2> &rb = sim->scratch.remedy_b;
   if (!rb.empty())
-    for (size_t k = 0; k < gn.i.size(); k++) {
-      const PetscInt  i = gn.i[k], j = gn.j[k];
-      const PetscReal w = pair::EnergyTerm(vbar[i], vbar[j], rb[k]);
-      dedt[i] += m[j] * w;
-      dedt[j] += m[i] * w;
-    }
+    for (size_t k = 0; k < gn.i.size(); k++) book(k, rb[k]);
   for (PetscInt i = 0; i < n; i++) e[i] += dt * dedt[i];
   PetscCall(e.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_Energy, 0, 0, 0, 0));
