@@ -51,7 +51,7 @@ int main(int argc, char **argv)
   PetscCall(TSCreateMCSPH(sim, &ts));
   PetscCall(MonitorsSetFromOptions(sim, ts));
   PetscCall(CheckpointSetUp(sim, ts));
-  PetscCall(SwarmGetSize(sim, &N));
+  PetscCall(ParticlesGetSize(sim->particles, &N));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "mcsph: case %s, %" PetscInt_FMT " particles, end time %g us after first contact\n", sim->case_name.c_str(), N, (double)(sim->t_end * 1e6)));
   PetscCall(PetscTime(&t0));
   c0 = CPUSeconds();

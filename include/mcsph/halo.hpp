@@ -16,7 +16,7 @@
 #include "mcsph/vec2.hpp"
 
 namespace mcsph {
-struct _p_Sim;
+struct _p_Particles;
 
 // The rectangle of cells one rank owns in the DMDA cell DM: the region DMSwarmMigrate places its particles in.
 struct RankRegion {
@@ -51,14 +51,14 @@ struct Ghosted {
 
 // Rank regions from the DMDA ownership ranges; checks every rank owns at least one cell in each direction (a cell is
 // at least one kernel support plus skin wide, so a ghost never has to come from beyond a neighbouring rank).
-PetscErrorCode HaloSetUp(_p_Sim *sim, PetscReal reach);
+PetscErrorCode HaloSetUp(_p_Particles *P, PetscReal reach);
 // The rank whose region contains x (cells clamped to the domain, as the cell list does).
-PetscMPIInt    HaloOwnerOf(const _p_Sim *sim, Vec2 x);
+PetscMPIInt    HaloOwnerOf(const _p_Particles *P, Vec2 x);
 // Collective. After migration: selects the owned particles within reach of another rank's region (periodic images
 // and corners included), builds the SF and fills the constant extended fields (m, h, body, pid) and x.
 // xbuild (optional, the owned particles' positions): select and place the ghosts by these positions instead of the
 // current ones (a restart rebuilding the checkpointed run's pair list from its build positions).
-PetscErrorCode HaloBuild(_p_Sim *sim, const Vec2 *xbuild = nullptr);
+PetscErrorCode HaloBuild(_p_Particles *P, const Vec2 *xbuild = nullptr);
 PetscErrorCode HaloDestroy(Halo *halo);
 
 // Collective. Fills the ghost slots ext[n .. n + ng) from the owners' ext[0 .. n); bs items of type unit each.
@@ -109,11 +109,11 @@ PetscErrorCode HaloUpdateArray(const Halo &halo, std::vector<T> &ext)
 }
 
 // Collective. Copies swarm field fname into ext[0, n) and fills the ghosts: the halo refresh a stage asks for.
-PetscErrorCode HaloUpdateField(_p_Sim *sim, const char fname[], std::vector<Vec2> &ext);
-PetscErrorCode HaloUpdateField(_p_Sim *sim, const char fname[], std::vector<PetscReal> &ext);
-PetscErrorCode HaloUpdateField(_p_Sim *sim, const char fname[], std::vector<Stress> &ext);
-PetscErrorCode HaloUpdateField(_p_Sim *sim, const char fname[], std::vector<PetscInt> &ext);
-PetscErrorCode HaloUpdateField(_p_Sim *sim, const char fname[], std::vector<PetscInt64> &ext);
+PetscErrorCode HaloUpdateField(_p_Particles *P, const char fname[], std::vector<Vec2> &ext);
+PetscErrorCode HaloUpdateField(_p_Particles *P, const char fname[], std::vector<PetscReal> &ext);
+PetscErrorCode HaloUpdateField(_p_Particles *P, const char fname[], std::vector<Stress> &ext);
+PetscErrorCode HaloUpdateField(_p_Particles *P, const char fname[], std::vector<PetscInt> &ext);
+PetscErrorCode HaloUpdateField(_p_Particles *P, const char fname[], std::vector<PetscInt64> &ext);
 
 // One real-valued swarm field and its extended array, for HaloUpdateFields.
 struct HaloItem {
@@ -128,5 +128,5 @@ struct HaloItem {
 };
 // Collective. HaloUpdateField for several real-valued fields at once, packed into one message per neighbouring
 // rank: a stage's refresh costs one exchange, whatever the number of fields it needs.
-PetscErrorCode HaloUpdateFields(_p_Sim *sim, std::initializer_list<HaloItem> items);
+PetscErrorCode HaloUpdateFields(_p_Particles *P, std::initializer_list<HaloItem> items);
 } // namespace mcsph

@@ -5,9 +5,8 @@
 #include <vector>
 #include <petscdmswarm.h>
 #include <petscts.h>
-#include "mcsph/halo.hpp"
 #include "mcsph/material.hpp"
-#include "mcsph/neighbours.hpp"
+#include "mcsph/particles.hpp"
 #include "mcsph/pipeline.hpp"
 #include "mcsph/strength.hpp"
 
@@ -118,7 +117,6 @@ struct Checkpoint; // checkpoint and restart state (checkpoint.hpp)
 
 struct Counters {
   PetscInt       steps        = 0;
-  PetscInt       escaped      = 0; // particles that left the cell DM's domain, removed with accounting
   PetscReal      escaped_mass = 0.0, escaped_px = 0.0, escaped_py = 0.0, escaped_energy = 0.0;
   PetscLogDouble pair_evaluations = 0.0;
 };
@@ -126,17 +124,11 @@ struct Counters {
 struct _p_Sim {
   MPI_Comm               comm = MPI_COMM_NULL;
   std::string            case_name;
-  DM                     swarm = nullptr, celldm = nullptr;
+  Particles              particles = nullptr; // swarm, cell DM, halo, neighbour lists (particles.hpp)
   std::vector<Body>      bodies;
   std::vector<Material>  materials; // the table read from share/
   Scheme                 scheme;
   Pipeline               pipeline;
-  Domain                 domain;
-  CellList               cells;
-  PairList               pairs; // pairs on the geometry at the start of the step
-  PairGeometry           geom_n, geom_star;
-  Halo                   halo;  // ghost particles of the other ranks (halo.hpp)
-  Ghosted                ghost; // owned plus ghost values of the fields read at a neighbour
   Scratch                scratch;
   Counters               counters;
   PetscReal              t_end     = 0.0; // time after first contact at which the run stops
@@ -166,11 +158,6 @@ PetscErrorCode SimDestroy(Sim *sim);
 PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok);
 // One step of the conventional SPH baseline (-mcsph_scheme conventional), same contract as SimStep.
 PetscErrorCode SimStepConventional(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok);
-// Rebuilds the cell and pair lists on the current positions (set-up; the step rebuilds them when stale).
-PetscErrorCode SimBuildNeighbours(Sim sim);
-// The same from the owned particles' positions xbuild (a restart: the pair list, halo and staleness the checkpointed
-// run had).
-PetscErrorCode SimBuildNeighboursAt(Sim sim, const Vec2 *xbuild);
 // CFL-limited step from the EOS sound speed and the shear modulus.
 PetscErrorCode SimComputeStableStep(Sim sim, PetscReal *dt);
 // Global sums for the conservation monitor.

@@ -19,7 +19,7 @@ PetscErrorCode PairGeometryCorrect(Sim sim, const Vec2 *x, PairGeometry &g);
 inline void    RemedyBracketAdd(Sim sim, size_t k, Vec2 b)
 {
   std::vector<Vec2> &rb = sim->scratch.remedy_b;
-  if (rb.empty()) rb.assign(sim->geom_n.i.size(), Vec2{0.0, 0.0});
+  if (rb.empty()) rb.assign(sim->particles->geom_n.i.size(), Vec2{0.0, 0.0});
   rb[k] = rb[k] + b;
 }
 PetscErrorCode StageContinuity(Sim sim, PetscReal dt); // Eq. 24: rho* = rho - rho div v** dt
@@ -36,9 +36,6 @@ PetscErrorCode StagePlasticity(Sim sim, PetscReal dt);         // Eqs. 33-35 von
 // Collective: the halo refresh the stage needs before it runs (PipelineApply calls it before each stage).
 PetscErrorCode StageHaloRefresh(Sim sim, StageFn stage);
 PetscErrorCode StageCheckFinite(Sim sim, PetscReal t, PetscBool *ok);
-// When some particle has moved more than half the pair-list skin: migration and a rebuild of the halo, cell and pair
-// lists (collective; src/stages/step.cpp). Particle indices may change.
-PetscErrorCode SimUpdateNeighbours(Sim sim);
 
 // The conventional SPH baseline (-mcsph_scheme conventional, src/stages/conventional.cpp). The rate stages
 // accumulate one right-hand side into sim->scratch (acc, dedt, drho, L) on the pair geometry of the current pass

@@ -1,12 +1,10 @@
 #pragma once
-// Every DMSwarm call of the application lives behind this header (src/swarm/): field registration, typed field
-// access for the stages, particle insertion, migration with particle accounting.
+// The swarm's field names and typed, scoped field access. Every DMSwarm call of the application lives in src/swarm/
+// (the particle layer, particles.hpp) and src/io/.
 #include <petscdmswarm.h>
 #include "mcsph/vec2.hpp"
 
 namespace mcsph {
-struct _p_Sim;
-
 namespace field {
 // Names of the swarm fields. Positions are DMSwarm's own PIC coordinate field; pid is DMSwarm's persistent id.
 inline constexpr const char *x      = "DMSwarmPIC_coor"; // Vec2, positions r
@@ -24,18 +22,27 @@ inline constexpr const char *h      = "h";    // smoothing length
 inline constexpr const char *body   = "body"; // PetscInt body (material) index
 } // namespace field
 
-// Typed access to one swarm field between Get and Restore.
+// Typed, scoped access to one swarm field: Get takes the field, the destructor gives it back (Restore may do so
+// earlier, e.g. before a migration or a halo refresh of the same field). Not copyable, so one access has one owner.
 template <class T>
 struct Field {
   DM          dm   = nullptr;
   const char *name = nullptr;
   T          *data = nullptr;
 
+  Field() = default;
+  Field(const Field &)            = delete;
+  Field &operator=(const Field &) = delete;
+  ~Field()
+  {
+    if (data) PetscCallAbort(PETSC_COMM_SELF, DMSwarmRestoreField(dm, name, NULL, NULL, (void **)&data));
+  }
   PetscErrorCode Get(DM swarm, const char *fname)
   {
     PetscInt      bs;
     PetscDataType type;
     PetscFunctionBeginUser;
+    PetscCall(Restore());
     dm   = swarm;
     name = fname;
     PetscCall(DMSwarmGetField(dm, name, &bs, &type, (void **)&data));
@@ -61,17 +68,4 @@ struct Field {
   [[nodiscard]] T    Value(PetscInt i) const noexcept { return data ? data[i] : T{}; }
   [[nodiscard]] bool Present() const noexcept { return data != nullptr; }
 };
-
-// Creates the DMDA cell DM over sim->domain and the PIC swarm with the fields the pipeline needs (sim->pipeline).
-PetscErrorCode SwarmCreate(_p_Sim *sim);
-// Appends n particles of one body with positions x and spacing dx (mass rho dx^2 with the body's initial density),
-// velocity v (null: the body's velocity), the body's initial internal energy and its EOS pressure; ids continue from
-// *next_id, or are ids[k] when ids is given.
-PetscErrorCode SwarmAddParticles(_p_Sim *sim, PetscInt body, PetscInt n, const Vec2 *x, const PetscReal *dx, const Vec2 *v, PetscInt64 *next_id, const PetscInt64 *ids = nullptr);
-PetscErrorCode SwarmGetLocalSize(_p_Sim *sim, PetscInt *n);
-PetscErrorCode SwarmGetSize(_p_Sim *sim, PetscInt *n);
-// Wraps periodic coordinates, removes (counting and reporting each, with its mass, momentum and energy) particles
-// outside the cell DM's domain, migrates, and checks the global count. *reordered is true when local indices
-// changed (index-based structures must be rebuilt).
-PetscErrorCode SwarmMigrate(_p_Sim *sim, PetscBool *reordered);
 } // namespace mcsph

@@ -25,6 +25,7 @@ PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
   PetscCall(LogRegisterAll());
   *sim         = new _p_Sim;
   (*sim)->comm = comm;
+  PetscCall(ParticlesCreate(comm, &(*sim)->particles));
   PetscFunctionReturn(0);
 }
 
@@ -33,10 +34,8 @@ PetscErrorCode SimDestroy(Sim *sim)
   PetscFunctionBeginUser;
   if (!*sim) PetscFunctionReturn(0);
   PetscCall(MetricsDestroy(&(*sim)->metrics));
-  PetscCall(HaloDestroy(&(*sim)->halo));
   PetscCall(CheckpointDestroy(*sim));
-  PetscCall(DMDestroy(&(*sim)->swarm));
-  PetscCall(DMDestroy(&(*sim)->celldm));
+  PetscCall(ParticlesDestroy(&(*sim)->particles));
   delete *sim;
   *sim = nullptr;
   PetscFunctionReturn(0);
@@ -105,7 +104,7 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   PetscCheck(sim->scheme.type == SchemeType::MCSPH || !evset, sim->comm, PETSC_ERR_ARG_INCOMP, "-mcsph_energy_velocity belongs to -mcsph_scheme mcsph (the conventional scheme integrates Eq. 16 with its own stages)");
   sim->scheme.limiter = (strength::Limiter)lim;
   sim->scheme.kernel  = (KernelType)kt;
-  sim->geom_n.kernel = sim->geom_star.kernel = sim->scheme.kernel;
+  sim->particles->geom_n.kernel = sim->particles->geom_star.kernel = sim->scheme.kernel;
   sim->scheme.energy_velocity                = (EnergyVelocity)ev;
   sim->scheme.jaumann_velocity               = (JaumannVelocity)jv;
   sim->scheme.density_update                 = (DensityUpdate)du;
@@ -114,6 +113,78 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   sim->case_name                             = casename;
   PetscCall(MaterialTableLoad(sim->comm, matfile, sim->materials));
   for (auto &m : sim->materials) m.eos.mg.form = (eos::GruneisenForm)gf;
+  PetscFunctionReturn(0);
+}
+
+// Books the mass, momentum and energy of the particles that leave the domain (ParticlesMigrate removes them), so
+// the conservation monitor stays honest.
+static PetscErrorCode BookEscapes(void *ctx, DM swarm, const std::vector<PetscInt> &out)
+{
+  Sim               sim = (Sim)ctx;
+  Field<Vec2>       v;
+  Field<PetscReal>  m, e, rho;
+  Field<Stress>     S;
+  Field<PetscInt>   body;
+
+  PetscFunctionBeginUser;
+  PetscCall(v.Get(swarm, field::v));
+  PetscCall(m.Get(swarm, field::m));
+  PetscCall(e.GetOptional(swarm, field::e, sim->pipeline.has_e));
+  PetscCall(rho.Get(swarm, field::rho));
+  PetscCall(S.GetOptional(swarm, field::S, sim->pipeline.has_S));
+  PetscCall(body.Get(swarm, field::body));
+  for (PetscInt q : out) {
+    sim->counters.escaped_mass += m[q];
+    sim->counters.escaped_px += m[q] * v[q].x;
+    sim->counters.escaped_py += m[q] * v[q].y;
+    sim->counters.escaped_energy += m[q] * (0.5 * Norm2(v[q]) + (e.Present() ? e[q] : StoredElasticEnergy(sim->bodies[body[q]].material, rho[q], S.Value(q))));
+  }
+  PetscFunctionReturn(0);
+}
+
+// Appends n particles of body b with positions x and spacing dx (mass rho0 dx^2), velocity v (null: the body's), the
+// body's initial internal energy and its EOS pressure, and ids.
+static PetscErrorCode AddBodyParticles(Sim sim, PetscInt b, PetscInt n, const Vec2 *xin, const PetscReal *dx, const Vec2 *vin, const PetscInt64 *ids)
+{
+  DM                swarm = sim->particles->swarm;
+  PetscInt          n0;
+  Field<Vec2>       x, v, vp, vs, xs;
+  Field<PetscReal>  m, rho, e, p, h;
+  Field<Stress>     S;
+  Field<PetscInt>   body;
+  Field<PetscInt64> pid;
+  const Body       &bd  = sim->bodies[b];
+  const Material   &mat = bd.material;
+
+  PetscFunctionBeginUser;
+  PetscCall(ParticlesAddPoints(sim->particles, n, &n0));
+  PetscCall(x.Get(swarm, field::x));
+  PetscCall(v.Get(swarm, field::v));
+  PetscCall(vp.Get(swarm, field::v_prev));
+  PetscCall(vs.Get(swarm, field::v_star));
+  PetscCall(xs.Get(swarm, field::x_star));
+  PetscCall(m.Get(swarm, field::m));
+  PetscCall(rho.Get(swarm, field::rho));
+  PetscCall(e.GetOptional(swarm, field::e, sim->pipeline.has_e));
+  PetscCall(p.Get(swarm, field::p));
+  PetscCall(h.Get(swarm, field::h));
+  PetscCall(S.GetOptional(swarm, field::S, sim->pipeline.has_S));
+  PetscCall(body.Get(swarm, field::body));
+  PetscCall(pid.Get(swarm, field::pid));
+  for (PetscInt k = 0; k < n; k++) {
+    const PetscInt q = n0 + k;
+    x[q]             = xin[k];
+    xs[q]            = xin[k];
+    v[q] = vp[q] = vs[q] = vin ? vin[k] : bd.v0;
+    m[q]                 = mat.rho0() * dx[k] * dx[k];
+    rho[q]               = mat.rho0();
+    if (e.Present()) e[q] = bd.e_init;
+    p[q] = eos::Pressure(mat.eos, mat.rho0(), bd.e_init);
+    h[q] = sim->scheme.hdx * dx[k];
+    if (S.Present()) S[q] = {0.0, 0.0, 0.0, 0.0};
+    body[q] = b;
+    pid[q]  = ids[k];
+  }
   PetscFunctionReturn(0);
 }
 
@@ -146,8 +217,8 @@ PetscErrorCode SimSetUp(Sim sim)
   }
   // Cells at least one kernel support plus the skin wide. The domain is the scene's bounding box grown by how far
   // material at 1.5 times the fastest initial speed can go in the run (ejecta can outrun the projectile) plus two
-  // cells; a particle that still leaves it is removed with accounting (SwarmMigrate), never silently.
-  Domain         &dom  = sim->domain;
+  // cells; a particle that still leaves it is removed with accounting (ParticlesMigrate), never silently.
+  Domain         &dom  = sim->particles->domain;
   const PetscReal cmin = (kernel::kSupport + sim->scheme.skin) * hmax;
   PetscReal       tmax = sim->t_end;
   PetscCall(PetscOptionsGetReal(NULL, NULL, "-ts_max_time", &tmax, NULL));
@@ -168,9 +239,10 @@ PetscErrorCode SimSetUp(Sim sim)
   }
   // A restart checks its file against this setup and takes the checkpointed run's domain.
   PetscCall(CheckpointSetUpScene(sim, scene));
-  sim->pairs.skin = sim->scheme.skin * hmax;
-  PetscCall(SwarmCreate(sim));
-  PetscCall(HaloSetUp(sim, cmin));
+  PetscCall(ParticlesSetFields(sim->particles, sim->pipeline.has_S, sim->pipeline.has_e));
+  PetscCall(ParticlesSetUp(sim->particles, dom, cmin, sim->scheme.skin * hmax));
+  sim->particles->on_escape  = BookEscapes;
+  sim->particles->escape_ctx = sim;
   if (sim->checkpoint && !sim->checkpoint->restart.empty()) {
     // The particles, books, reference totals and pair list of the checkpoint instead of the scene's initial state.
     PetscCall(CheckpointLoadParticles(sim));
@@ -187,20 +259,20 @@ PetscErrorCode SimSetUp(Sim sim)
     std::vector<PetscReal>  dxs;
     std::vector<PetscInt64> ids;
     for (PetscInt k = 0; k < n; k++) {
-      if (HaloOwnerOf(sim, scene.particles[b].x[k]) != rank) continue;
+      if (HaloOwnerOf(sim->particles, scene.particles[b].x[k]) != rank) continue;
       xs.push_back(scene.particles[b].x[k]);
       dxs.push_back(scene.particles[b].dx[k]);
       if (hasv) vs.push_back(scene.particles[b].v[k]);
       ids.push_back(next_id + k);
     }
-    PetscCall(SwarmAddParticles(sim, (PetscInt)b, (PetscInt)xs.size(), xs.data(), dxs.data(), hasv ? vs.data() : nullptr, &next_id, ids.data()));
+    PetscCall(AddBodyParticles(sim, (PetscInt)b, (PetscInt)xs.size(), xs.data(), dxs.data(), hasv ? vs.data() : nullptr, ids.data()));
     next_id += n;
   }
   PetscBool reordered;
-  PetscCall(SwarmGetSize(sim, &sim->N0));
-  PetscCall(SwarmMigrate(sim, &reordered));
-  PetscCheck(sim->counters.escaped == 0, sim->comm, PETSC_ERR_PLIB, "Initial particles lie outside the cell DM");
-  PetscCall(SimBuildNeighbours(sim));
+  PetscCall(ParticlesGetSize(sim->particles, &sim->N0));
+  PetscCall(ParticlesMigrate(sim->particles, &reordered));
+  PetscCheck(sim->particles->escaped == 0, sim->comm, PETSC_ERR_PLIB, "Initial particles lie outside the cell DM");
+  PetscCall(ParticlesBuildNeighbours(sim->particles));
   PetscCall(MetricsCreate(sim, scene, &sim->metrics));
   Totals tot;
   PetscCall(SimComputeTotals(sim, &tot));

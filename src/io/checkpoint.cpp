@@ -520,8 +520,8 @@ PetscErrorCode CheckpointSetUpScene(Sim sim, const Scene &scene)
   }
   // The particles live in the checkpointed run's domain (its margin grew with that run's -ts_max_time): the cell
   // grid, and so the pair order, is that run's.
-  PetscCheck(d.dom.periodic[0] == sim->domain.periodic[0] && d.dom.periodic[1] == sim->domain.periodic[1], sim->comm, PETSC_ERR_FILE_UNEXPECTED, "Restart file %s has another periodicity than this case", ck->restart.c_str());
-  sim->domain = d.dom;
+  PetscCheck(d.dom.periodic[0] == sim->particles->domain.periodic[0] && d.dom.periodic[1] == sim->particles->domain.periodic[1], sim->comm, PETSC_ERR_FILE_UNEXPECTED, "Restart file %s has another periodicity than this case", ck->restart.c_str());
+  sim->particles->domain = d.dom;
   PetscFunctionReturn(0);
 }
 
@@ -544,7 +544,7 @@ PetscErrorCode CheckpointLoadParticles(Sim sim)
   for (PetscMPIInt r = 0; r < size; r++) counts[r] = same ? (int)d.rank_counts[r] : (r ? 0 : (int)d.s.particles);
   for (PetscMPIInt r = 1; r < size; r++) displs[r] = displs[r - 1] + counts[r - 1];
   nlocal = counts[rank];
-  PetscCall(DMSwarmAddNPoints(sim->swarm, nlocal));
+  PetscCall(DMSwarmAddNPoints(sim->particles->swarm, nlocal));
   auto Scatter = [&](size_t k, size_t elem, void *out) -> PetscErrorCode {
     std::vector<int> bc(size), bd(size);
     PetscFunctionBeginUser;
@@ -558,15 +558,15 @@ PetscErrorCode CheckpointLoadParticles(Sim sim)
   for (size_t k = 0; k < kNumFields; k++) {
     void *data;
     if (!Present(sim, kFields[k])) continue;
-    PetscCall(DMSwarmGetField(sim->swarm, kFields[k].swarm, NULL, NULL, &data));
+    PetscCall(DMSwarmGetField(sim->particles->swarm, kFields[k].swarm, NULL, NULL, &data));
     PetscCall(Scatter(k, kFields[k].bs * ElemSize(kFields[k].kind), data));
-    PetscCall(DMSwarmRestoreField(sim->swarm, kFields[k].swarm, NULL, NULL, &data));
+    PetscCall(DMSwarmRestoreField(sim->particles->swarm, kFields[k].swarm, NULL, NULL, &data));
   }
   {
     PetscInt *r;
-    PetscCall(DMSwarmGetField(sim->swarm, DMSwarmField_rank, NULL, NULL, (void **)&r));
+    PetscCall(DMSwarmGetField(sim->particles->swarm, DMSwarmField_rank, NULL, NULL, (void **)&r));
     for (PetscInt i = 0; i < nlocal; i++) r[i] = rank;
-    PetscCall(DMSwarmRestoreField(sim->swarm, DMSwarmField_rank, NULL, NULL, (void **)&r));
+    PetscCall(DMSwarmRestoreField(sim->particles->swarm, DMSwarmField_rank, NULL, NULL, (void **)&r));
   }
   std::vector<Vec2> xb(nlocal);
   PetscCall(Scatter(kNumFields, sizeof(Vec2), xb.data()));
@@ -578,7 +578,7 @@ PetscErrorCode CheckpointLoadParticles(Sim sim)
   d.fields.clear();
   sim->N0                        = (PetscInt)d.s.particles_initial;
   sim->counters.steps            = (PetscInt)d.s.counted_steps;
-  sim->counters.escaped          = (PetscInt)d.s.escaped;
+  sim->particles->escaped          = (PetscInt)d.s.escaped;
   sim->counters.escaped_mass     = rank ? 0.0 : d.s.escaped_mass; // each rank books its own; rank 0 keeps the sum
   sim->counters.escaped_px       = rank ? 0.0 : d.s.escaped_px;
   sim->counters.escaped_py       = rank ? 0.0 : d.s.escaped_py;
@@ -591,12 +591,12 @@ PetscErrorCode CheckpointLoadParticles(Sim sim)
   if (same) {
     // The pair list and halo the checkpointed run had: built from the same positions, so the same pairs in the same
     // order, and the same staleness for the next step.
-    PetscCall(SimBuildNeighboursAt(sim, xb.data()));
+    PetscCall(ParticlesBuildNeighbours(sim->particles, xb.data()));
   } else {
     PetscBool reordered;
-    PetscCall(SwarmMigrate(sim, &reordered));
+    PetscCall(ParticlesMigrate(sim->particles, &reordered));
     sim->scratch.rate.clear(); // indexed by the old order
-    PetscCall(SimBuildNeighbours(sim));
+    PetscCall(ParticlesBuildNeighbours(sim->particles));
   }
   PetscCall(PetscLogEventEnd(MCSPH_Checkpoint, 0, 0, 0, 0));
   PetscFunctionReturn(0);
@@ -694,11 +694,11 @@ PetscErrorCode CheckpointWrite(Sim sim, TS ts)
   PetscCall(PetscLogEventBegin(MCSPH_Checkpoint, 0, 0, 0, 0));
   PetscCallMPI(MPI_Comm_rank(sim->comm, &rank));
   PetscCallMPI(MPI_Comm_size(sim->comm, &size));
-  PetscCall(SwarmGetLocalSize(sim, &n));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   PetscCall(TSGetStepNumber(ts, &step));
   PetscCall(TSGetTime(ts, &t));
   PetscCall(TSGetTimeStep(ts, &dt));
-  PetscCheck((PetscInt)sim->pairs.x_build.size() == n, PETSC_COMM_SELF, PETSC_ERR_PLIB, "The pair list's build positions do not match the particles");
+  PetscCheck((PetscInt)sim->particles->pairs.x_build.size() == n, PETSC_COMM_SELF, PETSC_ERR_PLIB, "The pair list's build positions do not match the particles");
   {
     int nn = (int)n;
     counts.resize(size);
@@ -722,11 +722,11 @@ PetscErrorCode CheckpointWrite(Sim sim, TS ts)
   for (size_t k = 0; k < kNumFields; k++) {
     void *data;
     if (!Present(sim, kFields[k])) continue;
-    PetscCall(DMSwarmGetField(sim->swarm, kFields[k].swarm, NULL, NULL, &data));
+    PetscCall(DMSwarmGetField(sim->particles->swarm, kFields[k].swarm, NULL, NULL, &data));
     PetscCall(Gather(k, kFields[k].bs * ElemSize(kFields[k].kind), data));
-    PetscCall(DMSwarmRestoreField(sim->swarm, kFields[k].swarm, NULL, NULL, &data));
+    PetscCall(DMSwarmRestoreField(sim->particles->swarm, kFields[k].swarm, NULL, NULL, &data));
   }
-  PetscCall(Gather(kNumFields, sizeof(Vec2), sim->pairs.x_build.data()));
+  PetscCall(Gather(kNumFields, sizeof(Vec2), sim->particles->pairs.x_build.data()));
   {
     // The last step's rates limit the next step (SimComputeStableStep); after a reordering migration there are none.
     PetscBool loc = (PetscBool)((PetscInt)sim->scratch.rate.size() == n);
@@ -747,7 +747,7 @@ PetscErrorCode CheckpointWrite(Sim sim, TS ts)
   s.particles         = N;
   s.particles_initial = sim->N0;
   s.ranks             = size;
-  s.escaped           = sim->counters.escaped;
+  s.escaped           = sim->particles->escaped;
   s.counted_steps     = sim->counters.steps;
   s.rate_valid        = rate_valid ? 1 : 0;
   s.time              = t;
@@ -779,8 +779,8 @@ PetscErrorCode CheckpointWrite(Sim sim, TS ts)
       for (size_t k = 0; ok && k < ck->setup_keys.size(); k++) ok = w.Str(g, ck->setup_keys[k].c_str(), ck->setup_values[k]);
       H5Gclose(g);
       g                         = H5Gcreate2(f, "domain", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-      const PetscInt64 ncell[2] = {sim->domain.ncell[0], sim->domain.ncell[1]}, periodic[2] = {sim->domain.periodic[0], sim->domain.periodic[1]};
-      ok = ok && w.Data(g, "lo", H5T_NATIVE_DOUBLE, 2, 1, sim->domain.lo) && w.Data(g, "hi", H5T_NATIVE_DOUBLE, 2, 1, sim->domain.hi) && w.Data(g, "cell", H5T_NATIVE_DOUBLE, 2, 1, sim->domain.cell) && w.Data(g, "ncell", H5T_NATIVE_INT64, 2, 1, ncell) && w.Data(g, "periodic", H5T_NATIVE_INT64, 2, 1, periodic);
+      const PetscInt64 ncell[2] = {sim->particles->domain.ncell[0], sim->particles->domain.ncell[1]}, periodic[2] = {sim->particles->domain.periodic[0], sim->particles->domain.periodic[1]};
+      ok = ok && w.Data(g, "lo", H5T_NATIVE_DOUBLE, 2, 1, sim->particles->domain.lo) && w.Data(g, "hi", H5T_NATIVE_DOUBLE, 2, 1, sim->particles->domain.hi) && w.Data(g, "cell", H5T_NATIVE_DOUBLE, 2, 1, sim->particles->domain.cell) && w.Data(g, "ncell", H5T_NATIVE_INT64, 2, 1, ncell) && w.Data(g, "periodic", H5T_NATIVE_INT64, 2, 1, periodic);
       H5Gclose(g);
       g = H5Gcreate2(f, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
       std::vector<PetscInt64> rc(counts.begin(), counts.end());

@@ -186,8 +186,8 @@ PetscErrorCode SwarmWriterWrite(Sim sim, SwarmWriter *w, PetscInt step, PetscRea
   PetscFunctionBeginUser;
   if (step == w->last_step) PetscFunctionReturn(0);
   PetscCall(PetscLogEventBegin(MCSPH_Output, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(SwarmGetSize(sim, &N));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  PetscCall(ParticlesGetSize(sim->particles, &N));
   PetscCall(PetscSNPrintf(grp, sizeof(grp), "/frames/step_%06" PetscInt_FMT, step));
   PetscCall(PetscViewerHDF5PushGroup(w->viewer, grp));
   {
@@ -196,17 +196,17 @@ PetscErrorCode SwarmWriterWrite(Sim sim, SwarmWriter *w, PetscInt step, PetscRea
     Field<Stress>     S;
     Field<PetscInt>   body;
     Field<PetscInt64> pid;
-    PetscCall(x.Get(sim->swarm, field::x));
-    PetscCall(v.Get(sim->swarm, field::v));
-    PetscCall(vp.Get(sim->swarm, field::v_prev));
-    PetscCall(rho.Get(sim->swarm, field::rho));
-    PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
-    PetscCall(p.Get(sim->swarm, field::p));
-    PetscCall(h.Get(sim->swarm, field::h));
-    PetscCall(m.Get(sim->swarm, field::m));
-    PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
-    PetscCall(body.Get(sim->swarm, field::body));
-    PetscCall(pid.Get(sim->swarm, field::pid));
+    PetscCall(x.Get(sim->particles->swarm, field::x));
+    PetscCall(v.Get(sim->particles->swarm, field::v));
+    PetscCall(vp.Get(sim->particles->swarm, field::v_prev));
+    PetscCall(rho.Get(sim->particles->swarm, field::rho));
+    PetscCall(e.GetOptional(sim->particles->swarm, field::e, sim->pipeline.has_e));
+    PetscCall(p.Get(sim->particles->swarm, field::p));
+    PetscCall(h.Get(sim->particles->swarm, field::h));
+    PetscCall(m.Get(sim->particles->swarm, field::m));
+    PetscCall(S.GetOptional(sim->particles->swarm, field::S, sim->pipeline.has_S));
+    PetscCall(body.Get(sim->particles->swarm, field::body));
+    PetscCall(pid.Get(sim->particles->swarm, field::pid));
     PetscCall(WriteArray(sim, w->viewer, "x", n, 2, &x.data[0].x));
     PetscCall(WriteArray(sim, w->viewer, "v", n, 2, &v.data[0].x));
     PetscCall(WriteArray(sim, w->viewer, "v_prev", n, 2, &vp.data[0].x)); // v(t - dt) of the trapezoidal Eq. 25.3
@@ -223,17 +223,6 @@ PetscErrorCode SwarmWriterWrite(Sim sim, SwarmWriter *w, PetscInt step, PetscRea
     PetscCall(WriteArray(sim, w->viewer, "body", n, 1, buf.data()));
     for (PetscInt i = 0; i < n; i++) buf[i] = (PetscReal)pid[i];
     PetscCall(WriteArray(sim, w->viewer, "pid", n, 1, buf.data()));
-    PetscCall(pid.Restore());
-    PetscCall(body.Restore());
-    PetscCall(S.Restore());
-    PetscCall(m.Restore());
-    PetscCall(h.Restore());
-    PetscCall(p.Restore());
-    PetscCall(e.Restore());
-    PetscCall(rho.Restore());
-    PetscCall(vp.Restore());
-    PetscCall(v.Restore());
-    PetscCall(x.Restore());
   }
   PetscCall(PetscViewerHDF5WriteAttribute(w->viewer, grp, "time", PETSC_REAL, &t));
   PetscCall(PetscViewerHDF5WriteAttribute(w->viewer, grp, "step", PETSC_INT, &step));

@@ -28,16 +28,14 @@ struct HighVelocityMetrics final : Metrics {
     Field<PetscReal>  p;
     Field<PetscInt64> pid;
     PetscFunctionBeginUser;
-    PetscCall(SwarmGetLocalSize(sim, &n));
-    PetscCall(p.Get(sim->swarm, field::p));
-    PetscCall(pid.Get(sim->swarm, field::pid));
+    PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+    PetscCall(p.Get(sim->particles->swarm, field::p));
+    PetscCall(pid.Get(sim->particles->swarm, field::pid));
     for (PetscInt i = 0; i < n; i++)
       if (centre[pid[i]]) {
         sum.Add(0, p[i]);
         sum.Add(1, 1.0);
       }
-    PetscCall(pid.Restore());
-    PetscCall(p.Restore());
     PetscCall(sum.Reduce(sim->comm, glob));
     *pc = glob[1] > 0 ? glob[0] / glob[1] : NAN;
     PetscFunctionReturn(0);
@@ -59,8 +57,8 @@ struct HighVelocityMetrics final : Metrics {
       PetscReal              lmin[2] = {PETSC_MAX_REAL, PETSC_MAX_REAL}, gmin[2];
       Field<PetscInt>        body;
       PetscCall(SmoothOverBody(sim, kProjectile, SmoothedQuantity::Pressure, ps, &support));
-      PetscCall(SwarmGetLocalSize(sim, &n));
-      PetscCall(body.Get(sim->swarm, field::body));
+      PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+      PetscCall(body.Get(sim->particles->swarm, field::body));
       for (PetscInt i = 0; i < n; i++) {
         if (body[i] != kProjectile) continue;
         lmin[1] = std::min(lmin[1], ps[i]);
@@ -68,7 +66,6 @@ struct HighVelocityMetrics final : Metrics {
         // neighbourhood of projectile material count for the peak tension.
         if (support[i] >= 0.5) lmin[0] = std::min(lmin[0], ps[i]);
       }
-      PetscCall(body.Restore());
       PetscCall(MPIU_Allreduce(lmin, gmin, 2, MPIU_REAL, MPI_MIN, sim->comm));
       P2     = std::min(P2, gmin[0]);
       P2_all = std::min(P2_all, gmin[1]);
@@ -92,11 +89,11 @@ struct HighVelocityMetrics final : Metrics {
     // The projectile's body is its particles with at least half a kernel neighbourhood of projectile material; a
     // free-flying fragment (support below 1/2) is debris, not the projectile (the same rule as for P2).
     PetscCall(SmoothOverBody(sim, kProjectile, SmoothedQuantity::Pressure, ps, &support));
-    PetscCall(SwarmGetLocalSize(sim, &n));
-    PetscCall(x.Get(sim->swarm, field::x));
-    PetscCall(v.Get(sim->swarm, field::v));
-    PetscCall(m.Get(sim->swarm, field::m));
-    PetscCall(body.Get(sim->swarm, field::body));
+    PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+    PetscCall(x.Get(sim->particles->swarm, field::x));
+    PetscCall(v.Get(sim->particles->swarm, field::v));
+    PetscCall(m.Get(sim->particles->swarm, field::m));
+    PetscCall(body.Get(sim->particles->swarm, field::body));
     for (PetscInt i = 0; i < n; i++) {
       if (body[i] == kProjectile) {
         const bool bulk = support[i] >= 0.5, axis = std::abs(x[i].y) < 0.05 * D;
@@ -122,10 +119,6 @@ struct HighVelocityMetrics final : Metrics {
         else loc[11] = std::min(loc[11], -x[i].y);
       }
     }
-    PetscCall(body.Restore());
-    PetscCall(m.Restore());
-    PetscCall(v.Restore());
-    PetscCall(x.Restore());
     PetscCall(sum.Reduce(sim->comm, glob));
     PetscCall(MPIU_Allreduce(loc + 4, glob + 4, 6, MPIU_REAL, MPI_MAX, sim->comm));
     PetscCall(MPIU_Allreduce(loc + 10, glob + 10, 2, MPIU_REAL, MPI_MIN, sim->comm));
@@ -176,12 +169,12 @@ struct LowVelocityMetrics final : Metrics {
     PetscFunctionBeginUser;
     if (t < t_from) PetscFunctionReturn(0);
     PetscCall(SmoothOverBody(sim, kTarget, SmoothedQuantity::SigmaXX, sxx));
-    PetscCall(SwarmGetLocalSize(sim, &n));
-    PetscCall(body.Get(sim->swarm, field::body));
-    PetscCall(x.Get(sim->swarm, field::x));
-    PetscCall(pid.Get(sim->swarm, field::pid));
-    PetscCall(p.Get(sim->swarm, field::p));
-    PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
+    PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+    PetscCall(body.Get(sim->particles->swarm, field::body));
+    PetscCall(x.Get(sim->particles->swarm, field::x));
+    PetscCall(pid.Get(sim->particles->swarm, field::pid));
+    PetscCall(p.Get(sim->particles->swarm, field::p));
+    PetscCall(S.GetOptional(sim->particles->swarm, field::S, sim->pipeline.has_S));
     // The peak particle, ties to the smallest id: the same particle whatever the rank layout.
     for (PetscInt i = 0; i < n; i++) {
       if (body[i] != kTarget) continue;
@@ -191,17 +184,12 @@ struct LowVelocityMetrics final : Metrics {
       }
       lv[1] = std::max(lv[1], S.Value(i).xx - p[i]);
     }
-    PetscCall(S.Restore());
-    PetscCall(p.Restore());
     PetscCall(MPIU_Allreduce(lv, gv, 2, MPIU_REAL, MPI_MAX, sim->comm));
     if (lv[0] != gv[0]) lp = INT64_MAX;
     PetscCallMPI(MPI_Allreduce(&lp, &gp, 1, MPIU_INT64, MPI_MIN, sim->comm));
     for (PetscInt i = 0; i < n; i++)
       if (pid[i] == gp) lx = x[i].x;
     PetscCall(MPIU_Allreduce(&lx, &gx, 1, MPIU_REAL, MPI_MIN, sim->comm));
-    PetscCall(pid.Restore());
-    PetscCall(x.Restore());
-    PetscCall(body.Restore());
     peak_particle = std::max(peak_particle, gv[1]);
     if (gv[0] > peak) {
       peak   = gv[0];
@@ -255,13 +243,13 @@ struct PlateImpactMetrics final : Metrics {
     Field<Stress>          S;
     Field<PetscInt64>      pid;
     PetscFunctionBeginUser;
-    PetscCall(SwarmGetLocalSize(sim, &n));
-    PetscCall(x.Get(sim->swarm, field::x));
-    PetscCall(v.Get(sim->swarm, field::v));
-    PetscCall(p.Get(sim->swarm, field::p));
-    PetscCall(r.Get(sim->swarm, field::rho));
-    PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
-    PetscCall(pid.Get(sim->swarm, field::pid));
+    PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+    PetscCall(x.Get(sim->particles->swarm, field::x));
+    PetscCall(v.Get(sim->particles->swarm, field::v));
+    PetscCall(p.Get(sim->particles->swarm, field::p));
+    PetscCall(r.Get(sim->particles->swarm, field::rho));
+    PetscCall(S.GetOptional(sim->particles->swarm, field::S, sim->pipeline.has_S));
+    PetscCall(pid.Get(sim->particles->swarm, field::pid));
     for (PetscInt i = 0; i < n; i++) {
       const PetscInt c = col[pid[i]];
       if (c < 0) continue;
@@ -271,12 +259,6 @@ struct PlateImpactMetrics final : Metrics {
       sum.Add(5 * c + 3, v[i].x);
       sum.Add(5 * c + 4, 1.0);
     }
-    PetscCall(pid.Restore());
-    PetscCall(S.Restore());
-    PetscCall(r.Restore());
-    PetscCall(p.Restore());
-    PetscCall(v.Restore());
-    PetscCall(x.Restore());
     PetscCall(sum.Reduce(sim->comm, glob.data()));
     sig.resize(ncol);
     xc.resize(ncol);

@@ -202,7 +202,7 @@ PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal setup, PetscReal solve, P
   ml.push_back({"pair_evaluations_per_s", wall > 0 ? pairs / wall : 0.0});
   ml.push_back({"momentum_error_rel", std::sqrt((tot.px - sim->P0x) * (tot.px - sim->P0x) + (tot.py - sim->P0y) * (tot.py - sim->P0y)) / sim->Pscale});
   ml.push_back({"energy_error_rel", sim->E0 != 0.0 ? (tot.total - sim->E0) / sim->E0 : NAN}); // NAN: no initial energy to compare with
-  ml.push_back({"escaped_particles", (PetscReal)sim->counters.escaped});
+  ml.push_back({"escaped_particles", (PetscReal)sim->particles->escaped});
   {
     // The extremes over the run, the final state included (README "Numerical stability").
     StabilitySample st;

@@ -19,18 +19,18 @@ PetscErrorCode SampleAtPoint(Sim sim, Vec2 xs, PetscInt b, PointSample *out)
   Field<PetscInt>  body;
 
   PetscFunctionBeginUser;
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(x.Get(sim->swarm, field::x));
-  PetscCall(v.Get(sim->swarm, field::v));
-  PetscCall(m.Get(sim->swarm, field::m));
-  PetscCall(rho.Get(sim->swarm, field::rho));
-  PetscCall(p.Get(sim->swarm, field::p));
-  PetscCall(h.Get(sim->swarm, field::h));
-  PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
-  PetscCall(body.Get(sim->swarm, field::body));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  PetscCall(x.Get(sim->particles->swarm, field::x));
+  PetscCall(v.Get(sim->particles->swarm, field::v));
+  PetscCall(m.Get(sim->particles->swarm, field::m));
+  PetscCall(rho.Get(sim->particles->swarm, field::rho));
+  PetscCall(p.Get(sim->particles->swarm, field::p));
+  PetscCall(h.Get(sim->particles->swarm, field::h));
+  PetscCall(S.GetOptional(sim->particles->swarm, field::S, sim->pipeline.has_S));
+  PetscCall(body.Get(sim->particles->swarm, field::body));
   for (PetscInt j = 0; j < n; j++) {
     if (b >= 0 && body[j] != b) continue;
-    const PetscReal r = std::sqrt(Norm2(sim->domain.Separation(xs, x[j])));
+    const PetscReal r = std::sqrt(Norm2(sim->particles->domain.Separation(xs, x[j])));
     if (r >= kernel::kSupport * h[j]) continue;
     const PetscReal w = m[j] / rho[j] * KernelW(sim->scheme.kernel, r, h[j]);
     sum.Add(0, w * p[j]);
@@ -40,14 +40,6 @@ PetscErrorCode SampleAtPoint(Sim sim, Vec2 xs, PetscInt b, PointSample *out)
     sum.Add(4, w * (S.Value(j).xx - p[j]));
     sum.Add(5, w);
   }
-  PetscCall(body.Restore());
-  PetscCall(S.Restore());
-  PetscCall(h.Restore());
-  PetscCall(p.Restore());
-  PetscCall(rho.Restore());
-  PetscCall(m.Restore());
-  PetscCall(v.Restore());
-  PetscCall(x.Restore());
   PetscCall(sum.Reduce(sim->comm, glob));
   const PetscReal wsum = glob[5] > 0.0 ? glob[5] : 1.0;
   *out                 = {glob[0] / wsum, glob[1] / wsum, glob[2] / wsum, glob[3] / wsum, glob[4] / wsum, glob[5]};
@@ -58,15 +50,15 @@ PetscErrorCode SmoothOverBody(Sim sim, PetscInt b, SmoothedQuantity q, std::vect
 {
   PetscInt               n;
   std::vector<PetscReal> num, den;
-  Ghosted               &gh = sim->ghost;
+  Ghosted               &gh = sim->particles->ghost;
 
   PetscFunctionBeginUser;
-  PetscCall(SwarmGetLocalSize(sim, &n));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   // The sums run over the pair list, owned and ghost particles (halo.hpp), with the current state (m, h, body are
   // refreshed at every halo build).
   const bool has_S = sim->pipeline.has_S;
   if (has_S)
-    PetscCall(HaloUpdateFields(sim,
+    PetscCall(HaloUpdateFields(sim->particles,
                                {
                                  {field::x,   gh.x  },
                                  {field::rho, gh.rho},
@@ -74,13 +66,13 @@ PetscErrorCode SmoothOverBody(Sim sim, PetscInt b, SmoothedQuantity q, std::vect
                                  {field::S,   gh.S  }
     }));
   else
-    PetscCall(HaloUpdateFields(sim,
+    PetscCall(HaloUpdateFields(sim->particles,
                                {
                                  {field::x,   gh.x  },
                                  {field::rho, gh.rho},
                                  {field::p,   gh.p  }
     }));
-  const PetscInt nx = n + sim->halo.ng;
+  const PetscInt nx = n + sim->particles->halo.ng;
   const auto    &x  = gh.x;
   const auto    &S  = gh.S;
   const auto    &m = gh.m, &rho = gh.rho, &p = gh.p, &h = gh.h;
@@ -93,11 +85,11 @@ PetscErrorCode SmoothOverBody(Sim sim, PetscInt b, SmoothedQuantity q, std::vect
     num[i]            = w * value(i);
     den[i]            = w;
   }
-  const PairList &pl = sim->pairs;
+  const PairList &pl = sim->particles->pairs;
   for (size_t k = 0; k < pl.i.size(); k++) {
     const PetscInt i = pl.i[k], j = pl.j[k];
     if (body[i] != b || body[j] != b) continue;
-    const PetscReal r = std::sqrt(Norm2(sim->domain.Separation(x[i], x[j])));
+    const PetscReal r = std::sqrt(Norm2(sim->particles->domain.Separation(x[i], x[j])));
     const PetscReal W = KernelW(sim->scheme.kernel, r, 0.5 * (h[i] + h[j]));
     if (W == 0.0) continue;
     num[i] += m[j] / rho[j] * W * value(j);

@@ -28,16 +28,14 @@ struct OscillatingPlateMetrics final : Metrics {
     Field<Vec2>       x;
     Field<PetscInt64> pid;
     PetscFunctionBeginUser;
-    PetscCall(SwarmGetLocalSize(sim, &n));
-    PetscCall(x.Get(sim->swarm, field::x));
-    PetscCall(pid.Get(sim->swarm, field::pid));
+    PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+    PetscCall(x.Get(sim->particles->swarm, field::x));
+    PetscCall(pid.Get(sim->particles->swarm, field::pid));
     for (PetscInt i = 0; i < n; i++)
       if (tip[pid[i]]) {
         sum.Add(0, x[i].y);
         sum.Add(1, 1.0);
       }
-    PetscCall(pid.Restore());
-    PetscCall(x.Restore());
     PetscCall(sum.Reduce(sim->comm, glob));
     *y = glob[0] / glob[1];
     PetscFunctionReturn(0);
@@ -107,12 +105,12 @@ struct RubberRingsMetrics final : Metrics {
     // The fragment count needs the whole pair graph: every rank gathers the particles (once, at the end) and runs the
     // union-find over a pair list of all of them, in particle-id order, so the count is the same on any layout.
     PetscCallMPI(MPI_Comm_size(sim->comm, &size));
-    PetscCall(SwarmGetLocalSize(sim, &nl));
-    PetscCall(xl.Get(sim->swarm, field::x));
-    PetscCall(v.Get(sim->swarm, field::v));
-    PetscCall(m.Get(sim->swarm, field::m));
-    PetscCall(hl.Get(sim->swarm, field::h));
-    PetscCall(bodyl.Get(sim->swarm, field::body));
+    PetscCall(ParticlesGetLocalSize(sim->particles, &nl));
+    PetscCall(xl.Get(sim->particles->swarm, field::x));
+    PetscCall(v.Get(sim->particles->swarm, field::v));
+    PetscCall(m.Get(sim->particles->swarm, field::m));
+    PetscCall(hl.Get(sim->particles->swarm, field::h));
+    PetscCall(bodyl.Get(sim->particles->swarm, field::body));
     for (PetscInt i = 0; i < nl; i++) {
       msum.Add(2 * bodyl[i], m[i] * v[i].x);
       msum.Add(2 * bodyl[i] + 1, m[i]);
@@ -120,21 +118,15 @@ struct RubberRingsMetrics final : Metrics {
     std::vector<PetscReal> lrec(4 * nl), grec;
     {
       Field<PetscInt64> pid;
-      PetscCall(pid.Get(sim->swarm, field::pid));
+      PetscCall(pid.Get(sim->particles->swarm, field::pid));
       for (PetscInt i = 0; i < nl; i++) {
         lrec[4 * i]     = (PetscReal)pid[i];
         lrec[4 * i + 1] = xl[i].x;
         lrec[4 * i + 2] = xl[i].y;
         lrec[4 * i + 3] = hl[i];
       }
-      PetscCall(pid.Restore());
     }
     std::vector<PetscInt> lbody(bodyl.data, bodyl.data + nl), gbody;
-    PetscCall(bodyl.Restore());
-    PetscCall(hl.Restore());
-    PetscCall(m.Restore());
-    PetscCall(v.Restore());
-    PetscCall(xl.Restore());
     PetscCall(msum.Reduce(sim->comm, mom.data()));
     {
       std::vector<PetscMPIInt> cnt(size), dsp(size + 1, 0), cnt4(size), dsp4(size + 1, 0);
@@ -168,8 +160,8 @@ struct RubberRingsMetrics final : Metrics {
     }
     CellList cl;
     PairList pl;
-    PetscCall(CellListBuild(sim->domain, n, x.data(), cl));
-    PetscCall(PairListBuild(sim->domain, cl, n, x.data(), h.data(), sim->pairs.skin, pl));
+    PetscCall(CellListBuild(sim->particles->domain, n, x.data(), cl));
+    PetscCall(PairListBuild(sim->particles->domain, cl, n, x.data(), h.data(), sim->particles->pairs.skin, pl));
     PetscCall(PairListOrder(pl, n, ids.data()));
     std::vector<PetscInt> parent(n);
     std::iota(parent.begin(), parent.end(), 0);
@@ -180,7 +172,7 @@ struct RubberRingsMetrics final : Metrics {
     PetscReal dmin = PETSC_MAX_REAL;
     for (size_t k = 0; k < pl.i.size(); k++) {
       const PetscInt  i = pl.i[k], j = pl.j[k];
-      const PetscReal r = std::sqrt(Norm2(sim->domain.Separation(x[i], x[j]))), hij = 0.5 * (h[i] + h[j]);
+      const PetscReal r = std::sqrt(Norm2(sim->particles->domain.Separation(x[i], x[j]))), hij = 0.5 * (h[i] + h[j]);
       if (body[i] != body[j]) dmin = std::min(dmin, r / (hij / sim->scheme.hdx));
       else if (r < 2.0 * hij) parent[find(i)] = find(j);
     }
@@ -259,11 +251,11 @@ struct SodMetrics final : Metrics {
     Field<Vec2>            x, v;
     Field<PetscReal>       p;
     Field<PetscInt>        body;
-    PetscCall(SwarmGetLocalSize(sim, &n));
-    PetscCall(x.Get(sim->swarm, field::x));
-    PetscCall(v.Get(sim->swarm, field::v));
-    PetscCall(p.Get(sim->swarm, field::p));
-    PetscCall(body.Get(sim->swarm, field::body));
+    PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+    PetscCall(x.Get(sim->particles->swarm, field::x));
+    PetscCall(v.Get(sim->particles->swarm, field::v));
+    PetscCall(p.Get(sim->particles->swarm, field::p));
+    PetscCall(body.Get(sim->particles->swarm, field::body));
     for (PetscInt i = 0; i < n; i++) {
       if (body[i] > 1 || x[i].x < a || x[i].x >= b || std::abs(x[i].x - xc) < 3.0 * h) continue;
       const PetscInt k = std::min(nbin - 1, (PetscInt)((x[i].x - a) / w));
@@ -271,10 +263,6 @@ struct SodMetrics final : Metrics {
       bins.Add(3 * k + 1, v[i].x);
       bins.Add(3 * k + 2, 1.0);
     }
-    PetscCall(body.Restore());
-    PetscCall(p.Restore());
-    PetscCall(v.Restore());
-    PetscCall(x.Restore());
     PetscCall(bins.Reduce(sim->comm, glob.data()));
     PetscReal sp = 0, su = 0, cnt = 0, osc = 0;
     for (PetscInt k = 0; k < nbin; k++) {
@@ -314,21 +302,17 @@ struct RestingBlockMetrics final : Metrics {
     ExactSum               bins(2 * nbin); // the same on any number of ranks (reduce.hpp)
     PetscFunctionBeginUser;
     if (t < t_from) PetscFunctionReturn(0);
-    PetscCall(SwarmGetLocalSize(sim, &n));
-    PetscCall(x.Get(sim->swarm, field::x));
-    PetscCall(p.Get(sim->swarm, field::p));
-    PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
-    PetscCall(body.Get(sim->swarm, field::body));
+    PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+    PetscCall(x.Get(sim->particles->swarm, field::x));
+    PetscCall(p.Get(sim->particles->swarm, field::p));
+    PetscCall(S.GetOptional(sim->particles->swarm, field::S, sim->pipeline.has_S));
+    PetscCall(body.Get(sim->particles->swarm, field::body));
     for (PetscInt i = 0; i < n; i++) {
       const PetscInt k = (PetscInt)std::floor((top - x[i].y) / (2.0 * dx));
       if (body[i] != 0 || k < 0 || k >= nbin) continue;
       bins.Add(2 * k, S.Value(i).yy - p[i]);
       bins.Add(2 * k + 1, 1.0);
     }
-    PetscCall(body.Restore());
-    PetscCall(S.Restore());
-    PetscCall(p.Restore());
-    PetscCall(x.Restore());
     PetscCall(bins.Reduce(sim->comm, glob.data()));
     for (PetscInt k = 0; k < nbin; k++)
       if (glob[2 * k + 1] > 0) sum[k] += glob[2 * k] / glob[2 * k + 1];

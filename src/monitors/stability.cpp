@@ -14,26 +14,26 @@ PetscErrorCode StabilityEvaluate(Sim sim, PetscReal low_fraction, PetscInt *full
   PetscInt              n;
   Field<PetscReal>      rho;
   Field<PetscInt>       body;
-  Ghosted              &gh = sim->ghost;
+  Ghosted              &gh = sim->particles->ghost;
   std::vector<PetscInt> count;
   PetscReal             dmin2 = PETSC_MAX_REAL, rmax = 0.0, glob[2];
   PetscInt              cmax = 0, low = 0, red[2], gred[2];
   const PetscReal       hdx = sim->scheme.hdx;
 
   PetscFunctionBeginUser;
-  PetscCall(SwarmGetLocalSize(sim, &n));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   // Pairs over owned and ghost particles (halo.hpp) at the current positions; only the owned ends are counted.
-  PetscCall(HaloUpdateField(sim, field::x, gh.x));
+  PetscCall(HaloUpdateField(sim->particles, field::x, gh.x));
   const auto &x = gh.x;
   const auto &h = gh.h;
-  PetscCall(rho.Get(sim->swarm, field::rho));
-  PetscCall(body.Get(sim->swarm, field::body));
-  count.assign(n + sim->halo.ng, 0);
-  const PairList &pl = sim->pairs;
+  PetscCall(rho.Get(sim->particles->swarm, field::rho));
+  PetscCall(body.Get(sim->particles->swarm, field::body));
+  count.assign(n + sim->particles->halo.ng, 0);
+  const PairList &pl = sim->particles->pairs;
   for (size_t k = 0; k < pl.i.size(); k++) {
     const PetscInt  i = pl.i[k], j = pl.j[k];
     const PetscReal hij = 0.5 * (h[i] + h[j]), rc = kernel::kSupport * hij, dx = hij / hdx;
-    const PetscReal r2 = Norm2(sim->domain.Separation(x[i], x[j]));
+    const PetscReal r2 = Norm2(sim->particles->domain.Separation(x[i], x[j]));
     if (r2 >= rc * rc) continue;
     count[i]++;
     count[j]++;
@@ -61,7 +61,7 @@ PetscErrorCode StabilityEvaluate(Sim sim, PetscReal low_fraction, PetscInt *full
   Totals tot;
   PetscCall(SimComputeTotals(sim, &tot));
   s->energy_error_rel = sim->E0 != 0.0 ? (tot.total - sim->E0) / sim->E0 : NAN; // NAN: no initial energy (as the metrics)
-  s->escaped          = sim->counters.escaped;
+  s->escaped          = sim->particles->escaped;
   s->overshoot_rel    = sim->metrics ? sim->metrics->PlateauOvershoot() : NAN;
   PetscFunctionReturn(0);
 }

@@ -4,23 +4,23 @@
 #include <petscdmda.h>
 #include "mcsph/halo.hpp"
 #include "mcsph/log.hpp"
-#include "mcsph/sim.hpp"
+#include "mcsph/particles.hpp"
 #include "mcsph/swarm.hpp"
 
 namespace mcsph {
-PetscErrorCode HaloSetUp(_p_Sim *sim, PetscReal reach)
+PetscErrorCode HaloSetUp(_p_Particles *P, PetscReal reach)
 {
-  Halo           &halo = sim->halo;
-  const Domain   &dom  = sim->domain;
+  Halo           &halo = P->halo;
+  const Domain   &dom  = P->domain;
   const PetscInt *lv[2];
   PetscInt        m, n;
 
   PetscFunctionBeginUser;
   halo.reach = reach;
-  PetscCallMPI(MPI_Comm_rank(sim->comm, &halo.rank));
-  PetscCallMPI(MPI_Comm_size(sim->comm, &halo.size));
-  PetscCall(DMDAGetInfo(sim->celldm, NULL, NULL, NULL, NULL, &m, &n, NULL, NULL, NULL, NULL, NULL, NULL, NULL));
-  PetscCall(DMDAGetOwnershipRanges(sim->celldm, &lv[0], &lv[1], NULL));
+  PetscCallMPI(MPI_Comm_rank(P->comm, &halo.rank));
+  PetscCallMPI(MPI_Comm_size(P->comm, &halo.size));
+  PetscCall(DMDAGetInfo(P->celldm, NULL, NULL, NULL, NULL, &m, &n, NULL, NULL, NULL, NULL, NULL, NULL, NULL));
+  PetscCall(DMDAGetOwnershipRanges(P->celldm, &lv[0], &lv[1], NULL));
   halo.nproc[0] = m;
   halo.nproc[1] = n;
   // The cell DM has ncell + 1 vertices per direction. A process column owning vertices [vs, ve) places the particles
@@ -35,10 +35,10 @@ PetscErrorCode HaloSetUp(_p_Sim *sim, PetscReal reach)
     halo.estart[d][halo.nproc[d]] = dom.ncell[d];
     for (PetscInt k = 0; k < halo.nproc[d]; k++) {
       const PetscInt cells = halo.estart[d][k + 1] - halo.estart[d][k];
-      PetscCheck(cells >= 1, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "Rank region thinner than one kernel support: process %s %" PetscInt_FMT " of %" PetscInt_FMT " owns %" PetscInt_FMT " of the %" PetscInt_FMT " neighbour cells (each %g m, one kernel support plus skin) in %s; use fewer ranks in that direction (-da_processors_%s)", d ? "row" : "column", k,
+      PetscCheck(cells >= 1, P->comm, PETSC_ERR_ARG_OUTOFRANGE, "Rank region thinner than one kernel support: process %s %" PetscInt_FMT " of %" PetscInt_FMT " owns %" PetscInt_FMT " of the %" PetscInt_FMT " neighbour cells (each %g m, one kernel support plus skin) in %s; use fewer ranks in that direction (-da_processors_%s)", d ? "row" : "column", k,
                  halo.nproc[d], cells, dom.ncell[d], (double)dom.cell[d], d ? "y" : "x", d ? "y" : "x");
     }
-    PetscCheck(dom.cell[d] >= reach * (1.0 - 1e-12), sim->comm, PETSC_ERR_PLIB, "Neighbour cell %g m narrower than the halo reach %g m", (double)dom.cell[d], (double)reach);
+    PetscCheck(dom.cell[d] >= reach * (1.0 - 1e-12), P->comm, PETSC_ERR_PLIB, "Neighbour cell %g m narrower than the halo reach %g m", (double)dom.cell[d], (double)reach);
   }
   halo.regions.resize(halo.size);
   for (PetscInt py = 0; py < halo.nproc[1]; py++)
@@ -58,10 +58,10 @@ PetscErrorCode HaloSetUp(_p_Sim *sim, PetscReal reach)
   PetscFunctionReturn(0);
 }
 
-PetscMPIInt HaloOwnerOf(const _p_Sim *sim, Vec2 x)
+PetscMPIInt HaloOwnerOf(const _p_Particles *P, Vec2 x)
 {
-  const Halo   &halo = sim->halo;
-  const Domain &dom  = sim->domain;
+  const Halo   &halo = P->halo;
+  const Domain &dom  = P->domain;
   PetscInt      p[2];
   for (int d = 0; d < 2; d++) {
     const PetscReal c = d ? x.y : x.x;
@@ -83,10 +83,10 @@ static inline PetscReal AxisGap(const Domain &dom, int d, PetscReal c, const Ran
   return g;
 }
 
-PetscErrorCode HaloBuild(_p_Sim *sim, const Vec2 *xbuild)
+PetscErrorCode HaloBuild(_p_Particles *P, const Vec2 *xbuild)
 {
-  Halo                              &halo = sim->halo;
-  const Domain                      &dom  = sim->domain;
+  Halo                              &halo = P->halo;
+  const Domain                      &dom  = P->domain;
   const PetscReal                    r2   = halo.reach * halo.reach * (1.0 + 1e-9); // slack for the region edges' round-off
   PetscInt                           n;
   std::vector<std::vector<PetscInt>> sends(halo.size);
@@ -96,8 +96,8 @@ PetscErrorCode HaloBuild(_p_Sim *sim, const Vec2 *xbuild)
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_HaloBuild, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(x.Get(sim->swarm, field::x));
+  PetscCall(ParticlesGetLocalSize(P, &n));
+  PetscCall(x.Get(P->swarm, field::x));
   {
     const RankRegion &own = halo.regions[halo.rank];
     const Vec2       *xp  = xbuild ? xbuild : x.data;
@@ -124,12 +124,12 @@ PetscErrorCode HaloBuild(_p_Sim *sim, const Vec2 *xbuild)
     sdispl[q + 1]          = sdispl[q] + scount[q];
     halo.sends_per_rank[q] = scount[q];
   }
-  PetscCallMPI(MPI_Alltoall(scount.data(), 1, MPI_INT, rcount.data(), 1, MPI_INT, sim->comm));
+  PetscCallMPI(MPI_Alltoall(scount.data(), 1, MPI_INT, rcount.data(), 1, MPI_INT, P->comm));
   for (PetscMPIInt q = 0; q < halo.size; q++) rdispl[q + 1] = rdispl[q] + rcount[q];
   sbuf.resize(sdispl[halo.size]);
   rbuf.resize(rdispl[halo.size]);
   for (PetscMPIInt q = 0; q < halo.size; q++) std::copy(sends[q].begin(), sends[q].end(), sbuf.begin() + sdispl[q]);
-  PetscCallMPI(MPI_Alltoallv(sbuf.data(), scount.data(), sdispl.data(), MPIU_INT, rbuf.data(), rcount.data(), rdispl.data(), MPIU_INT, sim->comm));
+  PetscCallMPI(MPI_Alltoallv(sbuf.data(), scount.data(), sdispl.data(), MPIU_INT, rbuf.data(), rcount.data(), rdispl.data(), MPIU_INT, P->comm));
 
   // Leaves in order of source rank, then of the source's particle index.
   const PetscInt           ng = rdispl[halo.size];
@@ -140,23 +140,23 @@ PetscErrorCode HaloBuild(_p_Sim *sim, const Vec2 *xbuild)
       remote[k].index = rbuf[k];
     }
   PetscCall(PetscSFDestroy(&halo.sf));
-  PetscCall(PetscSFCreate(sim->comm, &halo.sf));
+  PetscCall(PetscSFCreate(P->comm, &halo.sf));
   PetscCall(PetscSFSetGraph(halo.sf, n, ng, NULL, PETSC_COPY_VALUES, remote.data(), PETSC_COPY_VALUES));
   PetscCall(PetscSFSetUp(halo.sf));
   halo.n  = n;
   halo.ng = ng;
   PetscCall(PetscInfo(NULL, "mcsph halo: rank %d owns %" PetscInt_FMT " particles, holds %" PetscInt_FMT " ghosts, sends %" PetscInt_FMT " ghost copies\n", (int)halo.rank, n, ng, (PetscInt)sdispl[halo.size]));
 
-  Ghosted &g = sim->ghost;
+  Ghosted &g = P->ghost;
   if (xbuild) {
     g.x.assign(xbuild, xbuild + n);
     g.x.resize(n + ng);
     PetscCall(HaloUpdateArray(halo, g.x));
-  } else PetscCall(HaloUpdateField(sim, field::x, g.x));
-  PetscCall(HaloUpdateField(sim, field::m, g.m));
-  PetscCall(HaloUpdateField(sim, field::h, g.h));
-  PetscCall(HaloUpdateField(sim, field::body, g.body));
-  PetscCall(HaloUpdateField(sim, field::pid, g.pid));
+  } else PetscCall(HaloUpdateField(P, field::x, g.x));
+  PetscCall(HaloUpdateField(P, field::m, g.m));
+  PetscCall(HaloUpdateField(P, field::h, g.h));
+  PetscCall(HaloUpdateField(P, field::body, g.body));
+  PetscCall(HaloUpdateField(P, field::pid, g.pid));
   PetscCall(PetscLogEventEnd(MCSPH_HaloBuild, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
@@ -185,21 +185,20 @@ PetscErrorCode HaloBcast(const Halo &halo, MPI_Datatype unit, size_t itemsize, v
 }
 
 template <class T>
-static PetscErrorCode UpdateField(_p_Sim *sim, const char fname[], std::vector<T> &ext)
+static PetscErrorCode UpdateField(_p_Particles *P, const char fname[], std::vector<T> &ext)
 {
   Field<T> f;
   PetscFunctionBeginUser;
-  ext.resize(sim->halo.n + sim->halo.ng);
-  PetscCall(f.Get(sim->swarm, fname));
-  std::copy(f.data, f.data + sim->halo.n, ext.begin());
-  PetscCall(f.Restore());
-  PetscCall(HaloUpdateArray(sim->halo, ext));
+  ext.resize(P->halo.n + P->halo.ng);
+  PetscCall(f.Get(P->swarm, fname));
+  std::copy(f.data, f.data + P->halo.n, ext.begin());
+  PetscCall(HaloUpdateArray(P->halo, ext));
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode HaloUpdateFields(_p_Sim *sim, std::initializer_list<HaloItem> items)
+PetscErrorCode HaloUpdateFields(_p_Particles *P, std::initializer_list<HaloItem> items)
 {
-  Halo          &halo = sim->halo;
+  Halo          &halo = P->halo;
   const PetscInt n = halo.n, nx = halo.n + halo.ng;
   PetscInt       w = 0, off = 0;
   MPI_Datatype   unit = MPI_DATATYPE_NULL;
@@ -216,10 +215,9 @@ PetscErrorCode HaloUpdateFields(_p_Sim *sim, std::initializer_list<HaloItem> ite
   halo.buf.resize((size_t)nx * w);
   for (const HaloItem &it : items) {
     Field<PetscReal> f;
-    PetscCall(f.Get(sim->swarm, it.field));
+    PetscCall(f.Get(P->swarm, it.field));
     for (PetscInt i = 0; i < n; i++)
       for (PetscInt c = 0; c < it.bs; c++) halo.buf[(size_t)i * w + off + c] = f.data[i * it.bs + c];
-    PetscCall(f.Restore());
     off += it.bs;
   }
   PetscCall(HaloBcast(halo, unit, w * sizeof(PetscReal), halo.buf.data()));
@@ -243,24 +241,24 @@ PetscErrorCode HaloUpdateFields(_p_Sim *sim, std::initializer_list<HaloItem> ite
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode HaloUpdateField(_p_Sim *sim, const char fname[], std::vector<Vec2> &ext)
+PetscErrorCode HaloUpdateField(_p_Particles *P, const char fname[], std::vector<Vec2> &ext)
 {
-  return UpdateField(sim, fname, ext);
+  return UpdateField(P, fname, ext);
 }
-PetscErrorCode HaloUpdateField(_p_Sim *sim, const char fname[], std::vector<PetscReal> &ext)
+PetscErrorCode HaloUpdateField(_p_Particles *P, const char fname[], std::vector<PetscReal> &ext)
 {
-  return UpdateField(sim, fname, ext);
+  return UpdateField(P, fname, ext);
 }
-PetscErrorCode HaloUpdateField(_p_Sim *sim, const char fname[], std::vector<Stress> &ext)
+PetscErrorCode HaloUpdateField(_p_Particles *P, const char fname[], std::vector<Stress> &ext)
 {
-  return UpdateField(sim, fname, ext);
+  return UpdateField(P, fname, ext);
 }
-PetscErrorCode HaloUpdateField(_p_Sim *sim, const char fname[], std::vector<PetscInt> &ext)
+PetscErrorCode HaloUpdateField(_p_Particles *P, const char fname[], std::vector<PetscInt> &ext)
 {
-  return UpdateField(sim, fname, ext);
+  return UpdateField(P, fname, ext);
 }
-PetscErrorCode HaloUpdateField(_p_Sim *sim, const char fname[], std::vector<PetscInt64> &ext)
+PetscErrorCode HaloUpdateField(_p_Particles *P, const char fname[], std::vector<PetscInt64> &ext)
 {
-  return UpdateField(sim, fname, ext);
+  return UpdateField(P, fname, ext);
 }
 } // namespace mcsph

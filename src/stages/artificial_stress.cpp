@@ -8,7 +8,7 @@
 // pipeline turns the energy effect on for it. The velocity is v* here, except with -mcsph_energy_velocity centred:
 // then StageEnergy books b_ij with the time-centred velocity of every other force, and the books stay exact. The pair
 // physics is that of the conventional scheme (conventional_terms.hpp); neighbours are read through the halo
-// (sim->ghost; StageHaloRefresh refreshes v*, p).
+// (sim->particles->ghost; StageHaloRefresh refreshes v*, p).
 #include <cmath>
 #include "mcsph/stages.hpp"
 #include "mcsph/swarm.hpp"
@@ -24,11 +24,11 @@ PetscErrorCode StageRemedyArtificialStress(Sim sim, PetscReal dt)
   PetscInt                n;
   Field<Vec2>             vs;
   Field<PetscReal>        e;
-  const Ghosted          &gh        = sim->ghost; // x, m, h, rho, p, v*, S of owned and ghost particles (halo.hpp)
+  const Ghosted          &gh        = sim->particles->ghost; // x, m, h, rho, p, v*, S of owned and ghost particles (halo.hpp)
   std::vector<Vec2>      &acc       = sim->scratch.acc;
   std::vector<Stress>    &R         = sim->scratch.R;
   std::vector<PetscReal> &dedt      = sim->scratch.dedt;
-  const PairGeometry     &g         = sim->geom_n;
+  const PairGeometry     &g         = sim->particles->geom_n;
   const Scheme           &sc        = sim->scheme;
   const bool              hasS      = sim->pipeline.has_S;
   const bool              corrected = PairGeometryCorrected(g);
@@ -36,10 +36,10 @@ PetscErrorCode StageRemedyArtificialStress(Sim sim, PetscReal dt)
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_ArtificialStress, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  const PetscInt nx = n + sim->halo.ng;
-  PetscCall(vs.Get(sim->swarm, field::v_star));
-  PetscCall(e.Get(sim->swarm, field::e));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  const PetscInt nx = n + sim->particles->halo.ng;
+  PetscCall(vs.Get(sim->particles->swarm, field::v_star));
+  PetscCall(e.Get(sim->particles->swarm, field::e));
   for (PetscInt i = 0; i < nx; i++) R[i] = pair::ArtificialStressTensor(hasS ? gh.S[i] : Stress{0.0, 0.0, 0.0, 0.0}, gh.p[i], gh.rho[i], sc.art_stress_eps);
   std::fill(acc.begin(), acc.begin() + nx, Vec2{0.0, 0.0});
   std::fill(dedt.begin(), dedt.begin() + nx, 0.0);
@@ -47,7 +47,7 @@ PetscErrorCode StageRemedyArtificialStress(Sim sim, PetscReal dt)
     const PetscInt i = g.i[k], j = g.j[k];
     const Stress  &Ri = R[i], &Rj = R[j];
     if (Ri.xx == 0.0 && Ri.xy == 0.0 && Ri.yy == 0.0 && Rj.xx == 0.0 && Rj.xy == 0.0 && Rj.yy == 0.0) continue;
-    const PetscReal hij = 0.5 * (gh.h[i] + gh.h[j]), r = std::sqrt(Norm2(sim->domain.Separation(gh.x[i], gh.x[j])));
+    const PetscReal hij = 0.5 * (gh.h[i] + gh.h[j]), r = std::sqrt(Norm2(sim->particles->domain.Separation(gh.x[i], gh.x[j])));
     const PetscReal f = pair::ArtificialStressWeight(KernelW(sc.kernel, r, hij), KernelW(sc.kernel, hij / sc.hdx, hij), sc.art_stress_n);
     const Vec2      b = f * (corrected ? pair::StressDot(Ri, g.gradW[k]) + pair::StressDot(Rj, g.gradWj[k]) : pair::StressBracket(Ri, Rj, g.gradW[k]));
     acc[i]            = acc[i] + gh.m[j] * b;
@@ -64,8 +64,6 @@ PetscErrorCode StageRemedyArtificialStress(Sim sim, PetscReal dt)
     vs[i] = vs[i] + dt * acc[i];
     if (!defer) e[i] += dt * dedt[i];
   }
-  PetscCall(e.Restore());
-  PetscCall(vs.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_ArtificialStress, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

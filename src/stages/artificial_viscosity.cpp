@@ -4,7 +4,7 @@
 // the positions (Eq. 25.3): v(t) -= dt sum_j m_j Pi_ij grad_i W_ij, pairwise antisymmetric (momentum exact), and the
 // viscous heating e_i += dt/2 sum_j m_j Pi_ij v_ij . grad_i W_ij (Monaghan 1992, Eq. 4.4), so the energy it takes
 // from the motion goes into internal energy (the pipeline turns the energy effect on for it). The pair physics is
-// that of the conventional scheme (conventional_terms.hpp); neighbours are read through the halo (sim->ghost;
+// that of the conventional scheme (conventional_terms.hpp); neighbours are read through the halo (sim->particles->ghost;
 // StageHaloRefresh refreshes v(t), e and rho*). Its signal speed 0.6 (alpha c + beta max_j |phi_ij|) (Monaghan 1992)
 // enters the next step's limit through the rates of the step (SimStep), which the checkpoint keeps. With
 // -mcsph_energy_velocity centred the heating is booked by StageEnergy with the time-centred velocity instead
@@ -23,19 +23,19 @@ PetscErrorCode StageRemedyArtificialViscosity(Sim sim, PetscReal dt)
   PetscInt                n;
   Field<Vec2>             v;
   Field<PetscReal>        e;
-  const Ghosted          &gh  = sim->ghost; // x, m, h, rho*, v(t), e, body of owned and ghost particles (halo.hpp)
+  const Ghosted          &gh  = sim->particles->ghost; // x, m, h, rho*, v(t), e, body of owned and ghost particles (halo.hpp)
   std::vector<Vec2>      &acc = sim->scratch.acc;
   std::vector<PetscReal> &c = sim->scratch.cs, &heat = sim->scratch.dedt;
-  const PairGeometry     &g     = sim->geom_n;
+  const PairGeometry     &g     = sim->particles->geom_n;
   const Scheme           &sc    = sim->scheme;
   const bool              defer = sc.energy_velocity == EnergyVelocity::Centred; // StageEnergy books the heating
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_ArtificialViscosity, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  const PetscInt nx = n + sim->halo.ng;
-  PetscCall(v.Get(sim->swarm, field::v));
-  PetscCall(e.Get(sim->swarm, field::e));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  const PetscInt nx = n + sim->particles->halo.ng;
+  PetscCall(v.Get(sim->particles->swarm, field::v));
+  PetscCall(e.Get(sim->particles->swarm, field::e));
   // Bulk sound speed of the EOS, floored as in the step-size limit (a state in deep tension keeps some viscosity).
   for (PetscInt i = 0; i < nx; i++) {
     const Material &mat = sim->bodies[gh.body[i]].material;
@@ -48,7 +48,7 @@ PetscErrorCode StageRemedyArtificialViscosity(Sim sim, PetscReal dt)
   for (size_t k = 0; k < g.i.size(); k++) {
     const PetscInt  i = g.i[k], j = g.j[k];
     const Vec2      vij = gh.v[i] - gh.v[j];
-    const PetscReal phi = pair::ViscosityPhi(vij, sim->domain.Separation(gh.x[i], gh.x[j]), 0.5 * (gh.h[i] + gh.h[j]), sc.av_eta);
+    const PetscReal phi = pair::ViscosityPhi(vij, sim->particles->domain.Separation(gh.x[i], gh.x[j]), 0.5 * (gh.h[i] + gh.h[j]), sc.av_eta);
     if (phi == 0.0) continue;
     phimax[i]          = std::max(phimax[i], std::abs(phi));
     phimax[j]          = std::max(phimax[j], std::abs(phi));
@@ -71,8 +71,6 @@ PetscErrorCode StageRemedyArtificialViscosity(Sim sim, PetscReal dt)
     phimax[i] = pair::ViscositySignalSpeed(c[i], phimax[i], sc.av_alpha, sc.av_beta);
   }
   phimax.resize(n); // the step limit adds it to the wave speed (SimStep: the rates of the step just taken)
-  PetscCall(e.Restore());
-  PetscCall(v.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_ArtificialViscosity, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

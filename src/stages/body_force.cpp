@@ -12,12 +12,10 @@ PetscErrorCode StageBodyForce(Sim sim, PetscReal dt)
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_BodyForce, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(v.Get(sim->swarm, field::v));
-  PetscCall(vs.Get(sim->swarm, field::v_star));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  PetscCall(v.Get(sim->particles->swarm, field::v));
+  PetscCall(vs.Get(sim->particles->swarm, field::v_star));
   for (PetscInt i = 0; i < n; i++) vs[i] = v[i] + dt * g;
-  PetscCall(vs.Restore());
-  PetscCall(v.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_BodyForce, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

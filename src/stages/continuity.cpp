@@ -21,22 +21,21 @@ PetscErrorCode StageContinuity(Sim sim, PetscReal dt)
 {
   PetscInt                n;
   Field<PetscReal>        rho;
-  const Ghosted          &gh    = sim->ghost; // v**, m and rho(t - dt) of owned and ghost particles (halo.hpp)
+  const Ghosted          &gh    = sim->particles->ghost; // v**, m and rho(t - dt) of owned and ghost particles (halo.hpp)
   const auto             &vs    = gh.v_star;
   std::vector<PetscReal> &divv  = sim->scratch.divv;
-  const PairGeometry     &g     = sim->scheme.predicted_geometry ? sim->geom_star : sim->geom_n;
-  const PairGeometry     &pairs = sim->geom_n; // the interacting pairs (both geometries share them)
+  const PairGeometry     &g     = sim->scheme.predicted_geometry ? sim->particles->geom_star : sim->particles->geom_n;
+  const PairGeometry     &pairs = sim->particles->geom_n; // the interacting pairs (both geometries share them)
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_Continuity, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  const PetscInt nx = n + sim->halo.ng;
-  PetscCall(rho.Get(sim->swarm, field::rho));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  const PetscInt nx = n + sim->particles->halo.ng;
+  PetscCall(rho.Get(sim->particles->swarm, field::rho));
   std::vector<PetscReal> &V = sim->scratch.vol;
   for (PetscInt i = 0; i < nx; i++) V[i] = gh.m[i] / gh.rho[i];
   PairDivergence(pairs, g, V, vs, nx, divv);
   for (PetscInt i = 0; i < n; i++) rho[i] -= rho[i] * divv[i] * dt;
-  PetscCall(rho.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_Continuity, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

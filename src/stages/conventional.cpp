@@ -39,10 +39,10 @@ PetscErrorCode StageConvContinuity(Sim sim, PetscReal)
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_ConvContinuity, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(v.Get(sim->swarm, field::v));
-  PetscCall(m.Get(sim->swarm, field::m));
-  PetscCall(rho.Get(sim->swarm, field::rho));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  PetscCall(v.Get(sim->particles->swarm, field::v));
+  PetscCall(m.Get(sim->particles->swarm, field::m));
+  PetscCall(rho.Get(sim->particles->swarm, field::rho));
   std::fill(L.begin(), L.begin() + n, Grad2{0.0, 0.0, 0.0, 0.0});
   for (PetscInt i = 0; i < n; i++) V[i] = m[i] / rho[i];
   // Velocity gradient of Eqs. 7-8; Eq. 14 is drho_i/dt = rho_i sum_j V_j (v_i - v_j) . grad_i W_ij = -rho_i tr L_i.
@@ -53,9 +53,6 @@ PetscErrorCode StageConvContinuity(Sim sim, PetscReal)
     pair::AddGradient(L[j], V[i], dv, g.gradW[k]);
   }
   for (PetscInt i = 0; i < n; i++) drho[i] = -rho[i] * (L[i].xx + L[i].yy);
-  PetscCall(rho.Restore());
-  PetscCall(m.Restore());
-  PetscCall(v.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_ConvContinuity, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
@@ -74,12 +71,12 @@ PetscErrorCode StageConvMomentum(Sim sim, PetscReal)
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_ConvMomentum, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(v.Get(sim->swarm, field::v));
-  PetscCall(m.Get(sim->swarm, field::m));
-  PetscCall(rho.Get(sim->swarm, field::rho));
-  PetscCall(p.Get(sim->swarm, field::p));
-  PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  PetscCall(v.Get(sim->particles->swarm, field::v));
+  PetscCall(m.Get(sim->particles->swarm, field::m));
+  PetscCall(rho.Get(sim->particles->swarm, field::rho));
+  PetscCall(p.Get(sim->particles->swarm, field::p));
+  PetscCall(S.GetOptional(sim->particles->swarm, field::S, sim->pipeline.has_S));
   std::fill(acc.begin(), acc.begin() + n, Vec2{0.0, 0.0});
   std::fill(dedt.begin(), dedt.begin() + n, 0.0);
   for (PetscInt i = 0; i < n; i++) {
@@ -95,11 +92,6 @@ PetscErrorCode StageConvMomentum(Sim sim, PetscReal)
     dedt[i] += m[j] * w;
     dedt[j] += m[i] * w;
   }
-  PetscCall(S.Restore());
-  PetscCall(p.Restore());
-  PetscCall(rho.Restore());
-  PetscCall(m.Restore());
-  PetscCall(v.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_ConvMomentum, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
@@ -119,14 +111,14 @@ PetscErrorCode StageArtificialViscosity(Sim sim, PetscReal)
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_ArtificialViscosity, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(x.Get(sim->swarm, field::x));
-  PetscCall(v.Get(sim->swarm, field::v));
-  PetscCall(m.Get(sim->swarm, field::m));
-  PetscCall(rho.Get(sim->swarm, field::rho));
-  PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
-  PetscCall(h.Get(sim->swarm, field::h));
-  PetscCall(body.Get(sim->swarm, field::body));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  PetscCall(x.Get(sim->particles->swarm, field::x));
+  PetscCall(v.Get(sim->particles->swarm, field::v));
+  PetscCall(m.Get(sim->particles->swarm, field::m));
+  PetscCall(rho.Get(sim->particles->swarm, field::rho));
+  PetscCall(e.GetOptional(sim->particles->swarm, field::e, sim->pipeline.has_e));
+  PetscCall(h.Get(sim->particles->swarm, field::h));
+  PetscCall(body.Get(sim->particles->swarm, field::body));
   // Bulk sound speed of the EOS, floored as in the step-size limit (a state in deep tension keeps some viscosity).
   std::fill(phimax.begin(), phimax.begin() + n, 0.0);
   for (PetscInt i = 0; i < n; i++) {
@@ -135,7 +127,7 @@ PetscErrorCode StageArtificialViscosity(Sim sim, PetscReal)
   }
   for (size_t k = 0; k < g.i.size(); k++) {
     const PetscInt  i = g.i[k], j = g.j[k];
-    const PetscReal phi = pair::ViscosityPhi(v[i] - v[j], sim->domain.Separation(x[i], x[j]), 0.5 * (h[i] + h[j]), sc.av_eta);
+    const PetscReal phi = pair::ViscosityPhi(v[i] - v[j], sim->particles->domain.Separation(x[i], x[j]), 0.5 * (h[i] + h[j]), sc.av_eta);
     if (phi == 0.0) continue;
     const PetscReal Pi = pair::ArtificialViscosity(phi, 0.5 * (cs[i] + cs[j]), 0.5 * (rho[i] + rho[j]), sc.av_alpha, sc.av_beta);
     phimax[i]          = std::max(phimax[i], -phi);
@@ -147,13 +139,6 @@ PetscErrorCode StageArtificialViscosity(Sim sim, PetscReal)
     dedt[i] += m[j] * w;
     dedt[j] += m[i] * w;
   }
-  PetscCall(body.Restore());
-  PetscCall(h.Restore());
-  PetscCall(e.Restore());
-  PetscCall(rho.Restore());
-  PetscCall(m.Restore());
-  PetscCall(v.Restore());
-  PetscCall(x.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_ArtificialViscosity, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
@@ -172,14 +157,14 @@ PetscErrorCode StageArtificialStress(Sim sim, PetscReal)
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_ArtificialStress, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(x.Get(sim->swarm, field::x));
-  PetscCall(v.Get(sim->swarm, field::v));
-  PetscCall(m.Get(sim->swarm, field::m));
-  PetscCall(rho.Get(sim->swarm, field::rho));
-  PetscCall(p.Get(sim->swarm, field::p));
-  PetscCall(h.Get(sim->swarm, field::h));
-  PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  PetscCall(x.Get(sim->particles->swarm, field::x));
+  PetscCall(v.Get(sim->particles->swarm, field::v));
+  PetscCall(m.Get(sim->particles->swarm, field::m));
+  PetscCall(rho.Get(sim->particles->swarm, field::rho));
+  PetscCall(p.Get(sim->particles->swarm, field::p));
+  PetscCall(h.Get(sim->particles->swarm, field::h));
+  PetscCall(S.GetOptional(sim->particles->swarm, field::S, sim->pipeline.has_S));
   std::vector<char> &tens = sim->scratch.tension;
   for (PetscInt i = 0; i < n; i++) {
     R[i]    = pair::ArtificialStressTensor(S.Value(i), p[i], rho[i], sc.art_stress_eps);
@@ -189,7 +174,7 @@ PetscErrorCode StageArtificialStress(Sim sim, PetscReal)
     const PetscInt i = g.i[k], j = g.j[k];
     if (!tens[i] && !tens[j]) continue; // R_ij = 0: neither particle has a tensile principal stress
     const PetscReal hij = 0.5 * (h[i] + h[j]);
-    const PetscReal r   = std::sqrt(Norm2(sim->domain.Separation(x[i], x[j])));
+    const PetscReal r   = std::sqrt(Norm2(sim->particles->domain.Separation(x[i], x[j])));
     // dp: the initial spacing of the pair, h_ij / hdx.
     const PetscReal f   = pair::ArtificialStressWeight(KernelW(sc.kernel, r, hij), KernelW(sc.kernel, hij / sc.hdx, hij), sc.art_stress_n);
     const Vec2      b   = f * pair::StressBracket(R[i], R[j], g.gradW[k]);
@@ -199,13 +184,6 @@ PetscErrorCode StageArtificialStress(Sim sim, PetscReal)
     dedt[i] += m[j] * w;
     dedt[j] += m[i] * w;
   }
-  PetscCall(S.Restore());
-  PetscCall(h.Restore());
-  PetscCall(p.Restore());
-  PetscCall(rho.Restore());
-  PetscCall(m.Restore());
-  PetscCall(v.Restore());
-  PetscCall(x.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_ArtificialStress, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
@@ -221,27 +199,22 @@ PetscErrorCode StageXSPH(Sim sim, PetscReal)
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_XSPH, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(x.Get(sim->swarm, field::x));
-  PetscCall(v.Get(sim->swarm, field::v));
-  PetscCall(m.Get(sim->swarm, field::m));
-  PetscCall(rho.Get(sim->swarm, field::rho));
-  PetscCall(h.Get(sim->swarm, field::h));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  PetscCall(x.Get(sim->particles->swarm, field::x));
+  PetscCall(v.Get(sim->particles->swarm, field::v));
+  PetscCall(m.Get(sim->particles->swarm, field::m));
+  PetscCall(rho.Get(sim->particles->swarm, field::rho));
+  PetscCall(h.Get(sim->particles->swarm, field::h));
   std::fill(vpos.begin(), vpos.begin() + n, Vec2{0.0, 0.0});
   for (size_t k = 0; k < g.i.size(); k++) {
     const PetscInt  i = g.i[k], j = g.j[k];
-    const PetscReal r  = std::sqrt(Norm2(sim->domain.Separation(x[i], x[j])));
+    const PetscReal r  = std::sqrt(Norm2(sim->particles->domain.Separation(x[i], x[j])));
     const PetscReal W  = KernelW(sc.kernel, r, 0.5 * (h[i] + h[j]));
     const Vec2      dv = v[j] - v[i];
     vpos[i]            = vpos[i] + pair::XSPHWeight(m[j], rho[i], rho[j], W) * dv;
     vpos[j]            = vpos[j] - pair::XSPHWeight(m[i], rho[i], rho[j], W) * dv;
   }
   for (PetscInt i = 0; i < n; i++) vpos[i] = v[i] + sc.xsph_eps * vpos[i];
-  PetscCall(h.Restore());
-  PetscCall(rho.Restore());
-  PetscCall(m.Restore());
-  PetscCall(v.Restore());
-  PetscCall(x.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_XSPH, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
@@ -259,13 +232,13 @@ PetscErrorCode StageConvUpdate(Sim sim, PetscReal tau)
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_ConvUpdate, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(x.Get(sim->swarm, field::x));
-  PetscCall(v.Get(sim->swarm, field::v));
-  PetscCall(rho.Get(sim->swarm, field::rho));
-  PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
-  PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
-  PetscCall(body.Get(sim->swarm, field::body));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  PetscCall(x.Get(sim->particles->swarm, field::x));
+  PetscCall(v.Get(sim->particles->swarm, field::v));
+  PetscCall(rho.Get(sim->particles->swarm, field::rho));
+  PetscCall(e.GetOptional(sim->particles->swarm, field::e, sim->pipeline.has_e));
+  PetscCall(S.GetOptional(sim->particles->swarm, field::S, sim->pipeline.has_S));
+  PetscCall(body.Get(sim->particles->swarm, field::body));
   for (PetscInt i = 0; i < n; i++) {
     x[i]   = s.xstart[i] + tau * (xsph ? s.vpos[i] : v[i]);
     v[i]   = s.v_n[i] + tau * (s.acc[i] + g);
@@ -278,12 +251,6 @@ PetscErrorCode StageConvUpdate(Sim sim, PetscReal tau)
       S[i]           = {s.S_n[i].xx + tau * r.xx, s.S_n[i].xy + tau * r.xy, s.S_n[i].yy + tau * r.yy, s.S_n[i].zz + tau * r.zz};
     }
   }
-  PetscCall(body.Restore());
-  PetscCall(S.Restore());
-  PetscCall(e.Restore());
-  PetscCall(rho.Restore());
-  PetscCall(v.Restore());
-  PetscCall(x.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_ConvUpdate, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
@@ -293,16 +260,14 @@ PetscErrorCode StageConvGeometry(Sim sim, PetscReal)
   PetscInt         n;
   Field<Vec2>      x;
   Field<PetscReal> h;
-  PairGeometry    &g = sim->scratch.conv_pass == 0 ? sim->geom_n : sim->geom_star;
+  PairGeometry    &g = sim->scratch.conv_pass == 0 ? sim->particles->geom_n : sim->particles->geom_star;
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_Geometry, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(x.Get(sim->swarm, field::x));
-  PetscCall(h.Get(sim->swarm, field::h));
-  PetscCall(PairGeometryCompute(sim->domain, sim->pairs, x.data, h.data, g));
-  PetscCall(h.Restore());
-  PetscCall(x.Restore());
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  PetscCall(x.Get(sim->particles->swarm, field::x));
+  PetscCall(h.Get(sim->particles->swarm, field::h));
+  PetscCall(PairGeometryCompute(sim->particles->domain, sim->particles->pairs, x.data, h.data, g));
   sim->scratch.conv_geom = &g;
   PetscCall(PetscLogEventEnd(MCSPH_Geometry, 0, 0, 0, 0));
   PetscFunctionReturn(0);
@@ -352,8 +317,8 @@ PetscErrorCode SimStepConventional(Sim sim, PetscReal t, PetscReal dt, PetscBool
   }
   PetscCallMPI(MPI_Comm_size(sim->comm, &size));
   PetscCheck(size == 1, sim->comm, PETSC_ERR_SUP, "-mcsph_scheme conventional runs on one rank: its stages do not read the particle halo yet (got %d ranks)", (int)size);
-  PetscCall(SimUpdateNeighbours(sim)); // migration and rebuild when the list is stale: indices may change here
-  PetscCall(SwarmGetLocalSize(sim, &n));
+  PetscCall(ParticlesUpdateNeighbours(sim->particles)); // migration and rebuild when the list is stale: indices may change here
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   s.acc.resize(n);
   s.dedt.resize(n);
   s.drho.resize(n);
@@ -375,13 +340,13 @@ PetscErrorCode SimStepConventional(Sim sim, PetscReal t, PetscReal dt, PetscBool
     Field<Vec2>      x, v, vp;
     Field<PetscReal> h, rho, e;
     Field<Stress>    S;
-    PetscCall(x.Get(sim->swarm, field::x));
-    PetscCall(v.Get(sim->swarm, field::v));
-    PetscCall(vp.Get(sim->swarm, field::v_prev));
-    PetscCall(h.Get(sim->swarm, field::h));
-    PetscCall(rho.Get(sim->swarm, field::rho));
-    PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
-    PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
+    PetscCall(x.Get(sim->particles->swarm, field::x));
+    PetscCall(v.Get(sim->particles->swarm, field::v));
+    PetscCall(vp.Get(sim->particles->swarm, field::v_prev));
+    PetscCall(h.Get(sim->particles->swarm, field::h));
+    PetscCall(rho.Get(sim->particles->swarm, field::rho));
+    PetscCall(e.GetOptional(sim->particles->swarm, field::e, sim->pipeline.has_e));
+    PetscCall(S.GetOptional(sim->particles->swarm, field::S, sim->pipeline.has_S));
     for (PetscInt i = 0; i < n; i++) {
       s.xstart[i] = x[i];
       s.v_n[i] = vp[i] = v[i];
@@ -389,13 +354,6 @@ PetscErrorCode SimStepConventional(Sim sim, PetscReal t, PetscReal dt, PetscBool
       s.e_n[i]         = e.Value(i);
       s.S_n[i]         = S.Value(i);
     }
-    PetscCall(S.Restore());
-    PetscCall(e.Restore());
-    PetscCall(rho.Restore());
-    PetscCall(h.Restore());
-    PetscCall(vp.Restore());
-    PetscCall(v.Restore());
-    PetscCall(x.Restore());
   }
   // Predictor to t + dt/2 on the geometry of r(t), corrector to t + dt on the geometry of r(t + dt/2).
   s.conv_pass = 0;
@@ -407,14 +365,13 @@ PetscErrorCode SimStepConventional(Sim sim, PetscReal t, PetscReal dt, PetscBool
     // Rates of the step just taken for the next step's size, as in SimStep: |a| / h and (div v)^2.
     Field<PetscReal> h;
     s.rate.resize(n);
-    PetscCall(h.Get(sim->swarm, field::h));
+    PetscCall(h.Get(sim->particles->swarm, field::h));
     for (PetscInt i = 0; i < n; i++) {
       const PetscReal divv = s.L[i].xx + s.L[i].yy;
       s.rate[i]            = std::max(std::sqrt(Norm2(s.acc[i])) / h[i], divv * divv);
     }
-    PetscCall(h.Restore());
   }
-  sim->counters.pair_evaluations += (PetscLogDouble)(sim->geom_n.active + sim->geom_star.active);
+  sim->counters.pair_evaluations += (PetscLogDouble)(sim->particles->geom_n.active + sim->particles->geom_star.active);
   PetscCall(StageCheckFinite(sim, t + dt, ok)); // also decides, for all ranks, whether the pair list is stale
   if (!*ok) PetscFunctionReturn(0);
   sim->counters.steps++;

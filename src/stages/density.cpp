@@ -15,16 +15,16 @@ PetscErrorCode StageDensity(Sim sim, PetscReal dt)
 {
   PetscInt               n;
   Field<PetscReal>       rho;
-  const Ghosted         &gh    = sim->ghost; // m, rho*, v(t), v(t - dt) of owned and ghost particles (halo.hpp)
-  const PairGeometry    &g     = sim->scheme.predicted_geometry ? sim->geom_star : sim->geom_n;
-  const PairGeometry    &pairs = sim->geom_n; // the interacting pairs (both geometries share them)
+  const Ghosted         &gh    = sim->particles->ghost; // m, rho*, v(t), v(t - dt) of owned and ghost particles (halo.hpp)
+  const PairGeometry    &g     = sim->scheme.predicted_geometry ? sim->particles->geom_star : sim->particles->geom_n;
+  const PairGeometry    &pairs = sim->particles->geom_n; // the interacting pairs (both geometries share them)
   std::vector<PetscReal> divv;                // not scratch.divv: that one is div v** of the continuity step, for the step limit
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_Density, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  const PetscInt nx = n + sim->halo.ng;
-  PetscCall(rho.Get(sim->swarm, field::rho));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  const PetscInt nx = n + sim->particles->halo.ng;
+  PetscCall(rho.Get(sim->particles->swarm, field::rho));
   divv.resize(nx);
   std::vector<PetscReal> &V    = sim->scratch.vol; // free after the Jaumann update
   std::vector<Vec2>      &vbar = sim->scratch.acc; // free after the pressure correction and the energy equation
@@ -35,7 +35,6 @@ PetscErrorCode StageDensity(Sim sim, PetscReal dt)
   PairDivergence(pairs, g, V, vbar, nx, divv);
   const std::vector<PetscReal> &rho_n = sim->scratch.rho_n;
   for (PetscInt i = 0; i < n; i++) rho[i] = rho_n[i] - rho_n[i] * divv[i] * dt;
-  PetscCall(rho.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_Density, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

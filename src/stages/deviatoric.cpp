@@ -10,19 +10,19 @@ PetscErrorCode StageDeviatoric(Sim sim, PetscReal dt)
 {
   PetscInt            n;
   Field<Vec2>         vs;
-  const Ghosted      &gh = sim->ghost; // m, rho, S of owned and ghost particles (halo.hpp)
+  const Ghosted      &gh = sim->particles->ghost; // m, rho, S of owned and ghost particles (halo.hpp)
   const auto         &m = gh.m, &rho = gh.rho;
   const auto         &S         = gh.S;
   std::vector<Vec2>  &acc       = sim->scratch.acc;
-  const PairGeometry &g         = sim->geom_n;
-  const PairGeometry &pairs     = sim->geom_n; // the interacting pairs (both geometries share them)
+  const PairGeometry &g         = sim->particles->geom_n;
+  const PairGeometry &pairs     = sim->particles->geom_n; // the interacting pairs (both geometries share them)
   const bool          corrected = PairGeometryCorrected(g);
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_Deviatoric, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  const PetscInt nx = n + sim->halo.ng;
-  PetscCall(vs.Get(sim->swarm, field::v_star));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  const PetscInt nx = n + sim->particles->halo.ng;
+  PetscCall(vs.Get(sim->particles->swarm, field::v_star));
   std::fill(acc.begin(), acc.begin() + nx, Vec2{0.0, 0.0});
   std::vector<Stress> &A = sim->scratch.Sr_n;
   for (PetscInt i = 0; i < nx; i++) A[i] = pair::ScaledStress(S[i], rho[i]);
@@ -33,7 +33,6 @@ PetscErrorCode StageDeviatoric(Sim sim, PetscReal dt)
     acc[j]           = acc[j] - m[i] * b;
   }
   for (PetscInt i = 0; i < n; i++) vs[i] = vs[i] + dt * acc[i];
-  PetscCall(vs.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_Deviatoric, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

@@ -13,20 +13,20 @@ PetscErrorCode StageEnergy(Sim sim, PetscReal dt)
 {
   PetscInt                n;
   Field<PetscReal>        e;
-  const Ghosted          &gh = sim->ghost; // m, v(t) and v(t - dt) of owned and ghost particles (halo.hpp)
+  const Ghosted          &gh = sim->particles->ghost; // m, v(t) and v(t - dt) of owned and ghost particles (halo.hpp)
   const auto             &m  = gh.m;
   const auto             &v = gh.v, &vp = gh.v_prev;
   std::vector<PetscReal> &dedt    = sim->scratch.dedt;
   std::vector<Vec2>      &vbar    = sim->scratch.acc; // free after the pressure correction
-  const PairGeometry     &gn      = sim->geom_n;
-  const PairGeometry     &gs      = sim->scheme.predicted_geometry ? sim->geom_star : sim->geom_n;
+  const PairGeometry     &gn      = sim->particles->geom_n;
+  const PairGeometry     &gs      = sim->scheme.predicted_geometry ? sim->particles->geom_star : sim->particles->geom_n;
   const bool              centred = sim->scheme.energy_velocity == EnergyVelocity::Centred;
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_Energy, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  const PetscInt nx = n + sim->halo.ng;
-  PetscCall(e.Get(sim->swarm, field::e));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  const PetscInt nx = n + sim->particles->halo.ng;
+  PetscCall(e.Get(sim->particles->swarm, field::e));
   for (PetscInt i = 0; i < nx; i++) vbar[i] = centred ? 0.5 * (v[i] + vp[i]) : v[i];
   std::fill(dedt.begin(), dedt.begin() + nx, 0.0);
   // S/rho^2 of the deviatoric force (S and rho at t - dt) and p/rho^2 of the pressure correction, as those stages
@@ -66,7 +66,6 @@ PetscErrorCode StageEnergy(Sim sim, PetscReal dt)
   if (!rb.empty())
     for (size_t k = 0; k < gn.i.size(); k++) book(k, rb[k]);
   for (PetscInt i = 0; i < n; i++) e[i] += dt * dedt[i];
-  PetscCall(e.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_Energy, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

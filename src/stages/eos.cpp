@@ -13,19 +13,15 @@ PetscErrorCode StageEOS(Sim sim, PetscReal)
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_EOS, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(rho.Get(sim->swarm, field::rho));
-  PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
-  PetscCall(p.Get(sim->swarm, field::p));
-  PetscCall(body.Get(sim->swarm, field::body));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  PetscCall(rho.Get(sim->particles->swarm, field::rho));
+  PetscCall(e.GetOptional(sim->particles->swarm, field::e, sim->pipeline.has_e));
+  PetscCall(p.Get(sim->particles->swarm, field::p));
+  PetscCall(body.Get(sim->particles->swarm, field::body));
   for (PetscInt i = 0; i < n; i++) {
     const Material &mat = sim->bodies[body[i]].material;
     p[i]                = eos::Pressure(mat.eos, rho[i], e.Value(i));
   }
-  PetscCall(body.Restore());
-  PetscCall(p.Restore());
-  PetscCall(e.Restore());
-  PetscCall(rho.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_EOS, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

@@ -13,25 +13,25 @@
 namespace mcsph {
 PetscErrorCode PairGeometryCorrect(Sim sim, const Vec2 *x, PairGeometry &g)
 {
-  const Ghosted      &gh      = sim->ghost;  // m and rho at the start of the step of owned and ghost particles (halo.hpp)
-  const PairGeometry &pairs   = sim->geom_n; // the interacting pairs (both geometries share them)
+  const Ghosted      &gh      = sim->particles->ghost;  // m and rho at the start of the step of owned and ghost particles (halo.hpp)
+  const PairGeometry &pairs   = sim->particles->geom_n; // the interacting pairs (both geometries share them)
   std::vector<Grad2> &Binv    = sim->scratch.Binv;
   const PetscReal     det_min = 0.1; // InverseOrIdentity: B keeps at least about a third of the bulk's in each direction
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_GradientCorrection, 0, 0, 0, 0));
-  const PetscInt n = sim->halo.n, nx = n + sim->halo.ng;
+  const PetscInt n = sim->particles->halo.n, nx = n + sim->particles->halo.ng;
   Binv.resize(nx);
   std::fill(Binv.begin(), Binv.begin() + nx, Grad2{0.0, 0.0, 0.0, 0.0});
   for (size_t k = 0; k < pairs.i.size(); k++) {
     const PetscInt i = pairs.i[k], j = pairs.j[k];
-    const Vec2     xji = -1.0 * sim->domain.Separation(x[i], x[j]); // x_j - x_i (minimum image)
+    const Vec2     xji = -1.0 * sim->particles->domain.Separation(x[i], x[j]); // x_j - x_i (minimum image)
     pair::AddGradient(Binv[i], gh.m[j] / gh.rho[j], xji, g.gradW[k]);
     pair::AddGradient(Binv[j], gh.m[i] / gh.rho[i], xji, g.gradW[k]);
   }
   // An owned particle's B is complete (all its pairs are in the list); a ghost's comes from its owner.
   for (PetscInt i = 0; i < n; i++) Binv[i] = pair::InverseOrIdentity(Binv[i], det_min);
-  PetscCall(HaloUpdateArray(sim->halo, Binv));
+  PetscCall(HaloUpdateArray(sim->particles->halo, Binv));
   g.gradWj.resize(g.gradW.size());
   for (size_t k = 0; k < pairs.i.size(); k++) {
     const Vec2 raw = g.gradW[k];

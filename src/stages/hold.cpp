@@ -14,17 +14,14 @@ PetscErrorCode StageHold(Sim sim, PetscReal)
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_Hold, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(vs.Get(sim->swarm, field::v_star));
-  PetscCall(v.Get(sim->swarm, field::v));
-  PetscCall(body.Get(sim->swarm, field::body));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  PetscCall(vs.Get(sim->particles->swarm, field::v_star));
+  PetscCall(v.Get(sim->particles->swarm, field::v));
+  PetscCall(body.Get(sim->particles->swarm, field::body));
   for (PetscInt i = 0; i < n; i++) {
     const Body &b = sim->bodies[body[i]];
     if (b.hold) vs[i] = v[i] = b.v0;
   }
-  PetscCall(body.Restore());
-  PetscCall(v.Restore());
-  PetscCall(vs.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_Hold, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

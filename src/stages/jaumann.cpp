@@ -11,19 +11,19 @@ PetscErrorCode StageJaumann(Sim sim, PetscReal dt)
 {
   PetscInt            n;
   Field<Stress>       S;
-  const Ghosted      &gh = sim->ghost; // v(t), m and rho* of owned and ghost particles (halo.hpp)
+  const Ghosted      &gh = sim->particles->ghost; // v(t), m and rho* of owned and ghost particles (halo.hpp)
   const auto         &v  = sim->scheme.jaumann_velocity == JaumannVelocity::Star ? gh.v_star : gh.v;
   Field<PetscInt>     body;
   std::vector<Grad2> &L     = sim->scratch.L;
-  const PairGeometry &g     = sim->scheme.predicted_geometry ? sim->geom_star : sim->geom_n;
-  const PairGeometry &pairs = sim->geom_n; // the interacting pairs (both geometries share them)
+  const PairGeometry &g     = sim->scheme.predicted_geometry ? sim->particles->geom_star : sim->particles->geom_n;
+  const PairGeometry &pairs = sim->particles->geom_n; // the interacting pairs (both geometries share them)
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_Jaumann, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  const PetscInt nx = n + sim->halo.ng;
-  PetscCall(S.Get(sim->swarm, field::S));
-  PetscCall(body.Get(sim->swarm, field::body));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  const PetscInt nx = n + sim->particles->halo.ng;
+  PetscCall(S.Get(sim->particles->swarm, field::S));
+  PetscCall(body.Get(sim->particles->swarm, field::body));
   std::fill(L.begin(), L.begin() + nx, Grad2{0.0, 0.0, 0.0, 0.0});
   std::vector<PetscReal> &V = sim->scratch.vol;
   for (PetscInt i = 0; i < nx; i++) V[i] = gh.m[i] / gh.rho[i];
@@ -39,8 +39,6 @@ PetscErrorCode StageJaumann(Sim sim, PetscReal dt)
     const Stress r = strength::JaumannRate(S[i], L[i], mat.mu, sim->scheme.keep_szz);
     S[i]           = {S[i].xx + dt * r.xx, S[i].xy + dt * r.xy, S[i].yy + dt * r.yy, S[i].zz + dt * r.zz};
   }
-  PetscCall(body.Restore());
-  PetscCall(S.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_Jaumann, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

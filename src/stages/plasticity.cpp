@@ -13,15 +13,13 @@ PetscErrorCode StagePlasticity(Sim sim, PetscReal)
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_Plasticity, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(S.Get(sim->swarm, field::S));
-  PetscCall(body.Get(sim->swarm, field::body));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  PetscCall(S.Get(sim->particles->swarm, field::S));
+  PetscCall(body.Get(sim->particles->swarm, field::body));
   for (PetscInt i = 0; i < n; i++) {
     const Material &mat = sim->bodies[body[i]].material;
     if (mat.HasPlasticity()) S[i] = strength::Scale(S[i], strength::YieldFactor(S[i], mat.Y0, sim->scheme.limiter));
   }
-  PetscCall(body.Restore());
-  PetscCall(S.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_Plasticity, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

@@ -12,14 +12,11 @@ PetscErrorCode StagePositionUpdate(Sim sim, PetscReal dt)
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_PositionUpdate, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(x.Get(sim->swarm, field::x));
-  PetscCall(v.Get(sim->swarm, field::v));
-  PetscCall(vp.Get(sim->swarm, field::v_prev));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  PetscCall(x.Get(sim->particles->swarm, field::x));
+  PetscCall(v.Get(sim->particles->swarm, field::v));
+  PetscCall(vp.Get(sim->particles->swarm, field::v_prev));
   for (PetscInt i = 0; i < n; i++) x[i] = sim->scratch.xstart[i] + (0.5 * dt) * (v[i] + vp[i]);
-  PetscCall(vp.Restore());
-  PetscCall(v.Restore());
-  PetscCall(x.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_PositionUpdate, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

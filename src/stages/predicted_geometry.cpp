@@ -9,23 +9,23 @@ PetscErrorCode StagePredictedGeometry(Sim sim, PetscReal dt)
 {
   PetscInt    n;
   Field<Vec2> xs;
-  Ghosted    &gh = sim->ghost; // r(t - dt), v** and h of owned and ghost particles (halo.hpp)
+  Ghosted    &gh = sim->particles->ghost; // r(t - dt), v** and h of owned and ghost particles (halo.hpp)
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_Geometry, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  const PetscInt nx = n + sim->halo.ng;
-  PetscCall(xs.Get(sim->swarm, field::x_star));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  const PetscInt nx = n + sim->particles->halo.ng;
+  PetscCall(xs.Get(sim->particles->swarm, field::x_star));
   // A ghost's r* is computed here from its r and v**, with the same operations as on its owner: no exchange.
   gh.x_star.resize(nx);
   for (PetscInt i = 0; i < nx; i++) gh.x_star[i] = gh.x[i] + dt * gh.v_star[i];
   for (PetscInt i = 0; i < n; i++) xs[i] = gh.x_star[i];
   // r* is one step's motion from r(t - dt): the pairs interacting there are those of r(t - dt) up to pairs entering
   // the support within the step, whose kernel gradient is negligible (PairGeometryUpdate).
-  PetscCall(PairGeometryUpdate(sim->domain, sim->geom_n, gh.x_star.data(), gh.h.data(), sim->geom_star));
+  PetscCall(PairGeometryUpdate(sim->particles->domain, sim->particles->geom_n, gh.x_star.data(), gh.h.data(), sim->particles->geom_star));
   PetscCall(xs.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_Geometry, 0, 0, 0, 0));
-  if (sim->scheme.gradient_correction == GradientCorrection::Linear) PetscCall(PairGeometryCorrect(sim, gh.x_star.data(), sim->geom_star));
+  if (sim->scheme.gradient_correction == GradientCorrection::Linear) PetscCall(PairGeometryCorrect(sim, gh.x_star.data(), sim->particles->geom_star));
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

@@ -10,19 +10,19 @@ PetscErrorCode StagePressureCorrection(Sim sim, PetscReal dt)
 {
   PetscInt            n;
   Field<Vec2>         v, vs;
-  const Ghosted      &gh = sim->ghost; // m, rho* and P of owned and ghost particles (halo.hpp)
+  const Ghosted      &gh = sim->particles->ghost; // m, rho* and P of owned and ghost particles (halo.hpp)
   const auto         &m = gh.m, &rho = gh.rho, &p = gh.p;
   std::vector<Vec2>  &acc       = sim->scratch.acc;
-  const PairGeometry &g         = sim->scheme.predicted_geometry ? sim->geom_star : sim->geom_n;
-  const PairGeometry &pairs     = sim->geom_n; // the interacting pairs (both geometries share them)
+  const PairGeometry &g         = sim->scheme.predicted_geometry ? sim->particles->geom_star : sim->particles->geom_n;
+  const PairGeometry &pairs     = sim->particles->geom_n; // the interacting pairs (both geometries share them)
   const bool          corrected = PairGeometryCorrected(g);
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_PressureCorrection, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  const PetscInt nx = n + sim->halo.ng;
-  PetscCall(v.Get(sim->swarm, field::v));
-  PetscCall(vs.Get(sim->swarm, field::v_star));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  const PetscInt nx = n + sim->particles->halo.ng;
+  PetscCall(v.Get(sim->particles->swarm, field::v));
+  PetscCall(vs.Get(sim->particles->swarm, field::v_star));
   std::fill(acc.begin(), acc.begin() + nx, Vec2{0.0, 0.0});
   std::vector<PetscReal> &pr = sim->scratch.pr;
   for (PetscInt i = 0; i < nx; i++) pr[i] = p[i] / (rho[i] * rho[i]);
@@ -39,8 +39,6 @@ PetscErrorCode StagePressureCorrection(Sim sim, PetscReal dt)
     acc[j]            = acc[j] + (m[i] * b) * g.gradW[k];
   }
   for (PetscInt i = 0; i < n; i++) v[i] = vs[i] + dt * acc[i];
-  PetscCall(vs.Restore());
-  PetscCall(v.Restore());
   PetscCall(PetscLogEventEnd(MCSPH_PressureCorrection, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

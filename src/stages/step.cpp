@@ -12,100 +12,50 @@
 #include "mcsph/stages/conventional_terms.hpp"
 
 namespace mcsph {
-// The halo, cell list and pair list on the current positions, over the owned and ghost particles.
-PetscErrorCode SimBuildNeighbours(Sim sim)
-{
-  PetscFunctionBeginUser;
-  PetscCall(SimBuildNeighboursAt(sim, nullptr));
-  PetscFunctionReturn(0);
-}
-
-PetscErrorCode SimBuildNeighboursAt(Sim sim, const Vec2 *xbuild)
-{
-  Ghosted &g = sim->ghost;
-
-  PetscFunctionBeginUser;
-  PetscCall(HaloBuild(sim, xbuild));
-  sim->halo.stale = PETSC_FALSE;
-  PetscCall(PetscLogEventBegin(MCSPH_Neighbours, 0, 0, 0, 0));
-  const PetscInt nx = sim->halo.n + sim->halo.ng;
-  PetscCall(CellListBuild(sim->domain, nx, g.x.data(), sim->cells));
-  PetscCall(PairListBuild(sim->domain, sim->cells, nx, g.x.data(), g.h.data(), sim->pairs.skin, sim->pairs));
-  PetscCall(PairListOrder(sim->pairs, sim->halo.n, g.pid.data()));
-  PetscCall(PetscLogEventEnd(MCSPH_Neighbours, 0, 0, 0, 0));
-  if (xbuild) {
-    // Built from earlier positions: whether it is already stale at the current ones, as the end of the step decides.
-    Field<Vec2> x;
-    PetscBool   stale, any;
-    PetscCall(x.Get(sim->swarm, field::x));
-    stale = PairListStale(sim->domain, sim->pairs, sim->halo.n, x.data) ? PETSC_TRUE : PETSC_FALSE;
-    PetscCall(x.Restore());
-    PetscCall(MPIU_Allreduce(&stale, &any, 1, MPIU_BOOL, MPI_LOR, sim->comm));
-    sim->halo.stale = any;
-  }
-  PetscFunctionReturn(0);
-}
-
-// Collective. When some particle (on any rank) has moved more than half the skin since the pair list was built, the
-// particles migrate (periodic wrap, escapes, new owners) and the halo and pair list are rebuilt. Between two builds
-// no particle moves more than half the skin, so the list and the ghosts chosen at the build (within the kernel
-// support plus the skin of the rank's region) hold every pair that can interact, and migration can wait: the
-// schedule depends only on the particle motion, not on the rank layout.
-PetscErrorCode SimUpdateNeighbours(Sim sim)
-{
-  PetscBool reordered;
-
-  PetscFunctionBeginUser;
-  if (!sim->halo.stale) PetscFunctionReturn(0); // decided by the last step's StageCheckFinite, for all ranks
-  PetscCall(SwarmMigrate(sim, &reordered));
-  PetscCall(SimBuildNeighbours(sim));
-  PetscFunctionReturn(0);
-}
-
 // The halo refresh a pipeline stage needs before it runs: the fields it reads at a neighbour that an earlier stage of
 // the step changed (the start-of-step state r, v(t - dt), rho, S is refreshed by SimStep). Each refresh happens once
 // per step, before the first stage that needs it; no stage writes these fields after a stage that reads them.
 PetscErrorCode StageHaloRefresh(Sim sim, StageFn stage)
 {
-  Ghosted &g = sim->ghost;
+  Ghosted &g = sim->particles->ghost;
 
   PetscFunctionBeginUser;
   const bool wants_vstar = stage == StagePredictedGeometry || stage == StageContinuity;
   const bool wants_rhop  = stage == StagePressureCorrection || stage == StageRemedyArtificialViscosity || stage == StageJaumann;
   const bool wants_v     = stage == StagePositionUpdate || stage == StageEnergy || stage == StageJaumann || stage == StageDensity;
-  if (wants_vstar && !sim->halo.fresh_vstar)
-    PetscCall(HaloUpdateFields(sim,
+  if (wants_vstar && !sim->particles->halo.fresh_vstar)
+    PetscCall(HaloUpdateFields(sim->particles,
                                {
                                  {field::v_star, g.v_star}
     })); // v** after the deviatoric step and holds
-  if (wants_rhop && !sim->halo.fresh_rhop)
-    PetscCall(HaloUpdateFields(sim,
+  if (wants_rhop && !sim->particles->halo.fresh_rhop)
+    PetscCall(HaloUpdateFields(sim->particles,
                                {
                                  {field::rho, g.rho},
                                  {field::p,   g.p  }
     })); // rho* (Eq. 24), P (EOS)
-  if (wants_v && !sim->halo.fresh_v)
-    PetscCall(HaloUpdateFields(sim,
+  if (wants_v && !sim->particles->halo.fresh_v)
+    PetscCall(HaloUpdateFields(sim->particles,
                                {
                                  {field::v, g.v}
     })); // v(t) of Eq. 25.2, after holds
   // The remedies (off by default) read a field at a neighbour and then change it: their refresh is their own and
   // leaves the field to be refreshed again for the stages after them.
   if (stage == StageRemedyArtificialStress)
-    PetscCall(HaloUpdateFields(sim,
+    PetscCall(HaloUpdateFields(sim->particles,
                                {
                                  {field::v_star, g.v_star},
                                  {field::p,      g.p     }
     })); // v* after the body force, P at t - dt
   if (stage == StageRemedyArtificialViscosity)
-    PetscCall(HaloUpdateFields(sim,
+    PetscCall(HaloUpdateFields(sim->particles,
                                {
                                  {field::v, g.v},
                                  {field::e, g.e}
     })); // v(t) of Eq. 25.2, e (sound speed)
-  sim->halo.fresh_vstar = (PetscBool)(sim->halo.fresh_vstar || wants_vstar);
-  sim->halo.fresh_rhop  = (PetscBool)(sim->halo.fresh_rhop || wants_rhop);
-  sim->halo.fresh_v     = (PetscBool)(sim->halo.fresh_v || wants_v);
+  sim->particles->halo.fresh_vstar = (PetscBool)(sim->particles->halo.fresh_vstar || wants_vstar);
+  sim->particles->halo.fresh_rhop  = (PetscBool)(sim->particles->halo.fresh_rhop || wants_rhop);
+  sim->particles->halo.fresh_v     = (PetscBool)(sim->particles->halo.fresh_v || wants_v);
   PetscFunctionReturn(0);
 }
 
@@ -121,7 +71,7 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
 {
   PetscInt n, nx;
   Scratch &s = sim->scratch;
-  Ghosted &g = sim->ghost;
+  Ghosted &g = sim->particles->ghost;
 
   PetscFunctionBeginUser;
   // A monitor that found the run diverged (the stability bound on the energy error) leaves its message here: end the
@@ -130,9 +80,9 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
     *ok = PETSC_FALSE;
     PetscFunctionReturn(0);
   }
-  PetscCall(SimUpdateNeighbours(sim));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  nx = n + sim->halo.ng;
+  PetscCall(ParticlesUpdateNeighbours(sim->particles));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  nx = n + sim->particles->halo.ng;
   s.acc.resize(nx);
   s.divv.resize(nx);
   s.dedt.resize(nx);
@@ -144,7 +94,7 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
   s.Sr_n.resize(nx);
   // Halo refresh for the geometry and the deviatoric step: r, v (as v(t - dt)), rho and S at t - dt.
   if (sim->pipeline.has_S)
-    PetscCall(HaloUpdateFields(sim,
+    PetscCall(HaloUpdateFields(sim->particles,
                                {
                                  {field::x,   g.x     },
                                  {field::v,   g.v_prev},
@@ -152,13 +102,13 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
                                  {field::S,   g.S     }
     }));
   else
-    PetscCall(HaloUpdateFields(sim,
+    PetscCall(HaloUpdateFields(sim->particles,
                                {
                                  {field::x,   g.x     },
                                  {field::v,   g.v_prev},
                                  {field::rho, g.rho   }
     }));
-  sim->halo.fresh_vstar = sim->halo.fresh_rhop = sim->halo.fresh_v = PETSC_FALSE;
+  sim->particles->halo.fresh_vstar = sim->particles->halo.fresh_rhop = sim->particles->halo.fresh_v = PETSC_FALSE;
   s.remedy_b.clear(); // the remedies of this step fill it (RemedyBracketAdd)
   if (sim->scheme.type == SchemeType::MCSPH) {
     s.R.resize(nx);  // StageRemedyArtificialStress
@@ -167,26 +117,21 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
   {
     Field<Vec2>      x, v, vp, vs;
     Field<PetscReal> rho;
-    PetscCall(x.Get(sim->swarm, field::x));
-    PetscCall(v.Get(sim->swarm, field::v));
-    PetscCall(vp.Get(sim->swarm, field::v_prev));
-    PetscCall(vs.Get(sim->swarm, field::v_star));
-    PetscCall(rho.Get(sim->swarm, field::rho));
+    PetscCall(x.Get(sim->particles->swarm, field::x));
+    PetscCall(v.Get(sim->particles->swarm, field::v));
+    PetscCall(vp.Get(sim->particles->swarm, field::v_prev));
+    PetscCall(vs.Get(sim->particles->swarm, field::v_star));
+    PetscCall(rho.Get(sim->particles->swarm, field::rho));
     PetscCall(PetscLogEventBegin(MCSPH_Geometry, 0, 0, 0, 0));
-    PetscCall(PairGeometryCompute(sim->domain, sim->pairs, g.x.data(), g.h.data(), sim->geom_n));
+    PetscCall(PairGeometryCompute(sim->particles->domain, sim->particles->pairs, g.x.data(), g.h.data(), sim->particles->geom_n));
     PetscCall(PetscLogEventEnd(MCSPH_Geometry, 0, 0, 0, 0));
-    if (sim->scheme.gradient_correction == GradientCorrection::Linear) PetscCall(PairGeometryCorrect(sim, g.x.data(), sim->geom_n));
+    if (sim->scheme.gradient_correction == GradientCorrection::Linear) PetscCall(PairGeometryCorrect(sim, g.x.data(), sim->particles->geom_n));
     for (PetscInt i = 0; i < n; i++) {
       s.xstart[i] = x[i];
       vp[i]       = v[i];
       vs[i]       = v[i]; // v* of Eq. 22 without a body force
       s.rho_n[i]  = rho[i];
     }
-    PetscCall(rho.Restore());
-    PetscCall(vs.Restore());
-    PetscCall(vp.Restore());
-    PetscCall(v.Restore());
-    PetscCall(x.Restore());
   }
   PetscCall(PipelineApply(sim, dt));
   {
@@ -194,34 +139,28 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
     Field<Vec2>      v, vp;
     Field<PetscReal> h;
     s.rate.resize(n);
-    PetscCall(v.Get(sim->swarm, field::v));
-    PetscCall(vp.Get(sim->swarm, field::v_prev));
-    PetscCall(h.Get(sim->swarm, field::h));
+    PetscCall(v.Get(sim->particles->swarm, field::v));
+    PetscCall(vp.Get(sim->particles->swarm, field::v_prev));
+    PetscCall(h.Get(sim->particles->swarm, field::h));
     for (PetscInt i = 0; i < n; i++) s.rate[i] = std::max(std::sqrt(Norm2(v[i] - vp[i])) / (dt * h[i]), s.divv[i] * s.divv[i]);
     if ((PetscInt)s.av_signal.size() == n) { // the MCSPH artificial viscosity ran: h / (c + its signal speed + |v|)
       Field<PetscReal> rho, e;
       Field<PetscInt>  body;
-      PetscCall(rho.Get(sim->swarm, field::rho));
-      PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
-      PetscCall(body.Get(sim->swarm, field::body));
+      PetscCall(rho.Get(sim->particles->swarm, field::rho));
+      PetscCall(e.GetOptional(sim->particles->swarm, field::e, sim->pipeline.has_e));
+      PetscCall(body.Get(sim->particles->swarm, field::body));
       for (PetscInt i = 0; i < n; i++) {
         const PetscReal w = (WaveSpeed(sim, sim->bodies[body[i]].material, rho[i], e.Value(i)) + s.av_signal[i] + std::sqrt(Norm2(v[i]))) / h[i];
         s.rate[i]         = std::max(s.rate[i], w * w);
       }
-      PetscCall(body.Restore());
-      PetscCall(e.Restore());
-      PetscCall(rho.Restore());
       s.av_signal.clear();
     }
-    PetscCall(h.Restore());
-    PetscCall(vp.Restore());
-    PetscCall(v.Restore());
   }
   {
     // Pair evaluations as one rank counts them: a pair with a ghost end is held by both ranks, half each.
     PetscInt cross = 0;
-    for (size_t k = 0; k < sim->geom_n.j.size(); k++) cross += sim->geom_n.j[k] >= n || sim->geom_n.i[k] >= n;
-    const PetscLogDouble per_pass = (PetscLogDouble)sim->geom_n.active - 0.5 * (PetscLogDouble)cross;
+    for (size_t k = 0; k < sim->particles->geom_n.j.size(); k++) cross += sim->particles->geom_n.j[k] >= n || sim->particles->geom_n.i[k] >= n;
+    const PetscLogDouble per_pass = (PetscLogDouble)sim->particles->geom_n.active - 0.5 * (PetscLogDouble)cross;
     sim->counters.pair_evaluations += per_pass * (sim->scheme.predicted_geometry ? 2.0 : 1.0);
   }
   PetscCall(StageCheckFinite(sim, t + dt, ok));
@@ -241,14 +180,14 @@ PetscErrorCode StageCheckFinite(Sim sim, PetscReal t, PetscBool *ok)
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_FiniteCheck, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(x.Get(sim->swarm, field::x));
-  PetscCall(v.Get(sim->swarm, field::v));
-  PetscCall(rho.Get(sim->swarm, field::rho));
-  PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
-  PetscCall(p.Get(sim->swarm, field::p));
-  PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
-  PetscCall(pid.Get(sim->swarm, field::pid));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  PetscCall(x.Get(sim->particles->swarm, field::x));
+  PetscCall(v.Get(sim->particles->swarm, field::v));
+  PetscCall(rho.Get(sim->particles->swarm, field::rho));
+  PetscCall(e.GetOptional(sim->particles->swarm, field::e, sim->pipeline.has_e));
+  PetscCall(p.Get(sim->particles->swarm, field::p));
+  PetscCall(S.GetOptional(sim->particles->swarm, field::S, sim->pipeline.has_S));
+  PetscCall(pid.Get(sim->particles->swarm, field::pid));
   for (PetscInt i = 0; i < n && bad < 0; i++) {
     if (!std::isfinite(x[i].x) || !std::isfinite(x[i].y)) what = "position";
     else if (!std::isfinite(v[i].x) || !std::isfinite(v[i].y)) what = "velocity";
@@ -261,18 +200,11 @@ PetscErrorCode StageCheckFinite(Sim sim, PetscReal t, PetscBool *ok)
     PetscCall(PetscSNPrintf(sim->diverged_msg, sizeof(sim->diverged_msg), "non-finite or non-positive %s at particle id %" PetscInt64_FMT " (x, y) = (%g, %g) m, t = %g s (rho %g, p %g, v (%g, %g))", what, (PetscInt64)pid[i], (double)x[i].x,
                             (double)x[i].y, (double)t, (double)rho[i], (double)p[i], (double)v[i].x, (double)v[i].y));
   }
-  PetscCall(pid.Restore());
-  PetscCall(S.Restore());
-  PetscCall(p.Restore());
-  PetscCall(e.Restore());
-  PetscCall(rho.Restore());
-  PetscCall(v.Restore());
   // The same reduction tells every rank whether the pair list is stale for the next step (UpdateNeighbours).
-  PetscInt red[2] = {bad, PairListStale(sim->domain, sim->pairs, n, x.data) ? 1 : 0}, gred[2];
-  PetscCall(x.Restore());
+  PetscInt red[2] = {bad, PairListStale(sim->particles->domain, sim->particles->pairs, n, x.data) ? 1 : 0}, gred[2];
   PetscCall(MPIU_Allreduce(red, gred, 2, MPIU_INT, MPI_MAX, sim->comm));
   badg            = gred[0];
-  sim->halo.stale = gred[1] ? PETSC_TRUE : PETSC_FALSE;
+  sim->particles->halo.stale = gred[1] ? PETSC_TRUE : PETSC_FALSE;
   *ok             = badg < 0 ? PETSC_TRUE : PETSC_FALSE;
   PetscCall(PetscLogEventEnd(MCSPH_FiniteCheck, 0, 0, 0, 0));
   PetscFunctionReturn(0);
@@ -288,12 +220,12 @@ PetscErrorCode SimComputeStableStep(Sim sim, PetscReal *dt)
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_StableStep, 0, 0, 0, 0));
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(v.Get(sim->swarm, field::v));
-  PetscCall(rho.Get(sim->swarm, field::rho));
-  PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
-  PetscCall(h.Get(sim->swarm, field::h));
-  PetscCall(body.Get(sim->swarm, field::body));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  PetscCall(v.Get(sim->particles->swarm, field::v));
+  PetscCall(rho.Get(sim->particles->swarm, field::rho));
+  PetscCall(e.GetOptional(sim->particles->swarm, field::e, sim->pipeline.has_e));
+  PetscCall(h.Get(sim->particles->swarm, field::h));
+  PetscCall(body.Get(sim->particles->swarm, field::body));
   for (PetscInt i = 0; i < n; i++) {
     const Material &mat = sim->bodies[body[i]].material;
     const PetscReal c   = WaveSpeed(sim, mat, rho[i], e.Value(i));
@@ -307,11 +239,6 @@ PetscErrorCode SimComputeStableStep(Sim sim, PetscReal *dt)
     // from the last step's rates: the sound-speed limit alone misses a particle whose state stiffens within a step.
     if ((PetscInt)sim->scratch.rate.size() == n && sim->scratch.rate[i] > 0.0) dtmin = std::min(dtmin, 1.0 / std::sqrt(sim->scratch.rate[i]));
   }
-  PetscCall(body.Restore());
-  PetscCall(h.Restore());
-  PetscCall(e.Restore());
-  PetscCall(rho.Restore());
-  PetscCall(v.Restore());
   PetscCall(MPIU_Allreduce(&dtmin, dt, 1, MPIU_REAL, MPI_MIN, sim->comm));
   *dt *= sim->scheme.cfl;
   PetscCall(PetscLogEventEnd(MCSPH_StableStep, 0, 0, 0, 0));
@@ -329,13 +256,13 @@ PetscErrorCode SimComputeTotals(Sim sim, Totals *tot)
   ExactSum         sum(9); // the same totals on any number of ranks (reduce.hpp)
 
   PetscFunctionBeginUser;
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  PetscCall(v.Get(sim->swarm, field::v));
-  PetscCall(m.Get(sim->swarm, field::m));
-  PetscCall(e.GetOptional(sim->swarm, field::e, sim->pipeline.has_e));
-  PetscCall(rho.Get(sim->swarm, field::rho));
-  PetscCall(S.GetOptional(sim->swarm, field::S, sim->pipeline.has_S));
-  PetscCall(body.Get(sim->swarm, field::body));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  PetscCall(v.Get(sim->particles->swarm, field::v));
+  PetscCall(m.Get(sim->particles->swarm, field::m));
+  PetscCall(e.GetOptional(sim->particles->swarm, field::e, sim->pipeline.has_e));
+  PetscCall(rho.Get(sim->particles->swarm, field::rho));
+  PetscCall(S.GetOptional(sim->particles->swarm, field::S, sim->pipeline.has_S));
+  PetscCall(body.Get(sim->particles->swarm, field::body));
   if (sim->counters.escaped_mass != 0.0) {
     sum.Add(0, sim->counters.escaped_mass);
     sum.Add(1, sim->counters.escaped_px);
@@ -350,12 +277,6 @@ PetscErrorCode SimComputeTotals(Sim sim, Totals *tot)
     // Without the energy equation the internal energy is the elastic energy stored in the particle (material.hpp).
     sum.Add(7, m[i] * (e.Present() ? e[i] : StoredElasticEnergy(sim->bodies[body[i]].material, rho[i], S.Value(i))));
   }
-  PetscCall(body.Restore());
-  PetscCall(S.Restore());
-  PetscCall(rho.Restore());
-  PetscCall(e.Restore());
-  PetscCall(m.Restore());
-  PetscCall(v.Restore());
   PetscCall(sum.Reduce(sim->comm, glob));
   // Particles removed outside the domain (each rank books its own) keep their share in the totals.
   tot->mass     = glob[3] + glob[0];
@@ -364,7 +285,7 @@ PetscErrorCode SimComputeTotals(Sim sim, Totals *tot)
   tot->kinetic  = glob[6];
   tot->internal = glob[7];
   tot->total    = glob[6] + glob[7] + glob[8];
-  PetscCall(SwarmGetSize(sim, &tot->n));
+  PetscCall(ParticlesGetSize(sim->particles, &tot->n));
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

@@ -40,9 +40,9 @@ int main(int argc, char **argv)
   PetscCall(SimCreate(PETSC_COMM_WORLD, &sim));
   PetscCall(SimSetFromOptions(sim));
   PetscCall(SimSetUp(sim));
-  const Domain &dom = sim->domain;
+  const Domain &dom = sim->particles->domain;
   PetscInt      N;
-  PetscCall(SwarmGetSize(sim, &N));
+  PetscCall(ParticlesGetSize(sim->particles, &N));
   if (scatter) {
     // Random places, then a cluster around the point where the regions of ranks 0 and 3 of a 2 x 2 layout meet,
     // and particles straddling the periodic edge in y. Each rank moves its own particles; migration sorts them out.
@@ -51,12 +51,12 @@ int main(int argc, char **argv)
     PetscInt                               n;
     Field<Vec2>                            x;
     Field<PetscInt64>                      pid;
-    const RankRegion                      &r0 = sim->halo.regions[0];
+    const RankRegion                      &r0 = sim->particles->halo.regions[0];
     const Vec2                             corner{r0.hi[0], r0.hi[1]};
-    const PetscReal                        s = sim->halo.reach;
-    PetscCall(SwarmGetLocalSize(sim, &n));
-    PetscCall(x.Get(sim->swarm, field::x));
-    PetscCall(pid.Get(sim->swarm, field::pid));
+    const PetscReal                        s = sim->particles->halo.reach;
+    PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+    PetscCall(x.Get(sim->particles->swarm, field::x));
+    PetscCall(pid.Get(sim->particles->swarm, field::pid));
     // Anywhere in the domain: most particles move beyond the neighbouring ranks, which SwarmMigrate must handle.
     for (PetscInt i = 0; i < n; i++) {
       const PetscInt64 k = pid[i];
@@ -71,19 +71,19 @@ int main(int argc, char **argv)
     }
     PetscCall(pid.Restore());
     PetscCall(x.Restore());
-    PetscCall(SwarmMigrate(sim, &reordered));
-    PetscCall(SimBuildNeighbours(sim));
+    PetscCall(ParticlesMigrate(sim->particles, &reordered));
+    PetscCall(ParticlesBuildNeighbours(sim->particles));
   }
   PetscInt Nafter;
-  PetscCall(SwarmGetSize(sim, &Nafter));
+  PetscCall(ParticlesGetSize(sim->particles, &Nafter));
   PetscCall(Verdict("no particle lost in migration", Nafter == N));
 
   // Every particle's id, position and h on every rank: the brute-force reference.
   PetscInt n;
-  PetscCall(SwarmGetLocalSize(sim, &n));
-  std::vector<PetscInt64> lpid(sim->ghost.pid.begin(), sim->ghost.pid.begin() + n), apid(N);
-  std::vector<Vec2>       lx(sim->ghost.x.begin(), sim->ghost.x.begin() + n), ax(N);
-  std::vector<PetscReal>  lh(sim->ghost.h.begin(), sim->ghost.h.begin() + n), ah(N);
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  std::vector<PetscInt64> lpid(sim->particles->ghost.pid.begin(), sim->particles->ghost.pid.begin() + n), apid(N);
+  std::vector<Vec2>       lx(sim->particles->ghost.x.begin(), sim->particles->ghost.x.begin() + n), ax(N);
+  std::vector<PetscReal>  lh(sim->particles->ghost.h.begin(), sim->particles->ghost.h.begin() + n), ah(N);
   std::vector<int>        counts(size), displ(size + 1, 0);
   int                     nl = (int)n;
   PetscCallMPI(MPI_Allgather(&nl, 1, MPI_INT, counts.data(), 1, MPI_INT, PETSC_COMM_WORLD));
@@ -104,7 +104,7 @@ int main(int argc, char **argv)
   PetscInt                                    periodic_pairs = 0, cross_pairs = 0;
   for (PetscInt a = 0; a < N; a++)
     for (PetscInt b = a + 1; b < N; b++) {
-      const PetscReal rc = kernel::kSupport * 0.5 * (ah[a] + ah[b]) + sim->pairs.skin;
+      const PetscReal rc = kernel::kSupport * 0.5 * (ah[a] + ah[b]) + sim->particles->pairs.skin;
       const Vec2      d  = dom.Separation(ax[a], ax[b]);
       if (Norm2(d) >= rc * rc) continue;
       const PetscInt64 p = std::min(apid[a], apid[b]), q = std::max(apid[a], apid[b]);
@@ -112,12 +112,12 @@ int main(int argc, char **argv)
       if (std::abs((ax[a] - ax[b]).y) > 0.5 * dom.Length(1)) periodic_pairs++;
       if (owner[p] != owner[q]) cross_pairs++;
     }
-  const PairList &pl = sim->pairs;
-  for (size_t k = 0; k < pl.i.size(); k++) held.insert({sim->ghost.pid[pl.i[k]], sim->ghost.pid[pl.j[k]]});
+  const PairList &pl = sim->particles->pairs;
+  for (size_t k = 0; k < pl.i.size(); k++) held.insert({sim->particles->ghost.pid[pl.i[k]], sim->particles->ghost.pid[pl.j[k]]});
   PetscCall(Verdict("each rank holds exactly the brute-force pairs with an end it owns", held == expect && held.size() == pl.i.size()));
   bool ordered = true;
   for (size_t k = 1; k < pl.i.size(); k++) {
-    const auto prev = std::make_pair(sim->ghost.pid[pl.i[k - 1]], sim->ghost.pid[pl.j[k - 1]]), cur = std::make_pair(sim->ghost.pid[pl.i[k]], sim->ghost.pid[pl.j[k]]);
+    const auto prev = std::make_pair(sim->particles->ghost.pid[pl.i[k - 1]], sim->particles->ghost.pid[pl.j[k - 1]]), cur = std::make_pair(sim->particles->ghost.pid[pl.i[k]], sim->particles->ghost.pid[pl.j[k]]);
     if (!(prev < cur)) ordered = false;
   }
   PetscCall(Verdict("pair list in particle-id order", ordered));
@@ -127,17 +127,17 @@ int main(int argc, char **argv)
   // Ghost values after an update: every ghost equals its owner, and is owned by another rank.
   {
     Field<Vec2> v;
-    PetscCall(v.Get(sim->swarm, field::v));
-    for (PetscInt i = 0; i < n; i++) v[i] = {1.0 * (double)sim->ghost.pid[i], -2.0 * (double)sim->ghost.pid[i]};
+    PetscCall(v.Get(sim->particles->swarm, field::v));
+    for (PetscInt i = 0; i < n; i++) v[i] = {1.0 * (double)sim->particles->ghost.pid[i], -2.0 * (double)sim->particles->ghost.pid[i]};
     PetscCall(v.Restore());
-    PetscCall(HaloUpdateField(sim, field::v, sim->ghost.v));
+    PetscCall(HaloUpdateField(sim->particles, field::v, sim->particles->ghost.v));
     bool same = true, foreign = true;
-    for (PetscInt k = n; k < n + sim->halo.ng; k++) {
-      const PetscInt64 p = sim->ghost.pid[k];
-      if (sim->ghost.v[k].x != 1.0 * (double)p || sim->ghost.v[k].y != -2.0 * (double)p) same = false;
+    for (PetscInt k = n; k < n + sim->particles->halo.ng; k++) {
+      const PetscInt64 p = sim->particles->ghost.pid[k];
+      if (sim->particles->ghost.v[k].x != 1.0 * (double)p || sim->particles->ghost.v[k].y != -2.0 * (double)p) same = false;
       if (owner[p] == rank) foreign = false;
       const PetscInt a = std::find(apid.begin(), apid.end(), p) - apid.begin();
-      if (ax[a].x != sim->ghost.x[k].x || ax[a].y != sim->ghost.x[k].y || ah[a] != sim->ghost.h[k]) same = false;
+      if (ax[a].x != sim->particles->ghost.x[k].x || ax[a].y != sim->particles->ghost.x[k].y || ah[a] != sim->particles->ghost.h[k]) same = false;
     }
     PetscCall(Verdict("ghosts carry their owners' values after a halo update", same));
     PetscCall(Verdict("ghosts come from other ranks only", foreign));

@@ -32,7 +32,7 @@ int main(int argc, char **argv)
   PetscCall(SimSetFromOptions(sim));
   PetscCall(SimSetUp(sim));
   PetscInt N;
-  PetscCall(SwarmGetSize(sim, &N));
+  PetscCall(ParticlesGetSize(sim->particles, &N));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "particles after set-up: %" PetscInt_FMT "\n", N));
   Totals t0;
   PetscCall(SimComputeTotals(sim, &t0));
@@ -41,30 +41,28 @@ int main(int argc, char **argv)
     std::uniform_real_distribution<double> U(0.0, 1.0);
     PetscInt                               n;
     Field<Vec2>                            x;
-    PetscCall(SwarmGetLocalSize(sim, &n));
-    PetscCall(x.Get(sim->swarm, field::x));
-    for (PetscInt i = 0; i < n; i++) x[i] = {sim->domain.lo[0] + U(gen) * sim->domain.Length(0), sim->domain.lo[1] + U(gen) * sim->domain.Length(1)};
-    PetscCall(x.Restore());
+    PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+    PetscCall(x.Get(sim->particles->swarm, field::x));
+    for (PetscInt i = 0; i < n; i++) x[i] = {sim->particles->domain.lo[0] + U(gen) * sim->particles->domain.Length(0), sim->particles->domain.lo[1] + U(gen) * sim->particles->domain.Length(1)};
   }
-  PetscCall(SwarmMigrate(sim, &reordered));
+  PetscCall(ParticlesMigrate(sim->particles, &reordered));
   {
     PetscInt          n, ng;
     Field<PetscInt64> pid;
     std::vector<int>  seen(N, 0), all(N, 0);
-    PetscCall(SwarmGetLocalSize(sim, &n));
-    PetscCall(pid.Get(sim->swarm, field::pid));
+    PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+    PetscCall(pid.Get(sim->particles->swarm, field::pid));
     for (PetscInt i = 0; i < n; i++) seen[pid[i]]++;
     PetscCall(pid.Restore());
     PetscCallMPI(MPI_Allreduce(seen.data(), all.data(), (int)N, MPI_INT, MPI_SUM, PETSC_COMM_WORLD));
-    PetscCall(SwarmGetSize(sim, &ng));
+    PetscCall(ParticlesGetSize(sim->particles, &ng));
     Verdict("every particle id present exactly once after scattering and migration", ng == N && std::all_of(all.begin(), all.end(), [](int c) { return c == 1; }));
     PetscInt nlocal_ok = 1, all_ok;
     {
       Field<Vec2> x;
-      PetscCall(x.Get(sim->swarm, field::x));
+      PetscCall(x.Get(sim->particles->swarm, field::x));
       for (PetscInt i = 0; i < n; i++)
-        if (!sim->domain.Contains(x[i])) nlocal_ok = 0;
-      PetscCall(x.Restore());
+        if (!sim->particles->domain.Contains(x[i])) nlocal_ok = 0;
     }
     PetscCallMPI(MPI_Allreduce(&nlocal_ok, &all_ok, 1, MPIU_INT, MPI_MIN, PETSC_COMM_WORLD));
     Verdict("every particle inside the domain", all_ok == 1);
@@ -73,18 +71,18 @@ int main(int argc, char **argv)
     // Push one particle (on the last rank holding any) out of the domain.
     PetscInt    n, mine, owner;
     Field<Vec2> x;
-    PetscCall(SwarmGetLocalSize(sim, &n));
+    PetscCall(ParticlesGetLocalSize(sim->particles, &n));
     mine = n > 0 ? rank : -1;
     PetscCallMPI(MPI_Allreduce(&mine, &owner, 1, MPIU_INT, MPI_MAX, PETSC_COMM_WORLD));
-    PetscCall(x.Get(sim->swarm, field::x));
-    if (rank == owner) x[0].x = sim->domain.hi[0] + 1.0;
+    PetscCall(x.Get(sim->particles->swarm, field::x));
+    if (rank == owner) x[0].x = sim->particles->domain.hi[0] + 1.0;
     PetscCall(x.Restore());
-    PetscCall(SwarmMigrate(sim, &reordered));
+    PetscCall(ParticlesMigrate(sim->particles, &reordered));
     PetscInt ng;
-    PetscCall(SwarmGetSize(sim, &ng));
+    PetscCall(ParticlesGetSize(sim->particles, &ng));
     Totals t1;
     PetscCall(SimComputeTotals(sim, &t1));
-    Verdict("escaped particle counted once", sim->counters.escaped == 1 && ng == N - 1);
+    Verdict("escaped particle counted once", sim->particles->escaped == 1 && ng == N - 1);
     Verdict("mass and momentum of the escaped particle kept in the books", std::abs(t1.mass - t0.mass) < 1e-12 * t0.mass && std::abs(t1.px - t0.px) < 1e-12 * std::abs(t0.px));
   }
   PetscCall(SimDestroy(&sim));
