@@ -33,7 +33,6 @@ struct Halo {
   PetscReal                                      reach = 0.0;                                                                // kernel support of the largest h plus the pair-list skin
   std::vector<PetscInt>                          sends_per_rank;                                                             // ghosts this rank provides to each rank (the last build)
   PetscBool                                      stale       = PETSC_FALSE;                                                  // some particle on some rank moved more than half the skin (StageCheckFinite)
-  PetscBool                                      fresh_vstar = PETSC_FALSE, fresh_rhop = PETSC_FALSE, fresh_v = PETSC_FALSE; // refreshed this step (StageHaloRefresh)
   MPI_Datatype                                   vec2 = MPI_DATATYPE_NULL, stress = MPI_DATATYPE_NULL;
   std::vector<std::pair<PetscInt, MPI_Datatype>> packed; // contiguous reals of each width used by HaloUpdateFields
   std::vector<PetscReal>                         buf;    // packed owned + ghost values
@@ -117,16 +116,21 @@ PetscErrorCode HaloUpdateField(_p_Particles *P, const char fname[], std::vector<
 
 // One real-valued swarm field and its extended array, for HaloUpdateFields.
 struct HaloItem {
-  const char             *field;
-  PetscInt                bs; // reals per particle
+  const char             *field = nullptr;
+  PetscInt                bs    = 0; // reals per particle
   std::vector<PetscReal> *ext_real   = nullptr;
   std::vector<Vec2>      *ext_vec2   = nullptr;
   std::vector<Stress>    *ext_stress = nullptr;
+  HaloItem() = default;
   HaloItem(const char *f, std::vector<PetscReal> &e) : field(f), bs(1), ext_real(&e) { }
   HaloItem(const char *f, std::vector<Vec2> &e) : field(f), bs(2), ext_vec2(&e) { }
   HaloItem(const char *f, std::vector<Stress> &e) : field(f), bs(4), ext_stress(&e) { }
 };
 // Collective. HaloUpdateField for several real-valued fields at once, packed into one message per neighbouring
 // rank: a stage's refresh costs one exchange, whatever the number of fields it needs.
-PetscErrorCode HaloUpdateFields(_p_Particles *P, std::initializer_list<HaloItem> items);
+PetscErrorCode HaloUpdateFields(_p_Particles *P, const HaloItem *items, size_t nitems);
+inline PetscErrorCode HaloUpdateFields(_p_Particles *P, std::initializer_list<HaloItem> items)
+{
+  return HaloUpdateFields(P, items.begin(), items.size());
+}
 } // namespace mcsph

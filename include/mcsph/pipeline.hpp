@@ -2,9 +2,11 @@
 // The physics pipeline (README "Effects and the pipeline"): the step is assembled at set-up from the effects the
 // scene calls for. Each effect is a named piece of the MCSPH step with its own stages, log events and swarm fields;
 // an effect that is not called for runs no stage, registers no field and costs no time.
+#include <initializer_list>
 #include <string>
 #include <vector>
 #include <petscsys.h>
+#include <petsclog.h>
 
 namespace mcsph {
 struct _p_Sim;
@@ -29,26 +31,57 @@ enum class EffectMode {
 
 typedef PetscErrorCode (*StageFn)(_p_Sim *, PetscReal dt);
 
-struct StageEntry {
-  const char *name;      // the stage (its log event is MCSPH<name>)
-  const char *equations; // paper equations it implements
-  int         effect;    // the Effect it belongs to, or -1 for the core of the split (always present)
-  StageFn     apply;
+// The per-particle values a stage may read at a neighbour: the ghost copies of the particle layer (halo.hpp
+// Ghosted), each filled from the swarm field of the same name. (m, h, body and pid are refreshed when the halo is
+// built: they do not change between builds.)
+enum class Ghost {
+  x      = 0,
+  v_prev = 1,
+  v_star = 2,
+  v      = 3,
+  rho    = 4,
+  p      = 5,
+  e      = 6,
+  S      = 7,
+  Count  = 8
+};
+
+// A stage: a declared swarm field operation. The pipeline brackets it with its log event, refreshes before it the
+// ghosts it reads that some stage wrote since their last refresh, and registers the fields the stages of the run
+// name. Its apply function touches only what the record declares: the swarm fields it reads and writes, the ghosts it
+// reads, the step products it consumes and produces (Scratch::StepData, passed from one stage to another), and its
+// own scratch (Scratch::<its name>).
+struct Stage {
+  const char               *name;      // the stage; its log event is *event (MCSPH<name> in -log_view)
+  const char               *equations; // what it implements (paper equations)
+  PetscLogEvent            *event;
+  int                       effect; // the Effect it belongs to, or -1 for the core of the scheme (always present)
+  std::vector<const char *> reads, writes;     // swarm fields (field::); S and e only where the effect has them
+  std::vector<Ghost>        ghost_reads;       // read at a neighbour
+  std::vector<const char *> consumes, produces; // step products (Scratch::StepData members)
+  const char               *scratch;           // its own scratch, or null
+  StageFn                   apply;
+  bool (*when)(const _p_Sim *) = nullptr; // also needs this (an option of the scheme); null: always
 };
 
 struct Pipeline {
   bool                     on[(int)Effect::Count] = {false, false, false, false, false};
   bool                     has_S = false, has_e = false; // registered swarm fields
-  std::vector<StageEntry>  stages;                       // in the order they run
-  std::vector<std::string> fields;                       // swarm fields registered (SwarmCreate)
+  std::vector<Stage>       stages;                       // in the order they run
   std::vector<std::string> why;                          // per effect: what in the scene called for it
+  bool                     fresh[(int)Ghost::Count] = {}; // ghost copies equal to their owners' values
 };
 
 // Decides the effects from the scene's bodies and g and the -mcsph_effect_* options, and lists the stages. Needs
 // sim->bodies; runs before the swarm is created.
 PetscErrorCode PipelineSetUp(_p_Sim *sim);
-// Runs the stages in order.
+// Runs the stages in order, each after the halo refresh its ghost reads need and within its log event.
 PetscErrorCode PipelineApply(_p_Sim *sim, PetscReal dt);
+// Collective. Marks every ghost copy stale (the start of a step, after its start-of-step copies), then refreshes
+// those listed, in one exchange.
+PetscErrorCode PipelineBeginStep(_p_Sim *sim, std::initializer_list<Ghost> refresh);
+// Collective. Refreshes the listed ghost copies that are stale, in one exchange.
+PetscErrorCode PipelineRefreshGhosts(_p_Sim *sim, const std::vector<Ghost> &ghosts);
 // Prints the pipeline: effects (on/off and why), stages in order, fields registered, effects per body.
 PetscErrorCode PipelineView(_p_Sim *sim, PetscViewer viewer);
 } // namespace mcsph

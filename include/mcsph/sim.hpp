@@ -8,6 +8,7 @@
 #include "mcsph/material.hpp"
 #include "mcsph/particles.hpp"
 #include "mcsph/pipeline.hpp"
+#include "mcsph/scheme.hpp"
 #include "mcsph/strength.hpp"
 
 namespace mcsph {
@@ -46,13 +47,6 @@ enum class EnergyVelocity {
   Centred = 1
 };
 
-// -mcsph_scheme: the paper's three-step split (MCSPH, section 5) or the conventional SPH baseline it is compared
-// with (Eqs. 14-16 with Monaghan artificial viscosity, Eqs. 20-21; src/stages/conventional.cpp).
-enum class SchemeType {
-  MCSPH        = 0,
-  Conventional = 1
-};
-
 struct Body {
   std::string name; // option prefix: -mcsph_<name>_...
   Material    material;
@@ -85,30 +79,63 @@ struct Scheme {
   PetscReal          xsph_eps = 0.0;
 };
 
-// Per-particle quantities that live only within one step (not migrated). The ones read at a neighbour (acc, divv,
-// dedt, L are accumulated there too and discarded) span owned plus ghost particles; xstart, rho_n, rate the owned.
+// Per-particle quantities that live only within one step (not migrated). Arrays read at a neighbour span owned plus
+// ghost particles (values accumulated at a ghost are discarded); the others the owned particles.
 struct Scratch {
-  std::vector<Vec2>      acc;       // accelerations of the current stage
-  std::vector<PetscReal> divv;      // velocity divergence (Eq. 7)
-  std::vector<PetscReal> dedt;      // energy rate (Eq. 16)
-  std::vector<Grad2>     L;         // velocity gradient (Eqs. 7-8)
-  std::vector<Vec2>      remedy_b;  // per pair: the remedies' brackets of this step, booked by StageEnergy (energy velocity centred)
-  std::vector<Grad2>     Binv;      // B_i^-1 of the gradient correction (owned and ghost; -mcsph_gradient_correction linear)
-  std::vector<Vec2>      xstart;    // positions at the start of the step
-  std::vector<PetscReal> rho_n;     // densities at the start of the step (the deviatoric force used them)
-  std::vector<PetscReal> vol;       // m / rho of the current stage
-  std::vector<PetscReal> pr;        // p / rho^2
-  std::vector<Stress>    Sr_n;      // S / rho^2 of the deviatoric force, kept for the energy equation
-  std::vector<PetscReal> rate;      // max(|a|/h, (div v)^2) of the last step, for the next step's limit
-  std::vector<PetscReal> av_signal; // MCSPH artificial viscosity: its signal speed 0.6 (alpha c + beta max|phi|), owned
-  // Conventional scheme: the state at the start of the step (xstart, rho_n above and these), the rates of one
-  // right-hand side, the velocity that moves the particles (XSPH), sound speeds and artificial-stress tensors.
-  std::vector<Vec2>      v_n, vpos;
-  std::vector<PetscReal> e_n, drho, cs, av_phimax; // av_phimax: largest |phi_ij| per particle (step limit)
-  std::vector<Stress>    S_n, R;
-  std::vector<char>      tension;             // R != 0 (artificial stress)
-  PetscInt               conv_pass = 0;       // 0 predictor, 1 corrector
-  const PairGeometry    *conv_geom = nullptr; // the geometry of the current pass
+  // Step products: made by one stage (or the step) and used by others, each named in the records (Stage::produces
+  // and Stage::consumes) of those that make and use it.
+  struct StepData {
+    std::vector<Vec2>      xstart;    // positions at the start of the step (the step; Position)
+    std::vector<PetscReal> rho_n;     // densities at the start of the step (the step; Density)
+    std::vector<PetscReal> divv;      // div v** of Eq. 24 (Continuity; the step limit)
+    std::vector<Stress>    Sr_n;      // S / rho^2 of the deviatoric force, owned and ghost (Deviatoric; Energy)
+    std::vector<PetscReal> pr;        // p / rho^2 of the pressure correction, owned and ghost (PressCorr; Energy)
+    std::vector<Vec2>      remedy_b;  // per pair: the remedies' brackets of this step (ArtStress, ArtVisc; Energy)
+    std::vector<Grad2>     Binv;      // B_i^-1 of the gradient correction, owned and ghost (the geometry)
+    std::vector<PetscReal> rate;      // max(|a|/h, (div v)^2) of the last step, for the next step's limit
+    std::vector<PetscReal> av_signal; // the MCSPH artificial viscosity's signal speed (ArtVisc; the step limit)
+    std::vector<PetscReal> av_phimax; // the conventional viscosity's largest |phi_ij| per particle (the step limit)
+  } step;
+  // Each stage's own arrays, owned and ghost.
+  struct {
+    std::vector<Vec2> acc;
+  } deviatoric, pressure_correction;
+  struct {
+    std::vector<PetscReal> vol;
+  } continuity;
+  struct {
+    std::vector<Vec2>      vbar;
+    std::vector<PetscReal> dedt;
+  } energy;
+  struct {
+    std::vector<PetscReal> vol, divv;
+    std::vector<Vec2>      vbar;
+  } density;
+  struct {
+    std::vector<PetscReal> vol;
+    std::vector<Grad2>     L;
+  } jaumann;
+  struct {
+    std::vector<Vec2>      acc;
+    std::vector<Stress>    R;
+    std::vector<PetscReal> dedt;
+  } art_stress;
+  struct {
+    std::vector<Vec2>      acc;
+    std::vector<PetscReal> cs, heat;
+  } art_visc;
+  // The conventional scheme's state of one step: the state at its start, one right-hand side (accumulated by its rate
+  // stages, used by its update), the velocity that moves the particles (XSPH), sound speeds, artificial-stress
+  // tensors, and the pass (0 predictor, 1 corrector) with its pair geometry.
+  struct {
+    std::vector<Vec2>      xstart, v_n, vpos, acc;
+    std::vector<PetscReal> rho_n, e_n, drho, dedt, vol, pr, cs;
+    std::vector<Stress>    S_n, Sr_n, R;
+    std::vector<Grad2>     L;
+    std::vector<char>      tension; // R != 0 (artificial stress)
+    PetscInt               pass = 0;
+    const PairGeometry    *geom = nullptr;
+  } conv;
 };
 
 struct Metrics;    // case-specific measurements (monitor.hpp)
@@ -128,6 +155,7 @@ struct _p_Sim {
   std::vector<Body>      bodies;
   std::vector<Material>  materials; // the table read from share/
   Scheme                 scheme;
+  SchemeOps              ops; // the scheme's stage list and step (-mcsph_scheme; scheme.hpp)
   Pipeline               pipeline;
   Scratch                scratch;
   Counters               counters;
@@ -153,11 +181,10 @@ PetscErrorCode SimSetFromOptions(Sim sim);
 PetscErrorCode SimSetUp(Sim sim);
 PetscErrorCode SimDestroy(Sim *sim);
 
-// One MCSPH step of size dt (paper Eqs. 22-29, 33-35), then migration. Sets *ok false on a non-finite value, with
-// sim->diverged_msg naming the field, particle id, position and time.
+// One MCSPH step of size dt (paper Eqs. 22-29, 33-35), then migration (the mcsph scheme's step; SchemeOps::step).
 PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok);
-// One step of the conventional SPH baseline (-mcsph_scheme conventional), same contract as SimStep.
-PetscErrorCode SimStepConventional(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok);
+// The longitudinal wave speed of the step limit (src/core/step.cpp).
+PetscReal      SimWaveSpeed(Sim sim, const Material &mat, PetscReal rho, PetscReal e);
 // CFL-limited step from the EOS sound speed and the shear modulus.
 PetscErrorCode SimComputeStableStep(Sim sim, PetscReal *dt);
 // Global sums for the conservation monitor.

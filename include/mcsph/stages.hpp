@@ -1,7 +1,9 @@
 #pragma once
-// The MCSPH stages (paper section 5), each a swarm field operation with its own log event. The pipeline
-// (pipeline.hpp) lists those the scene calls for in the paper's order and SimStep (src/stages/step.cpp) runs them; the pure pair math is in stages/pair_terms.hpp.
+// The stages of the schemes, each a swarm field operation declared by a record (pipeline.hpp) in its scheme's stage
+// list: src/schemes/mcsph/ (paper section 5), src/schemes/conventional/, and the stages both use (src/stages/: EOS,
+// plasticity). The pure pair math is in stages/pair_terms.hpp and stages/conventional_terms.hpp.
 #include "mcsph/sim.hpp"
+#include "mcsph/scheme.hpp"
 
 namespace mcsph {
 // Every stage has the signature of StageFn (pipeline.hpp) so that the pipeline lists them.
@@ -10,15 +12,16 @@ PetscErrorCode StageBodyForce(Sim sim, PetscReal dt); // Eq. 22: v* = v(t - dt) 
 PetscErrorCode StageRemedyArtificialStress(Sim sim, PetscReal dt);    // Monaghan 2000 / Gray et al. 2001, after Eq. 22
 PetscErrorCode StageRemedyArtificialViscosity(Sim sim, PetscReal dt); // Monaghan 1992 Eq. 4.1 (Eqs. 20-21), after Eq. 25.2
 PetscErrorCode StageDeviatoric(Sim sim, PetscReal dt);                // Eq. 23.2: v** = v* + (1/rho) div S dt
-PetscErrorCode StageHold(Sim sim, PetscReal dt);                      // held bodies: v* and v(t) = v_hold
+PetscErrorCode StageHoldStar(Sim sim, PetscReal dt);                  // held bodies: v** = v_hold
+PetscErrorCode StageHoldNew(Sim sim, PetscReal dt);                   // held bodies: v(t) = v_hold
 PetscErrorCode StagePredictedGeometry(Sim sim, PetscReal dt);         // Eq. 23.3: r* = r + v** dt, kernel gradients on r*
 // Collective. -mcsph_gradient_correction linear: replaces g's kernel gradients (on positions x, owned and ghost) by
-// each particle's corrected one, B_i^-T grad_i W_ij in g.gradW and B_j^-T grad_i W_ij in g.gradWj (gradient_correction.cpp).
+// each particle's corrected one, B_i^-T grad_i W_ij in g.gradW and B_j^-T grad_i W_ij in g.gradWj (src/schemes/mcsph/gradient_correction.cpp).
 PetscErrorCode PairGeometryCorrect(Sim sim, const Vec2 *x, PairGeometry &g);
 // A remedy's pair bracket b of pair k (a_i += m_j b, a_j -= m_i b) kept for StageEnergy to book with the energy velocity.
 inline void    RemedyBracketAdd(Sim sim, size_t k, Vec2 b)
 {
-  std::vector<Vec2> &rb = sim->scratch.remedy_b;
+  std::vector<Vec2> &rb = sim->scratch.step.remedy_b;
   if (rb.empty()) rb.assign(sim->particles->geom_n.i.size(), Vec2{0.0, 0.0});
   rb[k] = rb[k] + b;
 }
@@ -33,12 +36,10 @@ PetscErrorCode StageEnergy(Sim sim, PetscReal dt);             // Eqs. 19, 26 wi
 PetscErrorCode StageDensity(Sim sim, PetscReal dt);            // -mcsph_density_update motion: rho(t) from the motion
 PetscErrorCode StageJaumann(Sim sim, PetscReal dt);            // Eqs. 27-29 (plane strain: S_zz with eps_zz = 0)
 PetscErrorCode StagePlasticity(Sim sim, PetscReal dt);         // Eqs. 33-35 von Mises limit
-// Collective: the halo refresh the stage needs before it runs (PipelineApply calls it before each stage).
-PetscErrorCode StageHaloRefresh(Sim sim, StageFn stage);
 PetscErrorCode StageCheckFinite(Sim sim, PetscReal t, PetscBool *ok);
 
-// The conventional SPH baseline (-mcsph_scheme conventional, src/stages/conventional.cpp). The rate stages
-// accumulate one right-hand side into sim->scratch (acc, dedt, drho, L) on the pair geometry of the current pass
+// The conventional SPH baseline (-mcsph_scheme conventional, src/schemes/conventional/). The rate stages
+// accumulate one right-hand side into sim->scratch.conv (acc, dedt, drho, L) on the pair geometry of the current pass
 // (StageConvGeometry); StageConvUpdate takes the step tau of the pass (dt/2 for the predictor, dt for the corrector).
 PetscErrorCode StageConvGeometry(Sim sim, PetscReal tau);        // kernel gradients on the pass's positions
 PetscErrorCode StageConvContinuity(Sim sim, PetscReal tau);      // Eq. 14 and the velocity gradient (Eqs. 7-8)
@@ -47,6 +48,4 @@ PetscErrorCode StageArtificialViscosity(Sim sim, PetscReal tau); // Eqs. 20-21 i
 PetscErrorCode StageArtificialStress(Sim sim, PetscReal tau);    // Monaghan 2000 / Gray et al. 2001
 PetscErrorCode StageXSPH(Sim sim, PetscReal tau);                // scratch.vpos: the velocity that moves x
 PetscErrorCode StageConvUpdate(Sim sim, PetscReal tau);          // q = q(t) + tau f, Jaumann Eq. 27
-// The conventional scheme's stage list for the pipeline (one right-hand side and its update, in order).
-PetscErrorCode ConventionalStages(Sim sim, std::vector<StageEntry> &stages);
 } // namespace mcsph

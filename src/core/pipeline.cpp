@@ -1,5 +1,6 @@
 // The physics pipeline: which effects the scene calls for, the stages they contribute, and its view.
 #include <cmath>
+#include <cstring>
 #include "mcsph/pipeline.hpp"
 #include "mcsph/sim.hpp"
 #include "mcsph/stages.hpp"
@@ -7,26 +8,6 @@
 namespace mcsph {
 const char *const        EffectNames[]     = {"body_force", "strength", "plasticity", "energy", "hold", NULL};
 static const char *const EffectModeNames[] = {"auto", "on", "off", "EffectMode", "MCSPH_EFFECT_", NULL};
-
-// The MCSPH step in the paper's order (section 5). Entries of an effect that is off are left out of the list; the two
-// remedies outside MCSPH (README "Numerical stability") only when their option is on.
-static const StageEntry MCSPHStages[] = {
-  {"BodyForce",  "Eq. 22: v* = v(t - dt) + g dt",                                                     (int)Effect::BodyForce,  StageBodyForce                },
-  {"ArtStress",  "not MCSPH: artificial stress (Monaghan 2000, Gray et al. 2001) into v*, e",         -1,                      StageRemedyArtificialStress   },
-  {"Deviatoric", "Eq. 23.2: v** = v* + (1/rho) div S dt",                                             (int)Effect::Strength,   StageDeviatoric               },
-  {"Hold",       "held bodies: v** = v_hold",                                                         (int)Effect::Hold,       StageHold                     },
-  {"Geometry",   "Eq. 23.3: r* = r + v** dt and the kernel gradients on r*",                          -1,                      StagePredictedGeometry        },
-  {"Continuity", "Eq. 24: rho* = rho - rho div v** dt",                                               -1,                      StageContinuity               },
-  {"EOS",        "p = p(rho*, e) (Eqs. 30-32 or the material's EOS)",                                 -1,                      StageEOS                      },
-  {"PressCorr",  "Eqs. 25.1-25.2: v(t) = v** - (1/rho) grad p dt",                                    -1,                      StagePressureCorrection       },
-  {"ArtVisc",    "not MCSPH: artificial viscosity (Monaghan 1992, Eqs. 20-21) into v(t), e",          -1,                      StageRemedyArtificialViscosity},
-  {"Hold",       "held bodies: v(t) = v_hold",                                                        (int)Effect::Hold,       StageHold                     },
-  {"Position",   "Eq. 25.3: r(t) = r(t - dt) + dt/2 (v(t) + v(t - dt))",                              -1,                      StagePositionUpdate           },
-  {"Energy",     "Eqs. 19, 26: e += dt (1/rho) sigma : grad v",                                       (int)Effect::Energy,     StageEnergy                   },
-  {"Jaumann",    "Eqs. 27-29: S += dt (2 mu (eps' - tr eps'/3) + S Omega^T + Omega S)",               (int)Effect::Strength,   StageJaumann                  },
-  {"Plasticity", "Eqs. 33-35: von Mises limit S -> f S",                                              (int)Effect::Plasticity, StagePlasticity               },
-  {"Density",    "not the paper's Eq. 25.4: rho(t) = rho(t - dt) (1 - div((v(t) + v(t - dt))/2) dt)", -1,                      StageDensity                  },
-};
 
 PetscErrorCode PipelineSetUp(Sim sim)
 {
@@ -71,26 +52,109 @@ PetscErrorCode PipelineSetUp(Sim sim)
   PetscCheck(!pl.on[(int)Effect::Plasticity] || pl.on[(int)Effect::Strength], sim->comm, PETSC_ERR_ARG_INCOMP, "-mcsph_effect_plasticity on needs the strength effect (plasticity limits the deviatoric stress)");
   pl.has_S = pl.on[(int)Effect::Strength];
   pl.has_e = pl.on[(int)Effect::Energy];
-  pl.stages.clear();
-  if (sim->scheme.type == SchemeType::Conventional) PetscCall(ConventionalStages(sim, pl.stages));
-  else
-    for (const StageEntry &s : MCSPHStages) {
-      if (s.effect >= 0 && !pl.on[s.effect]) continue;
-      if (s.apply == StagePredictedGeometry && !sim->scheme.predicted_geometry) continue;
-      if (s.apply == StageRemedyArtificialStress && !art_stress) continue;
-      if (s.apply == StageDensity && sim->scheme.density_update != DensityUpdate::Motion) continue;
-      if (s.apply == StageRemedyArtificialViscosity && !art_visc) continue;
-      pl.stages.push_back(s);
-    }
+  // The fields: DMSwarm's and the core ones always, S and e when their effect is on (the fields of the Strength and
+  // Energy effects). Every field a stage names must be among them.
+  pl.has_S = pl.on[(int)Effect::Strength];
+  pl.has_e = pl.on[(int)Effect::Energy];
+  PetscCall((*sim->ops.stages)(sim, pl.stages));
+  for (const Stage &s : pl.stages)
+    for (const auto *list : {&s.reads, &s.writes})
+      for (const char *f : *list) {
+        const bool optional = !strcmp(f, field::S) || !strcmp(f, field::e);
+        PetscCheck(!optional || (!strcmp(f, field::S) ? pl.has_S : pl.has_e), sim->comm, PETSC_ERR_PLIB, "Stage %s names field %s, which the pipeline does not register (its effect is off)", s.name, f);
+      }
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode PipelineApply(Sim sim, PetscReal dt)
+// The swarm field and the ghost copy of each Ghost (pipeline.hpp).
+static HaloItem GhostItem(Sim sim, Ghost gf)
+{
+  Ghosted &g = sim->particles->ghost;
+  switch (gf) {
+  case Ghost::x:
+    return {field::x, g.x};
+  case Ghost::v_prev:
+    return {field::v_prev, g.v_prev};
+  case Ghost::v_star:
+    return {field::v_star, g.v_star};
+  case Ghost::v:
+    return {field::v, g.v};
+  case Ghost::rho:
+    return {field::rho, g.rho};
+  case Ghost::p:
+    return {field::p, g.p};
+  case Ghost::e:
+    return {field::e, g.e};
+  default:
+    return {field::S, g.S};
+  }
+}
+
+static Ghost GhostOfField(const char *f, bool *found)
+{
+  static const struct {
+    const char *name;
+    Ghost       g;
+  } map[] = {
+    {field::x,   Ghost::x  },
+    {field::v_prev, Ghost::v_prev},
+    {field::v_star, Ghost::v_star},
+    {field::v,   Ghost::v  },
+    {field::rho, Ghost::rho},
+    {field::p,   Ghost::p  },
+    {field::e,   Ghost::e  },
+    {field::S,   Ghost::S  },
+  };
+  for (const auto &m : map)
+    if (!strcmp(m.name, f)) {
+      *found = true;
+      return m.g;
+    }
+  *found = false;
+  return Ghost::Count;
+}
+
+PetscErrorCode PipelineRefreshGhosts(Sim sim, const std::vector<Ghost> &ghosts)
+{
+  Pipeline &pl = sim->pipeline;
+  HaloItem  items[(int)Ghost::Count];
+  size_t    nitems = 0;
+
+  PetscFunctionBeginUser;
+  for (Ghost gf : ghosts) {
+    if (pl.fresh[(int)gf]) continue;
+    items[nitems++]    = GhostItem(sim, gf);
+    pl.fresh[(int)gf] = true;
+  }
+  if (nitems) PetscCall(HaloUpdateFields(sim->particles, items, nitems));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode PipelineBeginStep(Sim sim, std::initializer_list<Ghost> refresh)
 {
   PetscFunctionBeginUser;
-  for (const StageEntry &s : sim->pipeline.stages) {
-    PetscCall(StageHaloRefresh(sim, s.apply)); // ghosts of the fields the stage reads at a neighbour (step.cpp)
+  for (bool &f : sim->pipeline.fresh) f = false;
+  PetscCall(PipelineRefreshGhosts(sim, std::vector<Ghost>(refresh)));
+  PetscFunctionReturn(0);
+}
+
+// Each stage runs after the refresh of the ghosts it reads that an earlier stage (or the last step) wrote, and within
+// its log event; what it writes is stale at the ghosts until a later stage that reads it refreshes it.
+PetscErrorCode PipelineApply(Sim sim, PetscReal dt)
+{
+  Pipeline &pl = sim->pipeline;
+
+  PetscFunctionBeginUser;
+  for (const Stage &s : pl.stages) {
+    PetscCall(PipelineRefreshGhosts(sim, s.ghost_reads));
+    PetscCall(PetscLogEventBegin(*s.event, 0, 0, 0, 0));
     PetscCall((*s.apply)(sim, dt));
+    PetscCall(PetscLogEventEnd(*s.event, 0, 0, 0, 0));
+    for (const char *f : s.writes) {
+      bool        found;
+      const Ghost gf = GhostOfField(f, &found);
+      if (found) pl.fresh[(int)gf] = false;
+    }
   }
   PetscFunctionReturn(0);
 }
@@ -104,11 +168,11 @@ PetscErrorCode PipelineView(Sim sim, PetscViewer viewer)
   PetscCall(PetscViewerASCIIPrintf(viewer, "mcsph pipeline (case %s, %d bodies):\n", sim->case_name.c_str(), (int)sim->bodies.size()));
   PetscCall(PetscViewerASCIIPushTab(viewer));
   for (int e = 0; e < (int)Effect::Count; e++) PetscCall(PetscViewerASCIIPrintf(viewer, "effect %-10s %-3s  %s\n", EffectNames[e], pl.on[e] ? "on" : "off", pl.why[e].c_str()));
-  if (sim->scheme.type == SchemeType::Conventional) PetscCall(PetscViewerASCIIPrintf(viewer, "scheme conventional: stages, in order, run twice per step (predictor dt/2, corrector dt):\n"));
+  if (sim->ops.passes == 2) PetscCall(PetscViewerASCIIPrintf(viewer, "scheme %s: stages, in order, run twice per step (%s):\n", sim->ops.name, sim->ops.passes_view));
   else PetscCall(PetscViewerASCIIPrintf(viewer, "stages, in order:\n"));
   if (sim->scheme.gradient_correction == GradientCorrection::Linear) PetscCall(PetscViewerASCIIPrintf(viewer, "  kernel gradient of every stage: corrected, B_i^-T grad_i W_ij (Bonet & Lok 1999), on r(t - dt) and on r* (event MCSPHGradCorrect)\n"));
   for (size_t k = 0; k < pl.stages.size(); k++) PetscCall(PetscViewerASCIIPrintf(viewer, "  stage %2d %-10s %s\n", (int)k + 1, pl.stages[k].name, pl.stages[k].equations));
-  for (const auto &f : pl.fields) fields += (fields.empty() ? "" : " ") + f;
+  for (const auto &f : sim->particles->fields) fields += (fields.empty() ? "" : " ") + f;
   PetscCall(PetscViewerASCIIPrintf(viewer, "fields: %s\n", fields.c_str()));
   for (const Body &b : sim->bodies) {
     const Material &m = b.material;

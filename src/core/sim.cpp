@@ -13,7 +13,6 @@ namespace mcsph {
 static const char *const LimiterTypes[]            = {"radial_return", "paper_eq34", "Limiter", "MCSPH_LIMITER_", NULL};
 static const char *const KernelTypes[]             = {"cubic_spline", "wendland_c2", "KernelType", "MCSPH_KERNEL_", NULL};
 static const char *const GruneisenForms[]          = {"gamma_rho_constant", "paper_eq30", "GruneisenForm", "MCSPH_GRUNEISEN_", NULL};
-static const char *const SchemeTypes[]             = {"mcsph", "conventional", "SchemeType", "MCSPH_SCHEME_", NULL};
 static const char *const EnergyVelocityTypes[]     = {"new", "centred", "EnergyVelocity", "MCSPH_ENERGY_VELOCITY_", NULL};
 static const char *const JaumannVelocityTypes[]    = {"star", "new", "JaumannVelocity", "MCSPH_JAUMANN_VELOCITY_", NULL};
 static const char *const DensityUpdateTypes[]      = {"star", "motion", "DensityUpdate", "MCSPH_DENSITY_UPDATE_", NULL};
@@ -46,7 +45,7 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   char        casename[64] = "high_velocity", matfile[PETSC_MAX_PATH_LEN];
   std::string cases;
   PetscInt kt = 0, gf = 0, lim = (PetscInt)sim->scheme.limiter, ev = (PetscInt)sim->scheme.energy_velocity, jv = (PetscInt)sim->scheme.jaumann_velocity, du = (PetscInt)sim->scheme.density_update, gc = (PetscInt)sim->scheme.gradient_correction, ng = 2;
-  PetscInt  st   = (PetscInt)sim->scheme.type;
+  char      schemename[64] = "mcsph";
   PetscReal g[2] = {0.0, 0.0};
   PetscBool evset, duset, gcset, avset[5];
 
@@ -57,9 +56,11 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   PetscCall(PetscOptionsString("-mcsph_case", cases.c_str(), "SimSetFromOptions", casename, casename, sizeof(casename), NULL));
   PetscCall(PetscOptionsString("-mcsph_material_file", "Material table (name rho0 c0 s Gamma mu Y0 a line)", "SimSetFromOptions", matfile, matfile, sizeof(matfile), NULL));
   PetscCall(PetscOptionsReal("-mcsph_hdx", "Smoothing length over particle spacing, h = hdx dx", "SimSetFromOptions", sim->scheme.hdx, &sim->scheme.hdx, NULL));
-  PetscCall(PetscOptionsEList("-mcsph_scheme", "Scheme: mcsph (the paper's three-step split) or conventional (Eqs. 14-16 with artificial viscosity, midpoint predictor-corrector)", "SimSetFromOptions", SchemeTypes, 2, SchemeTypes[st], &st, NULL));
-  // The conventional scheme's midpoint integrator is stable at a larger CFL than the split's energy budget allows.
-  if (st == (PetscInt)SchemeType::Conventional) sim->scheme.cfl = 0.2;
+  PetscCall(SchemeRegisterAll());
+  PetscCall(PetscOptionsFList("-mcsph_scheme", "Scheme: mcsph (the paper's three-step split) or conventional (Eqs. 14-16 with artificial viscosity, midpoint predictor-corrector)", "SimSetFromOptions", SchemeList, schemename, schemename, sizeof(schemename), NULL));
+  PetscCall(SchemeCreate(sim->comm, schemename, &sim->ops));
+  sim->scheme.type = sim->ops.type;
+  sim->scheme.cfl  = sim->ops.default_cfl;
   PetscCall(PetscOptionsReal("-mcsph_cfl", "CFL number of the adaptive step dt = cfl min h/(c + |v|) (default 0.05 for mcsph, 0.2 for conventional)", "SimSetFromOptions", sim->scheme.cfl, &sim->scheme.cfl, NULL));
   PetscCall(PetscOptionsReal("-mcsph_av_alpha", "alpha of Monaghan's artificial viscosity (Eq. 20; Monaghan 1992 Eq. 4.1): conventional scheme default 1; MCSPH: a remedy, off (0) unless set, 1 typical for impacts", "SimSetFromOptions", sim->scheme.av_alpha,
                              &sim->scheme.av_alpha, &avset[0]));
@@ -86,7 +87,6 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   PetscCheck(sim->scheme.hdx >= 1.0 && sim->scheme.hdx <= 2.5, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_hdx must lie in [1, 2.5], got %g", (double)sim->scheme.hdx);
   PetscCheck(sim->scheme.cfl > 0.0 && sim->scheme.cfl <= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_cfl must lie in (0, 1], got %g", (double)sim->scheme.cfl);
   PetscCheck(sim->scheme.skin >= 0.0 && sim->scheme.skin <= 2.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_skin must lie in [0, 2], got %g", (double)sim->scheme.skin);
-  sim->scheme.type = (SchemeType)st;
   // -mcsph_artificial_stress and the artificial viscosity serve both schemes (README "Numerical stability"); XSPH
   // belongs to the conventional scheme. MCSPH has no artificial viscosity unless it is asked for.
   PetscCheck(sim->scheme.type == SchemeType::Conventional || !avset[4], sim->comm, PETSC_ERR_ARG_INCOMP, "-mcsph_xsph belongs to -mcsph_scheme conventional; MCSPH does not use it");

@@ -570,10 +570,10 @@ PetscErrorCode CheckpointLoadParticles(Sim sim)
   }
   std::vector<Vec2> xb(nlocal);
   PetscCall(Scatter(kNumFields, sizeof(Vec2), xb.data()));
-  sim->scratch.rate.clear();
+  sim->scratch.step.rate.clear();
   if (d.s.rate_valid) {
-    sim->scratch.rate.resize(nlocal);
-    PetscCall(Scatter(kNumFields + 1, sizeof(PetscReal), sim->scratch.rate.data()));
+    sim->scratch.step.rate.resize(nlocal);
+    PetscCall(Scatter(kNumFields + 1, sizeof(PetscReal), sim->scratch.step.rate.data()));
   }
   d.fields.clear();
   sim->N0                        = (PetscInt)d.s.particles_initial;
@@ -595,7 +595,7 @@ PetscErrorCode CheckpointLoadParticles(Sim sim)
   } else {
     PetscBool reordered;
     PetscCall(ParticlesMigrate(sim->particles, &reordered));
-    sim->scratch.rate.clear(); // indexed by the old order
+    sim->scratch.step.rate.clear(); // indexed by the old order
     PetscCall(ParticlesBuildNeighbours(sim->particles));
   }
   PetscCall(PetscLogEventEnd(MCSPH_Checkpoint, 0, 0, 0, 0));
@@ -729,9 +729,9 @@ PetscErrorCode CheckpointWrite(Sim sim, TS ts)
   PetscCall(Gather(kNumFields, sizeof(Vec2), sim->particles->pairs.x_build.data()));
   {
     // The last step's rates limit the next step (SimComputeStableStep); after a reordering migration there are none.
-    PetscBool loc = (PetscBool)((PetscInt)sim->scratch.rate.size() == n);
+    PetscBool loc = (PetscBool)((PetscInt)sim->scratch.step.rate.size() == n);
     PetscCallMPI(MPI_Allreduce(&loc, &rate_valid, 1, MPIU_BOOL, MPI_LAND, sim->comm));
-    if (rate_valid) PetscCall(Gather(kNumFields + 1, sizeof(PetscReal), sim->scratch.rate.data()));
+    if (rate_valid) PetscCall(Gather(kNumFields + 1, sizeof(PetscReal), sim->scratch.step.rate.data()));
   }
   PetscCall(MonitorsSaveState(sim, state));
   PetscCall(PetscTime(&now));

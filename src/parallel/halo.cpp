@@ -196,15 +196,20 @@ static PetscErrorCode UpdateField(_p_Particles *P, const char fname[], std::vect
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode HaloUpdateFields(_p_Particles *P, std::initializer_list<HaloItem> items)
+PetscErrorCode HaloUpdateFields(_p_Particles *P, const HaloItem *items, size_t nitems)
 {
+  struct {
+    const HaloItem *b, *e;
+    const HaloItem *begin() const { return b; }
+    const HaloItem *end() const { return e; }
+  } range{items, items + nitems};
   Halo          &halo = P->halo;
   const PetscInt n = halo.n, nx = halo.n + halo.ng;
   PetscInt       w = 0, off = 0;
   MPI_Datatype   unit = MPI_DATATYPE_NULL;
 
   PetscFunctionBeginUser;
-  for (const HaloItem &it : items) w += it.bs;
+  for (const HaloItem &it : range) w += it.bs;
   for (auto &p : halo.packed)
     if (p.first == w) unit = p.second;
   if (unit == MPI_DATATYPE_NULL) {
@@ -213,7 +218,7 @@ PetscErrorCode HaloUpdateFields(_p_Particles *P, std::initializer_list<HaloItem>
     halo.packed.push_back({w, unit});
   }
   halo.buf.resize((size_t)nx * w);
-  for (const HaloItem &it : items) {
+  for (const HaloItem &it : range) {
     Field<PetscReal> f;
     PetscCall(f.Get(P->swarm, it.field));
     for (PetscInt i = 0; i < n; i++)
@@ -222,7 +227,7 @@ PetscErrorCode HaloUpdateFields(_p_Particles *P, std::initializer_list<HaloItem>
   }
   PetscCall(HaloBcast(halo, unit, w * sizeof(PetscReal), halo.buf.data()));
   off = 0;
-  for (const HaloItem &it : items) {
+  for (const HaloItem &it : range) {
     PetscReal *e = nullptr;
     if (it.ext_real) {
       it.ext_real->resize(nx);

@@ -12,7 +12,6 @@ PetscErrorCode StageEOS(Sim sim, PetscReal)
   Field<PetscInt>  body;
 
   PetscFunctionBeginUser;
-  PetscCall(PetscLogEventBegin(MCSPH_EOS, 0, 0, 0, 0));
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   PetscCall(rho.Get(sim->particles->swarm, field::rho));
   PetscCall(e.GetOptional(sim->particles->swarm, field::e, sim->pipeline.has_e));
@@ -22,7 +21,6 @@ PetscErrorCode StageEOS(Sim sim, PetscReal)
     const Material &mat = sim->bodies[body[i]].material;
     p[i]                = eos::Pressure(mat.eos, rho[i], e.Value(i));
   }
-  PetscCall(PetscLogEventEnd(MCSPH_EOS, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

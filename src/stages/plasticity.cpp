@@ -12,7 +12,6 @@ PetscErrorCode StagePlasticity(Sim sim, PetscReal)
   Field<PetscInt> body;
 
   PetscFunctionBeginUser;
-  PetscCall(PetscLogEventBegin(MCSPH_Plasticity, 0, 0, 0, 0));
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   PetscCall(S.Get(sim->particles->swarm, field::S));
   PetscCall(body.Get(sim->particles->swarm, field::body));
@@ -20,7 +19,6 @@ PetscErrorCode StagePlasticity(Sim sim, PetscReal)
     const Material &mat = sim->bodies[body[i]].material;
     if (mat.HasPlasticity()) S[i] = strength::Scale(S[i], strength::YieldFactor(S[i], mat.Y0, sim->scheme.limiter));
   }
-  PetscCall(PetscLogEventEnd(MCSPH_Plasticity, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

@@ -18,8 +18,7 @@ static PetscErrorCode TSStep_MCSPH(TS ts)
   if (ts->exact_final_time == TS_EXACTFINALTIME_MATCHSTEP && ts->ptime + dt > ts->max_time) dt = ts->max_time - ts->ptime;
   PetscCheck(dt > 0.0 && std::isfinite(dt), sim->comm, PETSC_ERR_PLIB, "Non-positive step %g at t = %g", (double)dt, (double)ts->ptime);
   ts->time_step = dt;
-  if (sim->scheme.type == SchemeType::Conventional) PetscCall(SimStepConventional(sim, ts->ptime, dt, &ok));
-  else PetscCall(SimStep(sim, ts->ptime, dt, &ok));
+  PetscCall((*sim->ops.step)(sim, ts->ptime, dt, &ok));
   if (!ok) {
     ts->reason = TS_DIVERGED_STEP_REJECTED;
     PetscFunctionReturn(0);

@@ -18,24 +18,24 @@ PetscErrorCode StageDensity(Sim sim, PetscReal dt)
   const Ghosted         &gh    = sim->particles->ghost; // m, rho*, v(t), v(t - dt) of owned and ghost particles (halo.hpp)
   const PairGeometry    &g     = sim->scheme.predicted_geometry ? sim->particles->geom_star : sim->particles->geom_n;
   const PairGeometry    &pairs = sim->particles->geom_n; // the interacting pairs (both geometries share them)
-  std::vector<PetscReal> divv;                // not scratch.divv: that one is div v** of the continuity step, for the step limit
+  std::vector<PetscReal> &divv = sim->scratch.density.divv; // div of the motion (the step limit keeps div v** of Eq. 24)
 
   PetscFunctionBeginUser;
-  PetscCall(PetscLogEventBegin(MCSPH_Density, 0, 0, 0, 0));
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   const PetscInt nx = n + sim->particles->halo.ng;
+  sim->scratch.density.vol.resize(nx);
+  sim->scratch.density.vbar.resize(nx);
   PetscCall(rho.Get(sim->particles->swarm, field::rho));
   divv.resize(nx);
-  std::vector<PetscReal> &V    = sim->scratch.vol; // free after the Jaumann update
-  std::vector<Vec2>      &vbar = sim->scratch.acc; // free after the pressure correction and the energy equation
+  std::vector<PetscReal> &V    = sim->scratch.density.vol;
+  std::vector<Vec2>      &vbar = sim->scratch.density.vbar;
   for (PetscInt i = 0; i < nx; i++) {
     V[i]    = gh.m[i] / gh.rho[i];
     vbar[i] = 0.5 * (gh.v[i] + gh.v_prev[i]);
   }
   PairDivergence(pairs, g, V, vbar, nx, divv);
-  const std::vector<PetscReal> &rho_n = sim->scratch.rho_n;
+  const std::vector<PetscReal> &rho_n = sim->scratch.step.rho_n;
   for (PetscInt i = 0; i < n; i++) rho[i] = rho_n[i] - rho_n[i] * divv[i] * dt;
-  PetscCall(PetscLogEventEnd(MCSPH_Density, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

@@ -11,13 +11,11 @@ PetscErrorCode StagePositionUpdate(Sim sim, PetscReal dt)
   Field<Vec2> x, v, vp;
 
   PetscFunctionBeginUser;
-  PetscCall(PetscLogEventBegin(MCSPH_PositionUpdate, 0, 0, 0, 0));
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   PetscCall(x.Get(sim->particles->swarm, field::x));
   PetscCall(v.Get(sim->particles->swarm, field::v));
   PetscCall(vp.Get(sim->particles->swarm, field::v_prev));
-  for (PetscInt i = 0; i < n; i++) x[i] = sim->scratch.xstart[i] + (0.5 * dt) * (v[i] + vp[i]);
-  PetscCall(PetscLogEventEnd(MCSPH_PositionUpdate, 0, 0, 0, 0));
+  for (PetscInt i = 0; i < n; i++) x[i] = sim->scratch.step.xstart[i] + (0.5 * dt) * (v[i] + vp[i]);
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

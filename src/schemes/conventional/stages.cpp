@@ -16,7 +16,7 @@
 // The pipeline (pipeline.hpp) lists this scheme's stages (ConventionalStages) for one right-hand side and its update;
 // SimStepConventional runs that list twice, for the predictor (tau = dt/2) and the corrector (tau = dt). Each stage
 // has the StageFn signature with tau as its step; the rate stages read the pair geometry of the current pass
-// (sim->scratch.conv_geom, set by StageConvGeometry).
+// (sim->scratch.conv.geom, set by StageConvGeometry).
 #include <algorithm>
 #include <cmath>
 #include "mcsph/eos.hpp"
@@ -29,16 +29,15 @@
 namespace mcsph {
 PetscErrorCode StageConvContinuity(Sim sim, PetscReal)
 {
-  const PairGeometry     &g = *sim->scratch.conv_geom;
+  const PairGeometry     &g = *sim->scratch.conv.geom;
   PetscInt                n;
   Field<Vec2>             v;
   Field<PetscReal>        m, rho;
-  std::vector<Grad2>     &L    = sim->scratch.L;
-  std::vector<PetscReal> &drho = sim->scratch.drho;
-  std::vector<PetscReal> &V    = sim->scratch.vol;
+  std::vector<Grad2>     &L    = sim->scratch.conv.L;
+  std::vector<PetscReal> &drho = sim->scratch.conv.drho;
+  std::vector<PetscReal> &V    = sim->scratch.conv.vol;
 
   PetscFunctionBeginUser;
-  PetscCall(PetscLogEventBegin(MCSPH_ConvContinuity, 0, 0, 0, 0));
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   PetscCall(v.Get(sim->particles->swarm, field::v));
   PetscCall(m.Get(sim->particles->swarm, field::m));
@@ -53,24 +52,22 @@ PetscErrorCode StageConvContinuity(Sim sim, PetscReal)
     pair::AddGradient(L[j], V[i], dv, g.gradW[k]);
   }
   for (PetscInt i = 0; i < n; i++) drho[i] = -rho[i] * (L[i].xx + L[i].yy);
-  PetscCall(PetscLogEventEnd(MCSPH_ConvContinuity, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode StageConvMomentum(Sim sim, PetscReal)
 {
-  const PairGeometry     &g = *sim->scratch.conv_geom;
+  const PairGeometry     &g = *sim->scratch.conv.geom;
   PetscInt                n;
   Field<Vec2>             v;
   Field<PetscReal>        m, rho, p;
   Field<Stress>           S;
-  std::vector<Vec2>      &acc  = sim->scratch.acc;
-  std::vector<PetscReal> &dedt = sim->scratch.dedt;
-  std::vector<PetscReal> &pr   = sim->scratch.pr;
-  std::vector<Stress>    &A    = sim->scratch.Sr_n;
+  std::vector<Vec2>      &acc  = sim->scratch.conv.acc;
+  std::vector<PetscReal> &dedt = sim->scratch.conv.dedt;
+  std::vector<PetscReal> &pr   = sim->scratch.conv.pr;
+  std::vector<Stress>    &A    = sim->scratch.conv.Sr_n;
 
   PetscFunctionBeginUser;
-  PetscCall(PetscLogEventBegin(MCSPH_ConvMomentum, 0, 0, 0, 0));
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   PetscCall(v.Get(sim->particles->swarm, field::v));
   PetscCall(m.Get(sim->particles->swarm, field::m));
@@ -92,25 +89,23 @@ PetscErrorCode StageConvMomentum(Sim sim, PetscReal)
     dedt[i] += m[j] * w;
     dedt[j] += m[i] * w;
   }
-  PetscCall(PetscLogEventEnd(MCSPH_ConvMomentum, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode StageArtificialViscosity(Sim sim, PetscReal)
 {
-  const PairGeometry     &g = *sim->scratch.conv_geom;
+  const PairGeometry     &g = *sim->scratch.conv.geom;
   PetscInt                n;
   Field<Vec2>             x, v;
   Field<PetscReal>        m, rho, e, h;
   Field<PetscInt>         body;
-  std::vector<Vec2>      &acc    = sim->scratch.acc;
-  std::vector<PetscReal> &dedt   = sim->scratch.dedt;
-  std::vector<PetscReal> &cs     = sim->scratch.cs;
-  std::vector<PetscReal> &phimax = sim->scratch.av_phimax; // largest |phi_ij| of each particle, for the step limit
+  std::vector<Vec2>      &acc    = sim->scratch.conv.acc;
+  std::vector<PetscReal> &dedt   = sim->scratch.conv.dedt;
+  std::vector<PetscReal> &cs     = sim->scratch.conv.cs;
+  std::vector<PetscReal> &phimax = sim->scratch.step.av_phimax; // largest |phi_ij| of each particle, for the step limit
   const Scheme           &sc     = sim->scheme;
 
   PetscFunctionBeginUser;
-  PetscCall(PetscLogEventBegin(MCSPH_ArtificialViscosity, 0, 0, 0, 0));
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   PetscCall(x.Get(sim->particles->swarm, field::x));
   PetscCall(v.Get(sim->particles->swarm, field::v));
@@ -139,24 +134,22 @@ PetscErrorCode StageArtificialViscosity(Sim sim, PetscReal)
     dedt[i] += m[j] * w;
     dedt[j] += m[i] * w;
   }
-  PetscCall(PetscLogEventEnd(MCSPH_ArtificialViscosity, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode StageArtificialStress(Sim sim, PetscReal)
 {
-  const PairGeometry     &g = *sim->scratch.conv_geom;
+  const PairGeometry     &g = *sim->scratch.conv.geom;
   PetscInt                n;
   Field<Vec2>             x, v;
   Field<PetscReal>        m, rho, p, h;
   Field<Stress>           S;
-  std::vector<Vec2>      &acc  = sim->scratch.acc;
-  std::vector<PetscReal> &dedt = sim->scratch.dedt;
-  std::vector<Stress>    &R    = sim->scratch.R;
+  std::vector<Vec2>      &acc  = sim->scratch.conv.acc;
+  std::vector<PetscReal> &dedt = sim->scratch.conv.dedt;
+  std::vector<Stress>    &R    = sim->scratch.conv.R;
   const Scheme           &sc   = sim->scheme;
 
   PetscFunctionBeginUser;
-  PetscCall(PetscLogEventBegin(MCSPH_ArtificialStress, 0, 0, 0, 0));
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   PetscCall(x.Get(sim->particles->swarm, field::x));
   PetscCall(v.Get(sim->particles->swarm, field::v));
@@ -165,7 +158,7 @@ PetscErrorCode StageArtificialStress(Sim sim, PetscReal)
   PetscCall(p.Get(sim->particles->swarm, field::p));
   PetscCall(h.Get(sim->particles->swarm, field::h));
   PetscCall(S.GetOptional(sim->particles->swarm, field::S, sim->pipeline.has_S));
-  std::vector<char> &tens = sim->scratch.tension;
+  std::vector<char> &tens = sim->scratch.conv.tension;
   for (PetscInt i = 0; i < n; i++) {
     R[i]    = pair::ArtificialStressTensor(S.Value(i), p[i], rho[i], sc.art_stress_eps);
     tens[i] = R[i].xx != 0.0 || R[i].yy != 0.0 || R[i].xy != 0.0;
@@ -184,21 +177,19 @@ PetscErrorCode StageArtificialStress(Sim sim, PetscReal)
     dedt[i] += m[j] * w;
     dedt[j] += m[i] * w;
   }
-  PetscCall(PetscLogEventEnd(MCSPH_ArtificialStress, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode StageXSPH(Sim sim, PetscReal)
 {
-  const PairGeometry &g = *sim->scratch.conv_geom;
+  const PairGeometry &g = *sim->scratch.conv.geom;
   PetscInt            n;
   Field<Vec2>         x, v;
   Field<PetscReal>    m, rho, h;
-  std::vector<Vec2>  &vpos = sim->scratch.vpos;
+  std::vector<Vec2>  &vpos = sim->scratch.conv.vpos;
   const Scheme       &sc   = sim->scheme;
 
   PetscFunctionBeginUser;
-  PetscCall(PetscLogEventBegin(MCSPH_XSPH, 0, 0, 0, 0));
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   PetscCall(x.Get(sim->particles->swarm, field::x));
   PetscCall(v.Get(sim->particles->swarm, field::v));
@@ -215,7 +206,6 @@ PetscErrorCode StageXSPH(Sim sim, PetscReal)
     vpos[j]            = vpos[j] - pair::XSPHWeight(m[i], rho[i], rho[j], W) * dv;
   }
   for (PetscInt i = 0; i < n; i++) vpos[i] = v[i] + sc.xsph_eps * vpos[i];
-  PetscCall(PetscLogEventEnd(MCSPH_XSPH, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 
@@ -226,12 +216,11 @@ PetscErrorCode StageConvUpdate(Sim sim, PetscReal tau)
   Field<PetscReal> rho, e;
   Field<Stress>    S;
   Field<PetscInt>  body;
-  Scratch         &s    = sim->scratch;
+  const auto      &s    = sim->scratch.conv;
   const bool       xsph = sim->scheme.xsph_eps > 0.0;
   const Vec2       g    = sim->pipeline.on[(int)Effect::BodyForce] ? sim->scheme.g : Vec2{0.0, 0.0}; // Eq. 22's body force
 
   PetscFunctionBeginUser;
-  PetscCall(PetscLogEventBegin(MCSPH_ConvUpdate, 0, 0, 0, 0));
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   PetscCall(x.Get(sim->particles->swarm, field::x));
   PetscCall(v.Get(sim->particles->swarm, field::v));
@@ -251,7 +240,6 @@ PetscErrorCode StageConvUpdate(Sim sim, PetscReal tau)
       S[i]           = {s.S_n[i].xx + tau * r.xx, s.S_n[i].xy + tau * r.xy, s.S_n[i].yy + tau * r.yy, s.S_n[i].zz + tau * r.zz};
     }
   }
-  PetscCall(PetscLogEventEnd(MCSPH_ConvUpdate, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 
@@ -260,121 +248,15 @@ PetscErrorCode StageConvGeometry(Sim sim, PetscReal)
   PetscInt         n;
   Field<Vec2>      x;
   Field<PetscReal> h;
-  PairGeometry    &g = sim->scratch.conv_pass == 0 ? sim->particles->geom_n : sim->particles->geom_star;
+  PairGeometry    &g = sim->scratch.conv.pass == 0 ? sim->particles->geom_n : sim->particles->geom_star;
 
   PetscFunctionBeginUser;
-  PetscCall(PetscLogEventBegin(MCSPH_Geometry, 0, 0, 0, 0));
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   PetscCall(x.Get(sim->particles->swarm, field::x));
   PetscCall(h.Get(sim->particles->swarm, field::h));
   PetscCall(PairGeometryCompute(sim->particles->domain, sim->particles->pairs, x.data, h.data, g));
-  sim->scratch.conv_geom = &g;
-  PetscCall(PetscLogEventEnd(MCSPH_Geometry, 0, 0, 0, 0));
+  sim->scratch.conv.geom = &g;
   PetscFunctionReturn(0);
 }
 
-// One right-hand side on the current state and its update: every term of Eqs. 14-16 and the optional effects.
-static const StageEntry ConvStages[] = {
-  {"Geometry",       "kernel gradients on the pass's positions (r(t), then r(t + dt/2))",                    -1,                      StageConvGeometry       },
-  {"EOS",            "p = p(rho, e) (Eqs. 30-32 or the material's EOS)",                                     -1,                      StageEOS                },
-  {"ConvContinuity", "Eq. 14: drho/dt = -rho tr L, L by Eqs. 7-8",                                           -1,                      StageConvContinuity     },
-  {"ConvMomentum",   "Eqs. 15-16: dv/dt and de/dt with sigma = S - p I (Eq. 26)",                            -1,                      StageConvMomentum       },
-  {"ArtViscosity",   "Eqs. 20-21: Monaghan's Pi_ij in Eqs. 15-16",                                           -1,                      StageArtificialViscosity},
-  {"ArtStress",      "Monaghan 2000, Gray et al. 2001: artificial stress in Eqs. 15-16",                     -1,                      StageArtificialStress   },
-  {"XSPH",           "Monaghan 1989: the velocity that moves the particles",                                 -1,                      StageXSPH               },
-  {"ConvUpdate",     "q = q(t) + tau f (midpoint predictor-corrector), Jaumann rate Eqs. 27-29, body force", -1,                      StageConvUpdate         },
-  {"Plasticity",     "Eqs. 33-35: von Mises limit S -> f S",                                                 (int)Effect::Plasticity, StagePlasticity         },
-};
-
-PetscErrorCode ConventionalStages(Sim sim, std::vector<StageEntry> &stages)
-{
-  const Scheme &sc = sim->scheme;
-
-  PetscFunctionBeginUser;
-  PetscCheck(!sim->pipeline.on[(int)Effect::Hold], sim->comm, PETSC_ERR_SUP, "-mcsph_scheme conventional does not support held bodies (the Hold effect) yet; release them with -mcsph_<body>_hold 0 or use -mcsph_scheme mcsph");
-  stages.clear();
-  for (const StageEntry &s : ConvStages) {
-    if (s.effect >= 0 && !sim->pipeline.on[s.effect]) continue;
-    if (s.apply == StageArtificialViscosity && !(sc.av_alpha > 0.0 || sc.av_beta > 0.0)) continue;
-    if (s.apply == StageArtificialStress && !(sc.art_stress_eps > 0.0)) continue;
-    if (s.apply == StageXSPH && !(sc.xsph_eps > 0.0)) continue;
-    stages.push_back(s);
-  }
-  PetscFunctionReturn(0);
-}
-
-PetscErrorCode SimStepConventional(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
-{
-  PetscInt    n;
-  Scratch    &s = sim->scratch;
-  PetscMPIInt size;
-
-  PetscFunctionBeginUser;
-  // A monitor that found the run diverged (the energy stop) leaves its message here: end the solve, as SimStep does.
-  if (sim->diverged_msg[0]) {
-    *ok = PETSC_FALSE;
-    PetscFunctionReturn(0);
-  }
-  PetscCallMPI(MPI_Comm_size(sim->comm, &size));
-  PetscCheck(size == 1, sim->comm, PETSC_ERR_SUP, "-mcsph_scheme conventional runs on one rank: its stages do not read the particle halo yet (got %d ranks)", (int)size);
-  PetscCall(ParticlesUpdateNeighbours(sim->particles)); // migration and rebuild when the list is stale: indices may change here
-  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
-  s.acc.resize(n);
-  s.dedt.resize(n);
-  s.drho.resize(n);
-  s.L.resize(n);
-  s.vol.resize(n);
-  s.pr.resize(n);
-  s.Sr_n.resize(n);
-  s.cs.resize(n);
-  s.av_phimax.resize(n);
-  s.R.resize(n);
-  s.tension.resize(n);
-  s.vpos.resize(n);
-  s.xstart.resize(n);
-  s.v_n.resize(n);
-  s.rho_n.resize(n);
-  s.e_n.resize(n);
-  s.S_n.resize(n);
-  {
-    Field<Vec2>      x, v, vp;
-    Field<PetscReal> h, rho, e;
-    Field<Stress>    S;
-    PetscCall(x.Get(sim->particles->swarm, field::x));
-    PetscCall(v.Get(sim->particles->swarm, field::v));
-    PetscCall(vp.Get(sim->particles->swarm, field::v_prev));
-    PetscCall(h.Get(sim->particles->swarm, field::h));
-    PetscCall(rho.Get(sim->particles->swarm, field::rho));
-    PetscCall(e.GetOptional(sim->particles->swarm, field::e, sim->pipeline.has_e));
-    PetscCall(S.GetOptional(sim->particles->swarm, field::S, sim->pipeline.has_S));
-    for (PetscInt i = 0; i < n; i++) {
-      s.xstart[i] = x[i];
-      s.v_n[i] = vp[i] = v[i];
-      s.rho_n[i]       = rho[i];
-      s.e_n[i]         = e.Value(i);
-      s.S_n[i]         = S.Value(i);
-    }
-  }
-  // Predictor to t + dt/2 on the geometry of r(t), corrector to t + dt on the geometry of r(t + dt/2).
-  s.conv_pass = 0;
-  PetscCall(PipelineApply(sim, 0.5 * dt));
-  s.conv_pass = 1;
-  PetscCall(PipelineApply(sim, dt));
-  PetscCall(StageEOS(sim, dt)); // p of the new state, for the monitors and the next step's size
-  {
-    // Rates of the step just taken for the next step's size, as in SimStep: |a| / h and (div v)^2.
-    Field<PetscReal> h;
-    s.rate.resize(n);
-    PetscCall(h.Get(sim->particles->swarm, field::h));
-    for (PetscInt i = 0; i < n; i++) {
-      const PetscReal divv = s.L[i].xx + s.L[i].yy;
-      s.rate[i]            = std::max(std::sqrt(Norm2(s.acc[i])) / h[i], divv * divv);
-    }
-  }
-  sim->counters.pair_evaluations += (PetscLogDouble)(sim->particles->geom_n.active + sim->particles->geom_star.active);
-  PetscCall(StageCheckFinite(sim, t + dt, ok)); // also decides, for all ranks, whether the pair list is stale
-  if (!*ok) PetscFunctionReturn(0);
-  sim->counters.steps++;
-  PetscFunctionReturn(0);
-}
 } // namespace mcsph

@@ -12,19 +12,20 @@ PetscErrorCode StagePressureCorrection(Sim sim, PetscReal dt)
   Field<Vec2>         v, vs;
   const Ghosted      &gh = sim->particles->ghost; // m, rho* and P of owned and ghost particles (halo.hpp)
   const auto         &m = gh.m, &rho = gh.rho, &p = gh.p;
-  std::vector<Vec2>  &acc       = sim->scratch.acc;
+  std::vector<Vec2>  &acc       = sim->scratch.pressure_correction.acc;
   const PairGeometry &g         = sim->scheme.predicted_geometry ? sim->particles->geom_star : sim->particles->geom_n;
   const PairGeometry &pairs     = sim->particles->geom_n; // the interacting pairs (both geometries share them)
   const bool          corrected = PairGeometryCorrected(g);
 
   PetscFunctionBeginUser;
-  PetscCall(PetscLogEventBegin(MCSPH_PressureCorrection, 0, 0, 0, 0));
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   const PetscInt nx = n + sim->particles->halo.ng;
+  sim->scratch.pressure_correction.acc.resize(nx);
+  sim->scratch.step.pr.resize(nx);
   PetscCall(v.Get(sim->particles->swarm, field::v));
   PetscCall(vs.Get(sim->particles->swarm, field::v_star));
   std::fill(acc.begin(), acc.begin() + nx, Vec2{0.0, 0.0});
-  std::vector<PetscReal> &pr = sim->scratch.pr;
+  std::vector<PetscReal> &pr = sim->scratch.step.pr;
   for (PetscInt i = 0; i < nx; i++) pr[i] = p[i] / (rho[i] * rho[i]);
   for (size_t k = 0; k < pairs.i.size(); k++) {
     const PetscInt i = pairs.i[k], j = pairs.j[k];
@@ -39,7 +40,6 @@ PetscErrorCode StagePressureCorrection(Sim sim, PetscReal dt)
     acc[j]            = acc[j] + (m[i] * b) * g.gradW[k];
   }
   for (PetscInt i = 0; i < n; i++) v[i] = vs[i] + dt * acc[i];
-  PetscCall(PetscLogEventEnd(MCSPH_PressureCorrection, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

@@ -13,18 +13,19 @@ PetscErrorCode StageDeviatoric(Sim sim, PetscReal dt)
   const Ghosted      &gh = sim->particles->ghost; // m, rho, S of owned and ghost particles (halo.hpp)
   const auto         &m = gh.m, &rho = gh.rho;
   const auto         &S         = gh.S;
-  std::vector<Vec2>  &acc       = sim->scratch.acc;
+  std::vector<Vec2>  &acc       = sim->scratch.deviatoric.acc;
   const PairGeometry &g         = sim->particles->geom_n;
   const PairGeometry &pairs     = sim->particles->geom_n; // the interacting pairs (both geometries share them)
   const bool          corrected = PairGeometryCorrected(g);
 
   PetscFunctionBeginUser;
-  PetscCall(PetscLogEventBegin(MCSPH_Deviatoric, 0, 0, 0, 0));
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   const PetscInt nx = n + sim->particles->halo.ng;
+  sim->scratch.deviatoric.acc.resize(nx);
+  sim->scratch.step.Sr_n.resize(nx);
   PetscCall(vs.Get(sim->particles->swarm, field::v_star));
   std::fill(acc.begin(), acc.begin() + nx, Vec2{0.0, 0.0});
-  std::vector<Stress> &A = sim->scratch.Sr_n;
+  std::vector<Stress> &A = sim->scratch.step.Sr_n;
   for (PetscInt i = 0; i < nx; i++) A[i] = pair::ScaledStress(S[i], rho[i]);
   for (size_t k = 0; k < pairs.i.size(); k++) {
     const PetscInt i = pairs.i[k], j = pairs.j[k];
@@ -33,7 +34,6 @@ PetscErrorCode StageDeviatoric(Sim sim, PetscReal dt)
     acc[j]           = acc[j] - m[i] * b;
   }
   for (PetscInt i = 0; i < n; i++) vs[i] = vs[i] + dt * acc[i];
-  PetscCall(PetscLogEventEnd(MCSPH_Deviatoric, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

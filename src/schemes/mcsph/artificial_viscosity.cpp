@@ -24,16 +24,18 @@ PetscErrorCode StageRemedyArtificialViscosity(Sim sim, PetscReal dt)
   Field<Vec2>             v;
   Field<PetscReal>        e;
   const Ghosted          &gh  = sim->particles->ghost; // x, m, h, rho*, v(t), e, body of owned and ghost particles (halo.hpp)
-  std::vector<Vec2>      &acc = sim->scratch.acc;
-  std::vector<PetscReal> &c = sim->scratch.cs, &heat = sim->scratch.dedt;
+  std::vector<Vec2>      &acc = sim->scratch.art_visc.acc;
+  std::vector<PetscReal> &c = sim->scratch.art_visc.cs, &heat = sim->scratch.art_visc.heat;
   const PairGeometry     &g     = sim->particles->geom_n;
   const Scheme           &sc    = sim->scheme;
   const bool              defer = sc.energy_velocity == EnergyVelocity::Centred; // StageEnergy books the heating
 
   PetscFunctionBeginUser;
-  PetscCall(PetscLogEventBegin(MCSPH_ArtificialViscosity, 0, 0, 0, 0));
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   const PetscInt nx = n + sim->particles->halo.ng;
+  sim->scratch.art_visc.acc.resize(nx);
+  sim->scratch.art_visc.cs.resize(nx);
+  sim->scratch.art_visc.heat.resize(nx);
   PetscCall(v.Get(sim->particles->swarm, field::v));
   PetscCall(e.Get(sim->particles->swarm, field::e));
   // Bulk sound speed of the EOS, floored as in the step-size limit (a state in deep tension keeps some viscosity).
@@ -43,7 +45,7 @@ PetscErrorCode StageRemedyArtificialViscosity(Sim sim, PetscReal dt)
   }
   std::fill(acc.begin(), acc.begin() + nx, Vec2{0.0, 0.0});
   std::fill(heat.begin(), heat.begin() + nx, 0.0);
-  std::vector<PetscReal> &phimax = sim->scratch.av_signal; // largest |phi_ij| of each particle, then its signal speed
+  std::vector<PetscReal> &phimax = sim->scratch.step.av_signal; // largest |phi_ij| of each particle, then its signal speed
   phimax.assign(nx, 0.0);
   for (size_t k = 0; k < g.i.size(); k++) {
     const PetscInt  i = g.i[k], j = g.j[k];
@@ -71,7 +73,6 @@ PetscErrorCode StageRemedyArtificialViscosity(Sim sim, PetscReal dt)
     phimax[i] = pair::ViscositySignalSpeed(c[i], phimax[i], sc.av_alpha, sc.av_beta);
   }
   phimax.resize(n); // the step limit adds it to the wave speed (SimStep: the rates of the step just taken)
-  PetscCall(PetscLogEventEnd(MCSPH_ArtificialViscosity, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

@@ -25,9 +25,9 @@ PetscErrorCode StageRemedyArtificialStress(Sim sim, PetscReal dt)
   Field<Vec2>             vs;
   Field<PetscReal>        e;
   const Ghosted          &gh        = sim->particles->ghost; // x, m, h, rho, p, v*, S of owned and ghost particles (halo.hpp)
-  std::vector<Vec2>      &acc       = sim->scratch.acc;
-  std::vector<Stress>    &R         = sim->scratch.R;
-  std::vector<PetscReal> &dedt      = sim->scratch.dedt;
+  std::vector<Vec2>      &acc       = sim->scratch.art_stress.acc;
+  std::vector<Stress>    &R         = sim->scratch.art_stress.R;
+  std::vector<PetscReal> &dedt      = sim->scratch.art_stress.dedt;
   const PairGeometry     &g         = sim->particles->geom_n;
   const Scheme           &sc        = sim->scheme;
   const bool              hasS      = sim->pipeline.has_S;
@@ -35,9 +35,11 @@ PetscErrorCode StageRemedyArtificialStress(Sim sim, PetscReal dt)
   const bool              defer     = sc.energy_velocity == EnergyVelocity::Centred; // StageEnergy books the work
 
   PetscFunctionBeginUser;
-  PetscCall(PetscLogEventBegin(MCSPH_ArtificialStress, 0, 0, 0, 0));
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   const PetscInt nx = n + sim->particles->halo.ng;
+  sim->scratch.art_stress.acc.resize(nx);
+  sim->scratch.art_stress.R.resize(nx);
+  sim->scratch.art_stress.dedt.resize(nx);
   PetscCall(vs.Get(sim->particles->swarm, field::v_star));
   PetscCall(e.Get(sim->particles->swarm, field::e));
   for (PetscInt i = 0; i < nx; i++) R[i] = pair::ArtificialStressTensor(hasS ? gh.S[i] : Stress{0.0, 0.0, 0.0, 0.0}, gh.p[i], gh.rho[i], sc.art_stress_eps);
@@ -64,7 +66,6 @@ PetscErrorCode StageRemedyArtificialStress(Sim sim, PetscReal dt)
     vs[i] = vs[i] + dt * acc[i];
     if (!defer) e[i] += dt * dedt[i];
   }
-  PetscCall(PetscLogEventEnd(MCSPH_ArtificialStress, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

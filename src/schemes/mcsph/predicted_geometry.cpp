@@ -12,7 +12,6 @@ PetscErrorCode StagePredictedGeometry(Sim sim, PetscReal dt)
   Ghosted    &gh = sim->particles->ghost; // r(t - dt), v** and h of owned and ghost particles (halo.hpp)
 
   PetscFunctionBeginUser;
-  PetscCall(PetscLogEventBegin(MCSPH_Geometry, 0, 0, 0, 0));
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   const PetscInt nx = n + sim->particles->halo.ng;
   PetscCall(xs.Get(sim->particles->swarm, field::x_star));
@@ -24,7 +23,6 @@ PetscErrorCode StagePredictedGeometry(Sim sim, PetscReal dt)
   // the support within the step, whose kernel gradient is negligible (PairGeometryUpdate).
   PetscCall(PairGeometryUpdate(sim->particles->domain, sim->particles->geom_n, gh.x_star.data(), gh.h.data(), sim->particles->geom_star));
   PetscCall(xs.Restore());
-  PetscCall(PetscLogEventEnd(MCSPH_Geometry, 0, 0, 0, 0));
   if (sim->scheme.gradient_correction == GradientCorrection::Linear) PetscCall(PairGeometryCorrect(sim, gh.x_star.data(), sim->particles->geom_star));
   PetscFunctionReturn(0);
 }

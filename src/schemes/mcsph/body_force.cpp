@@ -11,12 +11,10 @@ PetscErrorCode StageBodyForce(Sim sim, PetscReal dt)
   const Vec2  g = sim->scheme.g;
 
   PetscFunctionBeginUser;
-  PetscCall(PetscLogEventBegin(MCSPH_BodyForce, 0, 0, 0, 0));
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   PetscCall(v.Get(sim->particles->swarm, field::v));
   PetscCall(vs.Get(sim->particles->swarm, field::v_star));
   for (PetscInt i = 0; i < n; i++) vs[i] = v[i] + dt * g;
-  PetscCall(PetscLogEventEnd(MCSPH_BodyForce, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

@@ -23,20 +23,20 @@ PetscErrorCode StageContinuity(Sim sim, PetscReal dt)
   Field<PetscReal>        rho;
   const Ghosted          &gh    = sim->particles->ghost; // v**, m and rho(t - dt) of owned and ghost particles (halo.hpp)
   const auto             &vs    = gh.v_star;
-  std::vector<PetscReal> &divv  = sim->scratch.divv;
+  std::vector<PetscReal> &divv  = sim->scratch.step.divv;
   const PairGeometry     &g     = sim->scheme.predicted_geometry ? sim->particles->geom_star : sim->particles->geom_n;
   const PairGeometry     &pairs = sim->particles->geom_n; // the interacting pairs (both geometries share them)
 
   PetscFunctionBeginUser;
-  PetscCall(PetscLogEventBegin(MCSPH_Continuity, 0, 0, 0, 0));
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   const PetscInt nx = n + sim->particles->halo.ng;
+  sim->scratch.continuity.vol.resize(nx);
+  sim->scratch.step.divv.resize(nx);
   PetscCall(rho.Get(sim->particles->swarm, field::rho));
-  std::vector<PetscReal> &V = sim->scratch.vol;
+  std::vector<PetscReal> &V = sim->scratch.continuity.vol;
   for (PetscInt i = 0; i < nx; i++) V[i] = gh.m[i] / gh.rho[i];
   PairDivergence(pairs, g, V, vs, nx, divv);
   for (PetscInt i = 0; i < n; i++) rho[i] -= rho[i] * divv[i] * dt;
-  PetscCall(PetscLogEventEnd(MCSPH_Continuity, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

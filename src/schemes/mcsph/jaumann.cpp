@@ -14,18 +14,19 @@ PetscErrorCode StageJaumann(Sim sim, PetscReal dt)
   const Ghosted      &gh = sim->particles->ghost; // v(t), m and rho* of owned and ghost particles (halo.hpp)
   const auto         &v  = sim->scheme.jaumann_velocity == JaumannVelocity::Star ? gh.v_star : gh.v;
   Field<PetscInt>     body;
-  std::vector<Grad2> &L     = sim->scratch.L;
+  std::vector<Grad2> &L     = sim->scratch.jaumann.L;
   const PairGeometry &g     = sim->scheme.predicted_geometry ? sim->particles->geom_star : sim->particles->geom_n;
   const PairGeometry &pairs = sim->particles->geom_n; // the interacting pairs (both geometries share them)
 
   PetscFunctionBeginUser;
-  PetscCall(PetscLogEventBegin(MCSPH_Jaumann, 0, 0, 0, 0));
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   const PetscInt nx = n + sim->particles->halo.ng;
+  sim->scratch.jaumann.L.resize(nx);
+  sim->scratch.jaumann.vol.resize(nx);
   PetscCall(S.Get(sim->particles->swarm, field::S));
   PetscCall(body.Get(sim->particles->swarm, field::body));
   std::fill(L.begin(), L.begin() + nx, Grad2{0.0, 0.0, 0.0, 0.0});
-  std::vector<PetscReal> &V = sim->scratch.vol;
+  std::vector<PetscReal> &V = sim->scratch.jaumann.vol;
   for (PetscInt i = 0; i < nx; i++) V[i] = gh.m[i] / gh.rho[i];
   for (size_t k = 0; k < pairs.i.size(); k++) {
     const PetscInt i = pairs.i[k], j = pairs.j[k];
@@ -39,7 +40,6 @@ PetscErrorCode StageJaumann(Sim sim, PetscReal dt)
     const Stress r = strength::JaumannRate(S[i], L[i], mat.mu, sim->scheme.keep_szz);
     S[i]           = {S[i].xx + dt * r.xx, S[i].xy + dt * r.xy, S[i].yy + dt * r.yy, S[i].zz + dt * r.zz};
   }
-  PetscCall(PetscLogEventEnd(MCSPH_Jaumann, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

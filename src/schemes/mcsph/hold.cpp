@@ -6,23 +6,36 @@
 #include "mcsph/log.hpp"
 
 namespace mcsph {
-PetscErrorCode StageHold(Sim sim, PetscReal)
+// Held bodies take their prescribed velocity twice a step: v** after the deviatoric step (Eq. 23.2), so that r* and
+// the continuity step see it, and v(t) after the pressure correction (Eq. 25.2). Each writes one field.
+static PetscErrorCode HoldField(Sim sim, const char *fname)
 {
   PetscInt        n;
-  Field<Vec2>     vs, v;
+  Field<Vec2>     v;
   Field<PetscInt> body;
 
   PetscFunctionBeginUser;
-  PetscCall(PetscLogEventBegin(MCSPH_Hold, 0, 0, 0, 0));
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
-  PetscCall(vs.Get(sim->particles->swarm, field::v_star));
-  PetscCall(v.Get(sim->particles->swarm, field::v));
+  PetscCall(v.Get(sim->particles->swarm, fname));
   PetscCall(body.Get(sim->particles->swarm, field::body));
   for (PetscInt i = 0; i < n; i++) {
     const Body &b = sim->bodies[body[i]];
-    if (b.hold) vs[i] = v[i] = b.v0;
+    if (b.hold) v[i] = b.v0;
   }
-  PetscCall(PetscLogEventEnd(MCSPH_Hold, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode StageHoldStar(Sim sim, PetscReal)
+{
+  PetscFunctionBeginUser;
+  PetscCall(HoldField(sim, field::v_star));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode StageHoldNew(Sim sim, PetscReal)
+{
+  PetscFunctionBeginUser;
+  PetscCall(HoldField(sim, field::v));
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

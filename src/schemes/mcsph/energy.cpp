@@ -16,23 +16,24 @@ PetscErrorCode StageEnergy(Sim sim, PetscReal dt)
   const Ghosted          &gh = sim->particles->ghost; // m, v(t) and v(t - dt) of owned and ghost particles (halo.hpp)
   const auto             &m  = gh.m;
   const auto             &v = gh.v, &vp = gh.v_prev;
-  std::vector<PetscReal> &dedt    = sim->scratch.dedt;
-  std::vector<Vec2>      &vbar    = sim->scratch.acc; // free after the pressure correction
+  std::vector<PetscReal> &dedt    = sim->scratch.energy.dedt;
+  std::vector<Vec2>      &vbar    = sim->scratch.energy.vbar;
   const PairGeometry     &gn      = sim->particles->geom_n;
   const PairGeometry     &gs      = sim->scheme.predicted_geometry ? sim->particles->geom_star : sim->particles->geom_n;
   const bool              centred = sim->scheme.energy_velocity == EnergyVelocity::Centred;
 
   PetscFunctionBeginUser;
-  PetscCall(PetscLogEventBegin(MCSPH_Energy, 0, 0, 0, 0));
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   const PetscInt nx = n + sim->particles->halo.ng;
+  sim->scratch.energy.vbar.resize(nx);
+  sim->scratch.energy.dedt.resize(nx);
   PetscCall(e.Get(sim->particles->swarm, field::e));
   for (PetscInt i = 0; i < nx; i++) vbar[i] = centred ? 0.5 * (v[i] + vp[i]) : v[i];
   std::fill(dedt.begin(), dedt.begin() + nx, 0.0);
   // S/rho^2 of the deviatoric force (S and rho at t - dt) and p/rho^2 of the pressure correction, as those stages
   // left them: each work term is the work of the force that was applied.
-  const std::vector<Stress>    &A    = sim->scratch.Sr_n;
-  const std::vector<PetscReal> &pr   = sim->scratch.pr;
+  const std::vector<Stress>    &A    = sim->scratch.step.Sr_n;
+  const std::vector<PetscReal> &pr   = sim->scratch.step.pr;
   // One pair's share of the work of a pairwise force with bracket b (a_i += m_j b, a_j -= m_i b), split evenly.
   auto                          book = [&](size_t k, Vec2 b) {
     const PetscInt  i = gn.i[k], j = gn.j[k];
@@ -62,11 +63,10 @@ PetscErrorCode StageEnergy(Sim sim, PetscReal dt)
   }
   // The remedies' work when they left it to this stage (-mcsph_energy_velocity centred): with the same velocity as
   // every other force, so that the pairwise work still cancels the kinetic-energy change exactly.
-  const std::vector<Vec2> &rb = sim->scratch.remedy_b;
+  const std::vector<Vec2> &rb = sim->scratch.step.remedy_b;
   if (!rb.empty())
     for (size_t k = 0; k < gn.i.size(); k++) book(k, rb[k]);
   for (PetscInt i = 0; i < n; i++) e[i] += dt * dedt[i];
-  PetscCall(PetscLogEventEnd(MCSPH_Energy, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 } // namespace mcsph
