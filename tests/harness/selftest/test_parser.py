@@ -66,6 +66,41 @@ class ParserTest(unittest.TestCase):
         self.assertEqual((a["args"], a["output_file"], a["timeoutfactor"]), ("-common 1 -more 3", "output/plate_impact_set_a.out", 2.0))
         self.assertEqual((b["args"], b["requires"], b["output_file"]), ("-common 1 -more 3 -b 2", ["double", "cuda"], "other.out"))
 
+    def test_testset_without_suffix(self):
+        # The run files' use: a testset without a suffix keeps its tests' names and output files; nsize, filter,
+        # diff_args and output_file are inherited, a test's own filter replaces the testset's, args are appended
+        # (the testset's first), and a plain test: after a testset stands alone.
+        path = self.write("runs.test", """\
+            testset:
+              args: -strict -leaks
+              filter: grep check
+              diff_args: -j
+              output_file: output/shared.out
+              test:
+                suffix: a
+                args: -x 1
+              test:
+                suffix: b
+                nsize: {{1 2}}
+                filter: grep -e check -e case
+              test:
+                suffix: c
+                nsize: 3
+                output_file: output/own.out
+            test:
+              suffix: d
+              args: -y 2
+            """)
+        got = {i["name"]: i for i in petsc_test.expand(path)}
+        self.assertEqual(list(got), ["runs_a", "runs_b-nsize1", "runs_b-nsize2", "runs_c", "runs_d"])
+        a, b2, c, d = got["runs_a"], got["runs_b-nsize2"], got["runs_c"], got["runs_d"]
+        self.assertEqual((a["args"], a["filter"], a["diff_args"], a["nsize"], a["output_file"]),
+                         ("-strict -leaks -x 1", "grep check", "-j", 1, "output/shared.out"))
+        self.assertEqual((b2["args"], b2["filter"], b2["nsize"], b2["output_file"]),
+                         ("-strict -leaks", "grep -e check -e case", 2, "output/shared.out"))
+        self.assertEqual((c["nsize"], c["output_file"], c["filter"]), (3, "output/own.out", "grep check"))
+        self.assertEqual((d["args"], d["filter"], d["diff_args"], d["output_file"]), ("-y 2", "", "", "output/runs_d.out"))
+
     def test_plain_text_file_without_markers(self):
         path = self.write("high_velocity.test", "# a run\ntest:\n  suffix: 1\n  nsize: 4\n")
         [i] = petsc_test.expand(path)
