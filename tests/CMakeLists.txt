@@ -30,7 +30,7 @@ add_test(NAME plot_scripts COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/share/sc
 set_tests_properties(plot_scripts PROPERTIES SKIP_RETURN_CODE 77 LABELS scripts)
 
 # Bad input: a clear message and a non-zero exit, never a crash. One test per row of cli/bad_input.table
-# ("name | regex | args"; see its header), so adding a case is adding a line.
+# ("name | regex | args [| settings]"; see its header), so adding a case is adding a line.
 set(expect_error ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_error.sh)
 set(bad_input_table ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.table)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${bad_input_table})
@@ -41,35 +41,63 @@ string(REPLACE ";" "<sc>" bad_input_text "${bad_input_text}")
 string(REPLACE "[" "<lb>" bad_input_text "${bad_input_text}")
 string(REPLACE "]" "<rb>" bad_input_text "${bad_input_text}")
 string(REPLACE "\n" ";" bad_input_rows "${bad_input_text}")
-set(bad_input_tests)
+set(bad_input_tests) # the rows labelled bad_input, which the sanitizer run takes
 foreach(row IN LISTS bad_input_rows)
-  string(REPLACE "<lb>" "[" row "${row}")
-  string(REPLACE "<rb>" "]" row "${row}")
   if(row MATCHES "^[ \t]*(#|$)")
     continue()
   endif()
   if(row MATCHES "<sc>")
     message(FATAL_ERROR "${bad_input_table}: no semicolon in a row (write . in a regex): ${row}")
   endif()
-  if(NOT row MATCHES "^([A-Za-z0-9_]+) \\| (.+) \\| (.+)$")
-    message(FATAL_ERROR "${bad_input_table}: expected 'name | regex | args', got: ${row}")
+  string(REPLACE " | " ";" fields "${row}")
+  list(LENGTH fields nfields)
+  list(GET fields 0 name)
+  if(NOT (nfields EQUAL 3 OR nfields EQUAL 4) OR NOT name MATCHES "^[A-Za-z0-9_]+$")
+    message(FATAL_ERROR "${bad_input_table}: expected 'name | regex | args [| settings]', got: ${row}")
   endif()
-  set(name cli_${CMAKE_MATCH_1})
-  string(STRIP "${CMAKE_MATCH_2}" regex)
-  separate_arguments(args UNIX_COMMAND "${CMAKE_MATCH_3}")
+  set(name cli_${name})
   if(TEST ${name})
     message(FATAL_ERROR "${bad_input_table}: duplicate row ${name}")
   endif()
-  add_test(NAME ${name} COMMAND ${expect_error} "${regex}" $<TARGET_FILE:mcsph> ${args})
-  list(APPEND bad_input_tests ${name})
+  list(GET fields 1 regex)
+  list(GET fields 2 args)
+  set(settings)
+  if(nfields EQUAL 4)
+    list(GET fields 3 settings)
+  endif()
+  foreach(f regex args settings)
+    string(REPLACE "<lb>" "[" ${f} "${${f}}")
+    string(REPLACE "<rb>" "]" ${f} "${${f}}")
+    string(STRIP "${${f}}" ${f})
+  endforeach()
+  string(REPLACE "@SRCDIR@" "${CMAKE_CURRENT_SOURCE_DIR}/cli" args "${args}")
+  separate_arguments(args UNIX_COMMAND "${args}")
+  separate_arguments(settings UNIX_COMMAND "${settings}")
+  set(nsize 1)
+  set(launcher)
+  set(timeout 30)
+  set(labels cli bad_input)
+  foreach(s IN LISTS settings)
+    if(s MATCHES "^nsize=([1-9][0-9]*)$")
+      set(nsize ${CMAKE_MATCH_1})
+      set(launcher ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -n ${nsize})
+    elseif(s MATCHES "^timeout=([1-9][0-9]*)$")
+      set(timeout ${CMAKE_MATCH_1})
+    elseif(s MATCHES "^labels=([A-Za-z0-9_,]+)$")
+      string(REPLACE "," ";" labels "${CMAKE_MATCH_1}")
+    else()
+      message(FATAL_ERROR "${bad_input_table}: unknown setting '${s}' (nsize=N, timeout=S, labels=a,b) in: ${row}")
+    endif()
+  endforeach()
+  add_test(NAME ${name} COMMAND ${expect_error} "${regex}" ${launcher} $<TARGET_FILE:mcsph> ${args})
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${timeout})
+  if(nsize GREATER 1)
+    set_tests_properties(${name} PROPERTIES PROCESSORS ${nsize})
+  endif()
+  if("bad_input" IN_LIST labels)
+    list(APPEND bad_input_tests ${name})
+  endif()
 endforeach()
-set_tests_properties(${bad_input_tests} PROPERTIES LABELS "cli;bad_input" TIMEOUT 30)
-
-# Evidence that plain MCSPH is not stable at 6 km/s (README "Numerical stability"): at dL = 0.18 mm the default
-# scheme loses half its energy (measured at 4.24 us, with rho up to 12 rho0 and particles 5e-4 dx apart) and the run
-# ends diverged. If this starts passing the README is wrong; the remedy is tested in runs/hard_cases.test.
-add_test(NAME hard_high_velocity_6000_mcsph_fails COMMAND ${expect_error} "TS diverged \\(DIVERGED_STEP_REJECTED\\): (energy error .* exceeds -mcsph_stability_max_energy_error|non-finite)" $<TARGET_FILE:mcsph> -mcsph_case high_velocity -mcsph_velocity 6000 -mcsph_dx 0.18e-3 -mcsph_strict)
-set_tests_properties(hard_high_velocity_6000_mcsph_fails PROPERTIES LABELS "runs;hard" TIMEOUT 600)
 
 add_test(NAME cli_help_lists_options COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/help_lists.sh $<TARGET_FILE:mcsph>)
 set_tests_properties(cli_help_lists_options PROPERTIES LABELS cli)
@@ -79,9 +107,6 @@ set_tests_properties(output_hdf5_xdmf PROPERTIES SKIP_RETURN_CODE 77 LABELS cli)
 # A checkpoint written on 3 ranks restarts on 1, 3 and 4 ranks to the uninterrupted run's metrics.
 add_test(NAME restart_other_rank_counts COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_restart_ranks.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/restart_ranks_check)
 set_tests_properties(restart_other_rank_counts PROPERTIES LABELS cli PROCESSORS 4 TIMEOUT 180)
-# A rank region thinner than one kernel support (here 4 process rows over 3 neighbour cells) stops with a clear message.
-add_test(NAME cli_rank_region_too_thin COMMAND ${expect_error} "Rank region thinner than one kernel support: process row 0 of 4 owns 0 of the 3 neighbour cells" ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -n 4 $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_dx 0.4e-3 -mcsph_plate_impact_rows 9 -da_processors_x 1 -da_processors_y 4 -ts_max_steps 1)
-set_tests_properties(cli_rank_region_too_thin PROPERTIES LABELS cli PROCESSORS 4 TIMEOUT 60)
 # One HDF5 file written collectively on 3 ranks holds what one rank writes (read in particle-id order).
 add_test(NAME output_parallel_hdf5 COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_parallel_output.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/output_parallel_check)
 set_tests_properties(output_parallel_hdf5 PROPERTIES SKIP_RETURN_CODE 77 LABELS cli PROCESSORS 3 TIMEOUT 120)
@@ -94,17 +119,10 @@ add_test(NAME study_driver_tiny COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_
 set_tests_properties(study_driver_tiny PROPERTIES SKIP_RETURN_CODE 77 LABELS scripts TIMEOUT 300)
 
 # Scenes and the effects pipeline (README "Scenes"): a paper case written as a scene gives the same particles and
-# results as the named case; forcing off an effect the scene needs, a bad region and overlapping bodies are errors.
+# results as the named case (the scene errors are rows of cli/bad_input.table).
 add_test(NAME scene_high_velocity_same_as_case COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/same_metrics.py $<TARGET_FILE:mcsph> particles,steps,energy_error_rel,momentum_error_rel,min_pair_distance_rel,max_density_ratio,low_neighbour_fraction_max
   -mcsph_case high_velocity -mcsph_dx 0.4e-3 -ts_max_time 0.5e-6 -- -options_file ${CMAKE_SOURCE_DIR}/options/scenes/high_velocity_as_scene.opts -mcsph_projectile_dx 0.4e-3 -mcsph_target_dx 0.4e-3 -mcsph_scene_end_time 0.5e-6)
-set(scene_sod -options_file ${CMAKE_SOURCE_DIR}/options/scenes/sod.opts)
-add_test(NAME cli_effect_off_needed COMMAND ${expect_error} "-mcsph_effect_energy off: the scene needs it \\(bodies: left, right, wall_left, wall_right\\); their EOS depends on e" $<TARGET_FILE:mcsph> ${scene_sod} -mcsph_effect_energy off)
-add_test(NAME cli_effect_strength_off_needed COMMAND ${expect_error} "-mcsph_effect_strength off: the scene needs it \\(bodies: projectile, target\\); make those bodies fluids" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_effect_strength off)
-add_test(NAME cli_scene_bad_shape COMMAND ${expect_error} "-mcsph_left_shape 'rectangle 0 1 0': rectangle needs 4 numbers" $<TARGET_FILE:mcsph> ${scene_sod} -mcsph_left_shape "rectangle 0 1 0")
-add_test(NAME cli_scene_overlap COMMAND ${expect_error} "Scene bodies left and right overlap" $<TARGET_FILE:mcsph> ${scene_sod} -mcsph_left_shape "rectangle -0.5 0.1 0 0.05")
-add_test(NAME cli_scene_no_bodies COMMAND ${expect_error} "-mcsph_case scene needs -mcsph_scene_bodies" $<TARGET_FILE:mcsph> -mcsph_case scene)
-add_test(NAME cli_unknown_eos COMMAND ${expect_error} "Unknown option nope for -mcsph_target_eos. Available options: mie_gruneisen linear ideal_gas" $<TARGET_FILE:mcsph> -mcsph_case plate_impact -mcsph_target_eos nope)
-set_tests_properties(scene_high_velocity_same_as_case cli_effect_off_needed cli_effect_strength_off_needed cli_scene_bad_shape cli_scene_overlap cli_scene_no_bodies cli_unknown_eos PROPERTIES LABELS cli TIMEOUT 120)
+set_tests_properties(scene_high_velocity_same_as_case PROPERTIES LABELS cli TIMEOUT 120)
 
 # Checkpoint and restart: bit-identical continuation, SIGINT/SIGTERM, a killed run, bad restart files
 # (tests/cli/check_restart.py says what each mode checks and why).
@@ -114,7 +132,7 @@ foreach(mode identical signal killed bad)
 endforeach()
 
 # The sanitizer run (share/bootstrap.sh test builds a second tree with -DMCSPH_SANITIZE=ON and runs ctest -L sanitize
-# there): the unit tests, two short end-to-end runs (plain MCSPH and the remedies) and the bad-input table, which
-# exercises the error paths.
+# there): the unit tests, two short end-to-end runs (plain MCSPH and the remedies) and the bad-input table's rows
+# labelled bad_input, which exercise the error paths.
 add_custom_target(mcsph_sanitize_targets DEPENDS mcsph ${unit_targets})
 set_property(TEST ${unit_tests} high_velocity_coarse hard_cases_remedy_coarse_1us ${bad_input_tests} APPEND PROPERTY LABELS sanitize)
