@@ -17,11 +17,14 @@ if(MCSPH_RUN_TESTS)
   mcsph_add_petsc_tests(EXE mcsph FILES ${MCSPH_RUN_TESTS} LABELS runs TIMEOUT 600)
 endif()
 
-# Full-resolution hard cases (README "Numerical stability"): minutes each, so registered only on request:
-#   cmake -DMCSPH_PERF_TESTS=ON <build> && ctest -L perf     (one at a time on a shared machine: -j1)
-option(MCSPH_PERF_TESTS "Register the full-resolution hard-case runs (label perf)" OFF)
+# Long accuracy runs: the full-resolution hard cases (README "Numerical stability"), minutes each, checked against
+# bounds like the suite's runs. Registered only on request, label accuracy (and perf, the label the README names):
+#   cmake -DMCSPH_PERF_TESTS=ON <build> && ctest -L accuracy     (one at a time on a shared machine: -j1)
+# They are not the rate-reporting benchmarks: tests/perf/bench_*.sh measure and report, never fail on a time, and
+# are run by hand, not by CTest.
+option(MCSPH_PERF_TESTS "Register the long accuracy runs, the full-resolution hard cases (label accuracy)" OFF)
 if(MCSPH_PERF_TESTS)
-  mcsph_add_petsc_tests(EXE mcsph FILES perf/hard_cases_full.test LABELS perf TIMEOUT 3600)
+  mcsph_add_petsc_tests(EXE mcsph FILES perf/hard_cases_full.test LABELS accuracy perf TIMEOUT 3600)
 endif()
 
 add_subdirectory(harness/selftest)
