@@ -168,11 +168,17 @@ struct _p_Sim {
   Metrics               *metrics    = nullptr;
   Monitors              *monitors   = nullptr;
   Checkpoint            *checkpoint = nullptr;
-  std::vector<Vec2>      gauges; // current (Lagrangian) gauge positions
+  std::vector<Vec2>      gauge_points; // the case's gauge points at the start (the gauge monitor moves its own copies)
   std::vector<PetscReal> gauge_depth;
+  // The step's health check (TSStep of ts_mcsph.cpp): every `interval` steps the energy error (E - E0)/E0 is taken,
+  // and a run past max_energy_error (0: never) ends diverged at its next step, as a non-finite value ends it.
+  struct {
+    PetscInt  interval         = 10;  // -mcsph_stability_interval (also the stability monitor's)
+    PetscReal max_energy_error = 0.5; // -mcsph_stability_max_energy_error
+  } check;
   PetscBool              strict             = PETSC_FALSE;
   PetscBool              view_pipeline_only = PETSC_FALSE; // -mcsph_view_pipeline: set up, print, stop
-  char                   diverged_msg[1024] = {0};
+  char                   diverged_msg[1024] = {0}; // why the run diverged (the step's checks write it)
 };
 typedef _p_Sim *Sim;
 

@@ -82,8 +82,12 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   PetscCall(PetscOptionsBool("-mcsph_plane_strain_szz", "Track S_zz (plane strain); false is the paper's 2D J2 without S_zz", "SimSetFromOptions", sim->scheme.keep_szz, &sim->scheme.keep_szz, NULL));
   PetscCall(PetscOptionsRealArray("-mcsph_gravity", "Body force g (gx,gy) in m/s^2 (Eq. 22)", "SimSetFromOptions", g, &ng, NULL));
   PetscCall(PetscOptionsBool("-mcsph_view_pipeline", "Print the pipeline the scene calls for (effects, stages, fields, bodies) and stop before the run", "SimSetFromOptions", sim->view_pipeline_only, &sim->view_pipeline_only, NULL));
+  PetscCall(PetscOptionsInt("-mcsph_stability_interval", "Steps between stability evaluations: the energy check of the step and the stability monitor (its extremes go to the metrics)", "SimSetFromOptions", sim->check.interval, &sim->check.interval, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_stability_max_energy_error", "End the run (diverged) when |energy error| exceeds this at a stability evaluation (0: never)", "SimSetFromOptions", sim->check.max_energy_error, &sim->check.max_energy_error, NULL));
   PetscCall(PetscOptionsBool("-mcsph_strict", "Error on any option nobody used (tests pass it)", "SimSetFromOptions", sim->strict, &sim->strict, NULL));
   PetscOptionsEnd();
+  PetscCheck(sim->check.interval > 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_stability_interval must be positive");
+  PetscCheck(sim->check.max_energy_error >= 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_stability_max_energy_error must be non-negative, got %g", (double)sim->check.max_energy_error);
   PetscCheck(sim->scheme.hdx >= 1.0 && sim->scheme.hdx <= 2.5, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_hdx must lie in [1, 2.5], got %g", (double)sim->scheme.hdx);
   PetscCheck(sim->scheme.cfl > 0.0 && sim->scheme.cfl <= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_cfl must lie in (0, 1], got %g", (double)sim->scheme.cfl);
   PetscCheck(sim->scheme.skin >= 0.0 && sim->scheme.skin <= 2.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_skin must lie in [0, 2], got %g", (double)sim->scheme.skin);
@@ -200,7 +204,7 @@ PetscErrorCode SimSetUp(Sim sim)
   sim->bodies      = scene.bodies;
   sim->t_end       = scene.t_end;
   sim->t_contact   = scene.t_contact;
-  sim->gauges      = scene.gauges;
+  sim->gauge_points = scene.gauges;
   sim->gauge_depth = scene.gauge_depth;
   PetscCall(PipelineSetUp(sim));
   for (size_t b = 0; b < scene.bodies.size(); b++) {

@@ -14,14 +14,14 @@
 namespace mcsph {
 struct Monitors {
   AsciiOutput     cons, gauges, stability, metrics; // FILE.tmp until closed (io.hpp)
-  PetscInt        interval = 1, stability_interval = 10, full_neighbours = 0;
-  PetscReal       low_fraction     = 0.25;                 // -mcsph_stability_neighbour_fraction
-  PetscReal       max_energy_error = 0.5;                  // -mcsph_stability_max_energy_error
+  PetscInt        interval = 1, full_neighbours = 0;
+  PetscReal       low_fraction = 0.25; // -mcsph_stability_neighbour_fraction
   StabilitySample worst            = StabilityWorstInit(); // extremes over the run
   SwarmWriter    *writer           = nullptr;
   PetscReal       t_prev           = 0.0;
   PetscLogDouble  seconds = 0.0, cpu_seconds = 0.0; // wall and CPU time spent in the monitors and output during the solve
   PetscBool       have_prev = PETSC_FALSE;          // t_prev holds the last observed time (the gauges move from it)
+  std::vector<Vec2> gauge_x;                        // the gauges' current (Lagrangian) positions
 };
 
 PetscLogDouble CPUSeconds()
@@ -53,25 +53,19 @@ static PetscErrorCode MonitorDriver(TS ts, PetscInt step, PetscReal t, Vec, void
     if (mon->gauges.need_header) PetscCall(PetscViewerASCIIPrintf(mon->gauges.viewer, "# t_us gauge x0_mm p_GPa rho_kg_m3 vx_m_s sigma_xx_GPa\n"));
     mon->gauges.need_header = PETSC_FALSE;
     const PetscReal dt      = mon->have_prev ? t - mon->t_prev : 0.0;
-    for (size_t g = 0; g < sim->gauges.size(); g++) {
+    for (size_t g = 0; g < mon->gauge_x.size(); g++) {
       PointSample s;
-      PetscCall(SampleAtPoint(sim, sim->gauges[g], 1, &s));
+      PetscCall(SampleAtPoint(sim, mon->gauge_x[g], 1, &s));
       // Lagrangian gauges: each moves with the interpolated velocity, as a material point.
-      sim->gauges[g] = sim->gauges[g] + dt * Vec2{s.vx, s.vy};
+      mon->gauge_x[g] = mon->gauge_x[g] + dt * Vec2{s.vx, s.vy};
       if (sample)
         PetscCall(PetscViewerASCIIPrintf(mon->gauges.viewer, "%12.6f %d %9.4f %.6e %.6e %.6e %.6e\n", (double)(t * 1e6), (int)g + 1, (double)(sim->gauge_depth[g] * 1e3), (double)(s.p * 1e-9), (double)s.rho, (double)s.vx, (double)(s.sxx * 1e-9)));
     }
   }
-  if (step % mon->stability_interval == 0) {
+  if (step % sim->check.interval == 0) {
     StabilitySample st;
     PetscCall(StabilityEvaluate(sim, mon->low_fraction, &mon->full_neighbours, &st));
     StabilityAccumulate(mon->worst, st);
-    // A run that has lost half its energy is no longer a simulation (the step can shrink towards zero there
-    // instead of producing a non-finite value): end it with a diverged reason, as for a non-finite value.
-    if (mon->max_energy_error > 0.0 && std::isfinite(st.energy_error_rel) && std::abs(st.energy_error_rel) > mon->max_energy_error) {
-      PetscCall(PetscSNPrintf(sim->diverged_msg, sizeof(sim->diverged_msg), "energy error %g exceeds -mcsph_stability_max_energy_error %g at step %" PetscInt_FMT ", t = %g s (smallest pair distance %g dx, max rho/rho0 %g)", (double)st.energy_error_rel,
-                              (double)mon->max_energy_error, step, (double)t, (double)st.min_pair_distance_rel, (double)st.max_density_ratio));
-    }
     if (mon->stability.viewer) {
       if (mon->stability.need_header) PetscCall(PetscViewerASCIIPrintf(mon->stability.viewer, "# step t_us min_pair_distance_rel low_neighbour_fraction max_density_ratio energy_error_rel escaped overshoot_rel\n"));
       mon->stability.need_header = PETSC_FALSE;
@@ -107,9 +101,7 @@ PetscErrorCode MonitorsSetFromOptions(Sim sim, TS ts)
   PetscCall(PetscOptionsString("-mcsph_monitor_conservation", "Mass, momentum and energies over time [ascii[:FILE]]", "MonitorsSetFromOptions", "", spec[0], sizeof(spec[0]), &tset[0]));
   PetscCall(PetscOptionsString("-mcsph_metrics_view", "Metrics as 'name value' lines [ascii[:FILE]]", "MetricsFinish", "", spec[1], sizeof(spec[1]), &tset[1]));
   PetscCall(PetscOptionsString("-mcsph_monitor_stability", "Stability diagnostics: smallest pair distance / dx, low-neighbour fraction, max rho/rho0, energy error, escaped particles [ascii[:FILE]]", "MonitorsSetFromOptions", "", spec[2], sizeof(spec[2]), &tset[2]));
-  PetscCall(PetscOptionsInt("-mcsph_stability_interval", "Steps between stability evaluations (their extremes go to the metrics)", "MonitorsSetFromOptions", mon->stability_interval, &mon->stability_interval, NULL));
   PetscCall(PetscOptionsString("-mcsph_monitor_gauges", "Gauge histories of p, rho, v_x, sigma_xx (low_velocity) [ascii[:FILE]]", "MonitorsSetFromOptions", "", spec[3], sizeof(spec[3]), &tset[3]));
-  PetscCall(PetscOptionsReal("-mcsph_stability_max_energy_error", "End the run (diverged) when |energy error| exceeds this at a stability evaluation (0: never)", "MonitorsSetFromOptions", mon->max_energy_error, &mon->max_energy_error, NULL));
   PetscCall(PetscOptionsReal("-mcsph_stability_neighbour_fraction", "A particle with fewer neighbours than this fraction of a full interior neighbourhood counts as fractured", "MonitorsSetFromOptions", mon->low_fraction, &mon->low_fraction, NULL));
   PetscCall(PetscOptionsInt("-mcsph_monitor_interval", "Steps between rows of the conservation and gauge tables", "MonitorsSetFromOptions", mon->interval, &mon->interval, NULL));
   PetscCall(PetscOptionsString("-mcsph_view_swarm", "Particle output hdf5:FILE (all fields, XDMF beside it)", "MonitorsSetFromOptions", path, path, sizeof(path), &set));
@@ -117,10 +109,9 @@ PetscErrorCode MonitorsSetFromOptions(Sim sim, TS ts)
 
   PetscCall(PetscOptionsString("-mcsph_metrics_expect", "File of 'name low high' bounds: print a yes/no check line for each", "MetricsFinish", "", path2, sizeof(path2), NULL));
   PetscOptionsEnd();
-  PetscCheck(!tset[3] || !sim->gauges.empty(), sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_monitor_gauges: case %s defines no gauge points (low_velocity does)", sim->case_name.c_str());
+  mon->gauge_x = sim->gauge_points;
+  PetscCheck(!tset[3] || !mon->gauge_x.empty(), sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_monitor_gauges: case %s defines no gauge points (low_velocity does)", sim->case_name.c_str());
   PetscCheck(mon->interval > 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_monitor_interval must be positive");
-  PetscCheck(mon->stability_interval > 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_stability_interval must be positive");
-  PetscCheck(mon->max_energy_error >= 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_stability_max_energy_error must be non-negative, got %g", (double)mon->max_energy_error);
   PetscCheck(mon->low_fraction > 0.0 && mon->low_fraction < 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_stability_neighbour_fraction must lie in (0, 1), got %g", (double)mon->low_fraction);
   PetscCheck(view_interval >= 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_view_interval must be non-negative");
   // Every ASCII output goes through FILE.tmp (io.hpp); a restarted run's tables continue those of the run it
@@ -236,13 +227,13 @@ PetscErrorCode MonitorsSaveState(Sim sim, StateList &out)
   out.push_back({"full_neighbours", {(PetscReal)mon->full_neighbours}});
   // The options that shape the stability extremes above: a restart must evaluate them the same way.
   out.push_back({
-    "stability_options", {(PetscReal)mon->stability_interval, mon->low_fraction, mon->max_energy_error}
+    "stability_options", {(PetscReal)sim->check.interval, mon->low_fraction, sim->check.max_energy_error}
   });
   out.push_back({
     "t_prev", {mon->have_prev ? 1.0 : 0.0, mon->t_prev}
   });
   std::vector<PetscReal> g;
-  for (const Vec2 &x : sim->gauges) {
+  for (const Vec2 &x : mon->gauge_x) {
     g.push_back(x.x);
     g.push_back(x.y);
   }
@@ -261,13 +252,13 @@ PetscErrorCode MonitorsLoadState(Sim sim, const StateList &in)
   PetscCall(StateGet(sim->comm, in, "full_neighbours", 1, a));
   mon->full_neighbours = (PetscInt)a[0];
   PetscCall(StateGet(sim->comm, in, "stability_options", 3, a));
-  PetscCheck(a[0] == (PetscReal)mon->stability_interval && a[1] == mon->low_fraction && a[2] == mon->max_energy_error, sim->comm, PETSC_ERR_FILE_UNEXPECTED, "The restart file was written with -mcsph_stability_interval %d -mcsph_stability_neighbour_fraction %g -mcsph_stability_max_energy_error %g, this run has %" PetscInt_FMT " %g %g; a restart must use the options of the run it continues", (int)a[0], (double)a[1], (double)a[2],
-             mon->stability_interval, (double)mon->low_fraction, (double)mon->max_energy_error);
+  PetscCheck(a[0] == (PetscReal)sim->check.interval && a[1] == mon->low_fraction && a[2] == sim->check.max_energy_error, sim->comm, PETSC_ERR_FILE_UNEXPECTED, "The restart file was written with -mcsph_stability_interval %d -mcsph_stability_neighbour_fraction %g -mcsph_stability_max_energy_error %g, this run has %" PetscInt_FMT " %g %g; a restart must use the options of the run it continues", (int)a[0], (double)a[1], (double)a[2],
+             sim->check.interval, (double)mon->low_fraction, (double)sim->check.max_energy_error);
   PetscCall(StateGet(sim->comm, in, "t_prev", 2, a));
   mon->have_prev = a[0] != 0.0 ? PETSC_TRUE : PETSC_FALSE;
   mon->t_prev    = a[1];
-  PetscCall(StateGet(sim->comm, in, "gauges", 2 * (PetscInt)sim->gauges.size(), a));
-  for (size_t g = 0; g < sim->gauges.size(); g++) sim->gauges[g] = {a[2 * g], a[2 * g + 1]};
+  PetscCall(StateGet(sim->comm, in, "gauges", 2 * (PetscInt)mon->gauge_x.size(), a));
+  for (size_t g = 0; g < mon->gauge_x.size(); g++) mon->gauge_x[g] = {a[2 * g], a[2 * g + 1]};
   PetscCall(sim->metrics->Load(sim->comm, in));
   PetscFunctionReturn(0);
 }

@@ -4,8 +4,30 @@
 // The private TS header is used here only, to set ptime and time_step as every TS implementation does.
 #include <petsc/private/tsimpl.h>
 #include "mcsph/ts_mcsph.hpp"
+#include "mcsph/monitor.hpp"
 
 namespace mcsph {
+// Every sim->check.interval steps: a run that has lost (or gained) more than the bound on its energy is no longer a
+// simulation (the step can shrink towards zero there instead of producing a non-finite value). The message names the
+// state; the run then ends at its next step.
+static PetscErrorCode EnergyCheck(Sim sim, PetscInt step, PetscReal t)
+{
+  Totals tot;
+
+  PetscFunctionBeginUser;
+  if (!(sim->check.max_energy_error > 0.0) || step % sim->check.interval) PetscFunctionReturn(0);
+  PetscCall(SimComputeTotals(sim, &tot));
+  const PetscReal err = sim->E0 != 0.0 ? (tot.total - sim->E0) / sim->E0 : NAN;
+  if (std::isfinite(err) && std::abs(err) > sim->check.max_energy_error) {
+    StabilitySample st;
+    PetscInt        full = 0;
+    PetscCall(StabilityEvaluate(sim, 0.25, &full, &st)); // for the message only: its pair distance and density ratio
+    PetscCall(PetscSNPrintf(sim->diverged_msg, sizeof(sim->diverged_msg), "energy error %g exceeds -mcsph_stability_max_energy_error %g at step %" PetscInt_FMT ", t = %g s (smallest pair distance %g dx, max rho/rho0 %g)", (double)err, (double)sim->check.max_energy_error, step,
+                            (double)t, (double)st.min_pair_distance_rel, (double)st.max_density_ratio));
+  }
+  PetscFunctionReturn(0);
+}
+
 static PetscErrorCode TSStep_MCSPH(TS ts)
 {
   Sim       sim;
@@ -14,6 +36,12 @@ static PetscErrorCode TSStep_MCSPH(TS ts)
 
   PetscFunctionBeginUser;
   PetscCall(TSGetApplicationContext(ts, &sim));
+  // The last step's energy check found the run diverged: end the solve before this step, as for a non-finite value
+  // (the state stays that of the last completed step).
+  if (sim->diverged_msg[0]) {
+    ts->reason = TS_DIVERGED_STEP_REJECTED;
+    PetscFunctionReturn(0);
+  }
   if (sim->adaptive) PetscCall(SimComputeStableStep(sim, &dt));
   if (ts->exact_final_time == TS_EXACTFINALTIME_MATCHSTEP && ts->ptime + dt > ts->max_time) dt = ts->max_time - ts->ptime;
   PetscCheck(dt > 0.0 && std::isfinite(dt), sim->comm, PETSC_ERR_PLIB, "Non-positive step %g at t = %g", (double)dt, (double)ts->ptime);
@@ -24,6 +52,7 @@ static PetscErrorCode TSStep_MCSPH(TS ts)
     PetscFunctionReturn(0);
   }
   ts->ptime += dt;
+  PetscCall(EnergyCheck(sim, ts->steps + 1, ts->ptime));
   PetscFunctionReturn(0);
 }
 

@@ -59,11 +59,6 @@ PetscErrorCode ConventionalStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *o
   PetscMPIInt size;
 
   PetscFunctionBeginUser;
-  // A monitor that found the run diverged (the energy stop) leaves its message here: end the solve, as SimStep does.
-  if (sim->diverged_msg[0]) {
-    *ok = PETSC_FALSE;
-    PetscFunctionReturn(0);
-  }
   PetscCallMPI(MPI_Comm_size(sim->comm, &size));
   PetscCheck(size == 1, sim->comm, PETSC_ERR_SUP, "-mcsph_scheme conventional runs on one rank: its stages do not read the particle halo yet (got %d ranks)", (int)size);
   PetscCall(ParticlesUpdateNeighbours(sim->particles)); // migration and rebuild when the list is stale: indices may change here

@@ -19,12 +19,6 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
   Ghosted           &g  = sim->particles->ghost;
 
   PetscFunctionBeginUser;
-  // A monitor that found the run diverged (the stability bound on the energy error) leaves its message here: end the
-  // solve as for a non-finite value, before the step (TSSolve resets a reason set from a monitor).
-  if (sim->diverged_msg[0]) {
-    *ok = PETSC_FALSE;
-    PetscFunctionReturn(0);
-  }
   PetscCall(ParticlesUpdateNeighbours(sim->particles));
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   st.xstart.resize(n);
