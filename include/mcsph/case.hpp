@@ -29,9 +29,12 @@ struct Scene {
   PetscReal                  cantilever_root = 0.0, cantilever_length = 0.0; // velocity_profile cantilever
 };
 
+// The cases are one table in src/cases/registry.cpp ({name, create function, description}): adding a case is a row.
 typedef PetscErrorCode (*CaseCreateFn)(Sim, Scene *);
 PetscErrorCode CaseRegisterAll();
+// Builds the scene of the named case; an unknown name is an error listing the valid names.
 PetscErrorCode CaseCreate(Sim sim, const char name[], Scene *scene);
+// The -help text of -mcsph_case: every registered case with its one-line description.
 PetscErrorCode CaseListNames(std::string *names);
 
 // Helpers for case files: lattice fills of simple shapes and the body options every case shares.

@@ -15,8 +15,18 @@ enum class StrengthModel {
   Elastic        = 1,
   ElasticPlastic = 2
 };
-extern const char *const EOSTypeNames[];       // mie_gruneisen, linear, ideal_gas (PETSc EList order)
-extern const char *const StrengthModelNames[]; // none, elastic, elastic_plastic
+// The registered names (registry.hpp) of an EOS type and a strength model, "?" for one no registered setter gives.
+const char *EOSTypeName(eos::Type type);
+const char *StrengthModelName(StrengthModel model);
+// The same indexed by enum value, EOSTypeNames[(int)type], for the code that still indexes the former name arrays.
+struct EOSTypeNameTable {
+  const char *operator[](int type) const { return EOSTypeName((eos::Type)type); }
+};
+struct StrengthModelNameTable {
+  const char *operator[](int model) const { return StrengthModelName((StrengthModel)model); }
+};
+inline constexpr EOSTypeNameTable       EOSTypeNames{};
+inline constexpr StrengthModelNameTable StrengthModelNames{};
 
 struct Material {
   std::string   name;
@@ -45,7 +55,8 @@ struct Material {
 PetscErrorCode MaterialTableLoad(MPI_Comm comm, const char path[], std::vector<Material> &table);
 // Finds a material by name; an unknown name is an error listing the valid names.
 PetscErrorCode MaterialTableFind(const std::vector<Material> &table, const char name[], Material &m);
-// Reads -<prefix>eos, rho0, c0, s, gamma, gas_gamma, strength, mu, Y0 overrides and validates the result.
+// Reads -<prefix>eos, rho0, c0, s, gamma, gas_gamma, strength, mu, Y0 overrides and validates the result. The EOS
+// and strength model are names of their registries (registry.hpp).
 PetscErrorCode MaterialSetFromOptions(PetscOptionItems *PetscOptionsObject, const char prefix[], Material &m);
 // Checks the constants the material's EOS and strength model need (positive density, sound speed ...) and derives
 // the Mie-Grueneisen coefficients. where starts every message: an option prefix (-mcsph_target_) or "file:line (name): ".

@@ -8,8 +8,19 @@ PetscErrorCode CaseCreate_HighVelocity(Sim, Scene *);
 PetscErrorCode CaseCreate_PlateImpact(Sim, Scene *);
 PetscErrorCode CaseCreate_Scene(Sim, Scene *);
 
-static PetscFunctionList CaseList    = nullptr;
-static const char *const CaseNames[] = {"low_velocity", "high_velocity", "plate_impact", "scene"};
+// The cases: each name written once, here; the PetscFunctionList and the -help listing come from this table.
+static const struct {
+  const char  *name;
+  CaseCreateFn create;
+  const char  *description;
+} CaseTable[] = {
+  {"low_velocity",  CaseCreate_LowVelocity,  "paper 7.1: aluminium projectile onto a target at 400 m/s, five gauges"},
+  {"high_velocity", CaseCreate_HighVelocity, "paper 7.2: aluminium disc onto a 2 mm plate at 3.1 km/s"              },
+  {"plate_impact",  CaseCreate_PlateImpact,  "planar symmetric impact, periodic across: 1D Rankine-Hugoniot checks" },
+  {"scene",         CaseCreate_Scene,        "bodies from options: -mcsph_scene_bodies, options/scenes/"            },
+};
+
+static PetscFunctionList CaseList = nullptr;
 
 static PetscErrorCode CaseFinalizePackage()
 {
@@ -23,11 +34,16 @@ PetscErrorCode CaseRegisterAll()
   PetscFunctionBeginUser;
   if (CaseList) PetscFunctionReturn(0);
   PetscCall(PetscRegisterFinalize(CaseFinalizePackage)); // the list goes with PetscFinalize, as PETSc's own do
-  PetscCall(PetscFunctionListAdd(&CaseList, CaseNames[0], CaseCreate_LowVelocity));
-  PetscCall(PetscFunctionListAdd(&CaseList, CaseNames[1], CaseCreate_HighVelocity));
-  PetscCall(PetscFunctionListAdd(&CaseList, CaseNames[2], CaseCreate_PlateImpact));
-  PetscCall(PetscFunctionListAdd(&CaseList, CaseNames[3], CaseCreate_Scene));
+  for (const auto &c : CaseTable) PetscCall(PetscFunctionListAdd(&CaseList, c.name, c.create));
   PetscFunctionReturn(0);
+}
+
+// The registered names, ", "-separated.
+static std::string CaseNames()
+{
+  std::string names;
+  for (const auto &c : CaseTable) names += std::string(names.empty() ? "" : ", ") + c.name;
+  return names;
 }
 
 PetscErrorCode CaseListNames(std::string *names)
@@ -35,7 +51,7 @@ PetscErrorCode CaseListNames(std::string *names)
   PetscFunctionBeginUser;
   PetscCall(CaseRegisterAll());
   names->clear();
-  for (const char *n : CaseNames) *names += std::string(names->empty() ? "" : ", ") + n;
+  for (const auto &c : CaseTable) *names += std::string(names->empty() ? "Case: " : "; ") + c.name + " (" + c.description + ")";
   PetscFunctionReturn(0);
 }
 
@@ -46,11 +62,7 @@ PetscErrorCode CaseCreate(Sim sim, const char name[], Scene *scene)
   PetscFunctionBeginUser;
   PetscCall(CaseRegisterAll());
   PetscCall(PetscFunctionListFind(CaseList, name, &create));
-  if (!create) {
-    std::string names;
-    PetscCall(CaseListNames(&names));
-    SETERRQ(sim->comm, PETSC_ERR_ARG_UNKNOWN_TYPE, "Unknown case '%s' for -mcsph_case; valid cases: %s", name, names.c_str());
-  }
+  PetscCheck(create, sim->comm, PETSC_ERR_ARG_UNKNOWN_TYPE, "Unknown case '%s' for -mcsph_case; valid cases: %s", name, CaseNames().c_str());
   PetscCall((*create)(sim, scene));
   PetscCheck(scene->bodies.size() == scene->particles.size() && !scene->bodies.empty(), sim->comm, PETSC_ERR_PLIB, "Case %s built an inconsistent scene", name);
   for (size_t b = 0; b < scene->bodies.size(); b++) PetscCheck(!scene->particles[b].x.empty(), sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "Body %s of case %s has no particles: check its dimensions against -mcsph_dx", scene->bodies[b].name.c_str(), name);

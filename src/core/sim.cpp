@@ -7,11 +7,10 @@
 #include "mcsph/sim.hpp"
 #include "mcsph/swarm.hpp"
 #include "mcsph/monitor.hpp"
+#include "mcsph/registry.hpp"
 #include "mcsph/kernels/cubic_spline.hpp"
 
 namespace mcsph {
-static const char *const LimiterTypes[]            = {"radial_return", "paper_eq34", "Limiter", "MCSPH_LIMITER_", NULL};
-static const char *const KernelTypes[]             = {"cubic_spline", "wendland_c2", "KernelType", "MCSPH_KERNEL_", NULL};
 static const char *const GruneisenForms[]          = {"gamma_rho_constant", "paper_eq30", "GruneisenForm", "MCSPH_GRUNEISEN_", NULL};
 static const char *const SchemeTypes[]             = {"mcsph", "conventional", "SchemeType", "MCSPH_SCHEME_", NULL};
 static const char *const EnergyVelocityTypes[]     = {"new", "centred", "EnergyVelocity", "MCSPH_ENERGY_VELOCITY_", NULL};
@@ -46,13 +45,18 @@ PetscErrorCode SimSetFromOptions(Sim sim)
 {
   char        casename[64] = "high_velocity", matfile[PETSC_MAX_PATH_LEN];
   std::string cases;
-  PetscInt kt = 0, gf = 0, lim = (PetscInt)sim->scheme.limiter, ev = (PetscInt)sim->scheme.energy_velocity, jv = (PetscInt)sim->scheme.jaumann_velocity, du = (PetscInt)sim->scheme.density_update, gc = (PetscInt)sim->scheme.gradient_correction, ng = 2;
-  PetscInt  st   = (PetscInt)sim->scheme.type;
-  PetscReal g[2] = {0.0, 0.0};
-  PetscBool evset, duset, gcset, avset[5];
+  PetscInt    gf = 0, ev = (PetscInt)sim->scheme.energy_velocity, jv = (PetscInt)sim->scheme.jaumann_velocity, du = (PetscInt)sim->scheme.density_update, gc = (PetscInt)sim->scheme.gradient_correction, ng = 2;
+  PetscInt    st   = (PetscInt)sim->scheme.type;
+  PetscReal   g[2] = {0.0, 0.0};
+  PetscBool   evset, duset, gcset, avset[5];
+
+  const LimiterRegistry *limiters;
+  const KernelRegistry  *kernels;
 
   PetscFunctionBeginUser;
   PetscCall(CaseListNames(&cases));
+  PetscCall(LimiterGetRegistry(&limiters));
+  PetscCall(KernelGetRegistry(&kernels));
   PetscCall(PetscSNPrintf(matfile, sizeof(matfile), "%s/materials.dat", MCSPH_SHARE_DIR));
   PetscOptionsBegin(sim->comm, NULL, "MCSPH: modified compressible SPH for elastic-plastic impact", "mcsph");
   PetscCall(PetscOptionsString("-mcsph_case", cases.c_str(), "SimSetFromOptions", casename, casename, sizeof(casename), NULL));
@@ -71,8 +75,8 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   PetscCall(PetscOptionsReal("-mcsph_artificial_stress_n", "Artificial stress: exponent n of the artificial-stress weight (W/W(dp))^n", "SimSetFromOptions", sim->scheme.art_stress_n, &sim->scheme.art_stress_n, NULL));
   PetscCall(PetscOptionsReal("-mcsph_xsph", "Conventional scheme: XSPH epsilon (0 off; 0.5 usual)", "SimSetFromOptions", sim->scheme.xsph_eps, &sim->scheme.xsph_eps, &avset[4]));
   PetscCall(PetscOptionsReal("-mcsph_skin", "Pair-list skin in units of the largest h", "SimSetFromOptions", sim->scheme.skin, &sim->scheme.skin, NULL));
-  PetscCall(PetscOptionsEList("-mcsph_yield_limiter", "von Mises limiter: radial_return f = min(Y0/sqrt(3 J2), 1) or paper_eq34 f = min(Y0^2/(3 J2), 1)", "SimSetFromOptions", LimiterTypes, 2, LimiterTypes[lim], &lim, NULL));
-  PetscCall(PetscOptionsEList("-mcsph_kernel", "SPH kernel: cubic_spline (paper Eq. 6) or wendland_c2 (no pairing instability)", "SimSetFromOptions", KernelTypes, 2, KernelTypes[kt], &kt, NULL));
+  PetscCall(limiters->Options(PetscOptionsObject, "-mcsph_yield_limiter", limiters->Help("von Mises limiter").c_str(), "SimSetFromOptions", &sim->scheme.limiter));
+  PetscCall(kernels->Options(PetscOptionsObject, "-mcsph_kernel", kernels->Help("SPH kernel").c_str(), "SimSetFromOptions", &sim->scheme.kernel));
   PetscCall(PetscOptionsEList("-mcsph_eos_gruneisen", "Grueneisen term of the Mie-Grueneisen EOS: gamma_rho_constant (Gamma rho = Gamma0 rho0) or paper_eq30 (Gamma constant, as printed)", "SimSetFromOptions", GruneisenForms, 2, GruneisenForms[gf], &gf, NULL));
   PetscCall(PetscOptionsEList("-mcsph_energy_velocity", "Velocity in the energy equation: new v(t) (paper) or centred (v(t) + v(t - dt))/2", "SimSetFromOptions", EnergyVelocityTypes, 2, EnergyVelocityTypes[ev], &ev, &evset));
   PetscCall(PetscOptionsEList("-mcsph_jaumann_velocity", "Velocity of the strain rate in the Jaumann update: star v** (as continuity; stable) or new v(t) (paper's order)", "SimSetFromOptions", JaumannVelocityTypes, 2, JaumannVelocityTypes[jv], &jv, NULL));
@@ -103,8 +107,6 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   PetscCheck(sim->scheme.type == SchemeType::MCSPH || !duset, sim->comm, PETSC_ERR_ARG_INCOMP, "-mcsph_density_update belongs to -mcsph_scheme mcsph (the conventional scheme integrates the continuity equation with its own stages)");
   PetscCheck(sim->scheme.type == SchemeType::MCSPH || !(gcset && gc != (PetscInt)GradientCorrection::None), sim->comm, PETSC_ERR_ARG_INCOMP, "-mcsph_gradient_correction linear belongs to -mcsph_scheme mcsph (the conventional scheme's stages use the plain kernel gradient)");
   PetscCheck(sim->scheme.type == SchemeType::MCSPH || !evset, sim->comm, PETSC_ERR_ARG_INCOMP, "-mcsph_energy_velocity belongs to -mcsph_scheme mcsph (the conventional scheme integrates Eq. 16 with its own stages)");
-  sim->scheme.limiter = (strength::Limiter)lim;
-  sim->scheme.kernel  = (KernelType)kt;
   sim->geom_n.kernel = sim->geom_star.kernel = sim->scheme.kernel;
   sim->scheme.energy_velocity                = (EnergyVelocity)ev;
   sim->scheme.jaumann_velocity               = (JaumannVelocity)jv;

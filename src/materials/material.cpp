@@ -4,25 +4,9 @@
 #include <map>
 #include <sstream>
 #include "mcsph/material.hpp"
+#include "mcsph/registry.hpp"
 
 namespace mcsph {
-const char *const EOSTypeNames[]       = {"mie_gruneisen", "linear", "ideal_gas", "EOSType", "MCSPH_EOS_", NULL};
-const char *const StrengthModelNames[] = {"none", "elastic", "elastic_plastic", "StrengthModel", "MCSPH_STRENGTH_", NULL};
-
-static PetscErrorCode ParseName(const char *const names[], PetscInt count, const std::string &value, const char what[], const char where[], PetscInt *index)
-{
-  std::string valid;
-  PetscFunctionBeginUser;
-  for (PetscInt k = 0; k < count; k++) {
-    if (value == names[k]) {
-      *index = k;
-      PetscFunctionReturn(0);
-    }
-    valid += std::string(k ? ", " : "") + names[k];
-  }
-  SETERRQ(PETSC_COMM_SELF, PETSC_ERR_ARG_UNKNOWN_TYPE, "%sunknown %s '%s'; valid: %s", where, what, value.c_str(), valid.c_str());
-}
-
 PetscErrorCode MaterialFinish(const char where[], Material &m)
 {
   const eos::MieGruneisen &g = m.eos.mg;
@@ -35,7 +19,7 @@ PetscErrorCode MaterialFinish(const char where[], Material &m)
     PetscCheck(g.gamma >= 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "%sgamma (Grueneisen) must be non-negative, got %g", where, (double)g.gamma);
     PetscCheck(g.s >= 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "%ss must be non-negative, got %g", where, (double)g.s);
   }
-  if (m.HasStrength()) PetscCheck(m.mu > 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "%smu must be positive for strength model %s, got %g (strength none makes a fluid)", where, StrengthModelNames[(int)m.strength], (double)m.mu);
+  if (m.HasStrength()) PetscCheck(m.mu > 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "%smu must be positive for strength model %s, got %g (strength none makes a fluid)", where, StrengthModelName(m.strength), (double)m.mu);
   if (m.HasPlasticity()) PetscCheck(m.Y0 > 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "%sY0 must be positive for strength elastic_plastic, got %g (strength elastic has no yield)", where, (double)m.Y0);
   m.eos.a = eos::Coefficients(g);
   PetscFunctionReturn(0);
@@ -43,11 +27,15 @@ PetscErrorCode MaterialFinish(const char where[], Material &m)
 
 PetscErrorCode MaterialTableLoad(MPI_Comm comm, const char path[], std::vector<Material> &table)
 {
-  std::ifstream in(path);
-  std::string   line;
-  PetscInt      lineno = 0;
+  std::ifstream           in(path);
+  std::string             line;
+  PetscInt                lineno = 0;
+  const EOSRegistry      *eoss;
+  const StrengthRegistry *strengths;
 
   PetscFunctionBeginUser;
+  PetscCall(EOSGetRegistry(&eoss));
+  PetscCall(StrengthGetRegistry(&strengths));
   PetscCheck(in.good(), comm, PETSC_ERR_FILE_OPEN, "Cannot open material table %s (set -mcsph_material_file)", path);
   table.clear();
   while (std::getline(in, line)) {
@@ -74,14 +62,11 @@ PetscErrorCode MaterialTableLoad(MPI_Comm comm, const char path[], std::vector<M
       const auto eq = kv.find('=');
       PetscCheck(eq != std::string::npos && eq > 0, comm, PETSC_ERR_FILE_UNEXPECTED, "%sexpected key=value, got '%s'", where, kv.c_str());
       const std::string key = kv.substr(0, eq), val = kv.substr(eq + 1);
-      PetscInt          idx;
       if (key == "eos") {
-        PetscCall(ParseName(EOSTypeNames, 3, val, "eos", where, &idx));
-        m.eos.type = (eos::Type)idx;
-        has_eos    = true;
+        PetscCall(eoss->Set(val.c_str(), where, &m.eos));
+        has_eos = true;
       } else if (key == "strength") {
-        PetscCall(ParseName(StrengthModelNames, 3, val, "strength model", where, &idx));
-        m.strength   = (StrengthModel)idx;
+        PetscCall(strengths->Set(val.c_str(), where, &m));
         has_strength = true;
       } else {
         const auto it = reals.find(key);
@@ -116,10 +101,13 @@ PetscErrorCode MaterialTableFind(const std::vector<Material> &table, const char 
 
 PetscErrorCode MaterialSetFromOptions(PetscOptionItems *PetscOptionsObject, const char prefix[], Material &m)
 {
-  char     opt[256], where[256];
-  PetscInt et = (PetscInt)m.eos.type, st = (PetscInt)m.strength;
+  char                    opt[256], where[256];
+  const EOSRegistry      *eoss;
+  const StrengthRegistry *strengths;
 
   PetscFunctionBeginUser;
+  PetscCall(EOSGetRegistry(&eoss));
+  PetscCall(StrengthGetRegistry(&strengths));
   auto real = [&](const char *key, const char *help, PetscReal *val) -> PetscErrorCode {
     PetscFunctionBeginUser;
     PetscCall(PetscSNPrintf(opt, sizeof(opt), "-%s%s", prefix, key));
@@ -127,11 +115,9 @@ PetscErrorCode MaterialSetFromOptions(PetscOptionItems *PetscOptionsObject, cons
     PetscFunctionReturn(0);
   };
   PetscCall(PetscSNPrintf(opt, sizeof(opt), "-%seos", prefix));
-  PetscCall(PetscOptionsEList(opt, "Equation of state: mie_gruneisen (Eqs. 30-32), linear (c0^2 (rho - rho0) + Gamma rho0 e) or ideal_gas", "MaterialSetFromOptions", EOSTypeNames, 3, EOSTypeNames[et], &et, NULL));
+  PetscCall(eoss->Options(PetscOptionsObject, opt, eoss->Help("Equation of state").c_str(), "MaterialSetFromOptions", &m.eos));
   PetscCall(PetscSNPrintf(opt, sizeof(opt), "-%sstrength", prefix));
-  PetscCall(PetscOptionsEList(opt, "Strength model: none (fluid), elastic (Eqs. 27-29) or elastic_plastic (with Eqs. 33-35)", "MaterialSetFromOptions", StrengthModelNames, 3, StrengthModelNames[st], &st, NULL));
-  m.eos.type = (eos::Type)et;
-  m.strength = (StrengthModel)st;
+  PetscCall(strengths->Options(PetscOptionsObject, opt, strengths->Help("Strength model").c_str(), "MaterialSetFromOptions", &m));
   PetscCall(real("rho0", "Reference density (kg/m^3)", &m.eos.mg.rho0));
   PetscCall(real("c0", "Bulk sound speed (m/s): Us = c0 + s up (mie_gruneisen), dp/drho (linear)", &m.eos.mg.c0));
   PetscCall(real("s", "Slope s of Us = c0 + s up (-)", &m.eos.mg.s));
