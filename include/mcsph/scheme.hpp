@@ -6,6 +6,7 @@
 #include <vector>
 #include <petscsys.h>
 #include "mcsph/pipeline.hpp"
+#include "mcsph/registry.hpp"
 
 namespace mcsph {
 // -mcsph_scheme: the paper's three-step split (MCSPH, section 5) or the conventional SPH baseline it is compared
@@ -16,7 +17,6 @@ enum class SchemeType {
 };
 
 struct SchemeOps {
-  const char *name        = ""; // as registered
   SchemeType  type        = SchemeType::MCSPH;
   const char *description = "";
   PetscReal   default_cfl = 0.05; // the CFL number unless -mcsph_cfl is given
@@ -28,16 +28,14 @@ struct SchemeOps {
   // non-finite value, with the run's diverged message naming the field, particle, position and time.
   PetscErrorCode (*step)(_p_Sim *, PetscReal t, PetscReal dt, PetscBool *ok) = nullptr;
 };
-typedef PetscErrorCode (*SchemeCreateFn)(SchemeOps *);
+using SchemeRegistry = Registry<SchemeOps, SchemeType>;
 
-extern PetscFunctionList SchemeList;
-// Idempotent: registers every scheme of src/schemes/.
+// Idempotent: registers every scheme of src/schemes/ (emptied by PetscFinalize).
 PetscErrorCode SchemeRegisterAll(void);
-PetscErrorCode SchemeRegister(const char name[], SchemeCreateFn create);
-PetscErrorCode SchemeListNames(std::string *names); // space-separated
-// The scheme of that name, or an error that lists the registered names.
-PetscErrorCode SchemeCreate(MPI_Comm comm, const char name[], SchemeOps *ops);
+PetscErrorCode SchemeRegister(const char name[], SchemeRegistry::SetFn create, const char description[]);
+PetscErrorCode SchemeGetRegistry(const SchemeRegistry **reg); // registers all first
 
+// Each scheme's setter (its folder's scheme.cpp).
 PetscErrorCode SchemeCreate_MCSPH(SchemeOps *ops);
 PetscErrorCode SchemeCreate_Conventional(SchemeOps *ops);
 } // namespace mcsph

@@ -6,6 +6,15 @@
 #include "mcsph/stages.hpp"
 
 namespace mcsph {
+// The registered name of the run's scheme.
+static const char *SchemeName(const SchemeOps &ops)
+{
+  const SchemeRegistry *reg = nullptr;
+  if (SchemeGetRegistry(&reg) || !reg) return "?";
+  const char *name = reg->NameOf(ops);
+  return name ? name : "?";
+}
+
 const char *const        EffectNames[]     = {"body_force", "strength", "plasticity", "energy", "hold", NULL};
 static const char *const EffectModeNames[] = {"auto", "on", "off", "EffectMode", "MCSPH_EFFECT_", NULL};
 
@@ -168,7 +177,7 @@ PetscErrorCode PipelineView(Sim sim, PetscViewer viewer)
   PetscCall(PetscViewerASCIIPrintf(viewer, "mcsph pipeline (case %s, %d bodies):\n", sim->case_name.c_str(), (int)sim->bodies.size()));
   PetscCall(PetscViewerASCIIPushTab(viewer));
   for (int e = 0; e < (int)Effect::Count; e++) PetscCall(PetscViewerASCIIPrintf(viewer, "effect %-10s %-3s  %s\n", EffectNames[e], pl.on[e] ? "on" : "off", pl.why[e].c_str()));
-  if (sim->ops.passes == 2) PetscCall(PetscViewerASCIIPrintf(viewer, "scheme %s: stages, in order, run twice per step (%s):\n", sim->ops.name, sim->ops.passes_view));
+  if (sim->ops.passes == 2) PetscCall(PetscViewerASCIIPrintf(viewer, "scheme %s: stages, in order, run twice per step (%s):\n", SchemeName(sim->ops), sim->ops.passes_view));
   else PetscCall(PetscViewerASCIIPrintf(viewer, "stages, in order:\n"));
   if (sim->scheme.gradient_correction == GradientCorrection::Linear) PetscCall(PetscViewerASCIIPrintf(viewer, "  kernel gradient of every stage: corrected, B_i^-T grad_i W_ij (Bonet & Lok 1999), on r(t - dt) and on r* (event MCSPHGradCorrect)\n"));
   for (size_t k = 0; k < pl.stages.size(); k++) PetscCall(PetscViewerASCIIPrintf(viewer, "  stage %2d %-10s %s\n", (int)k + 1, pl.stages[k].name, pl.stages[k].equations));

@@ -44,7 +44,7 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   char        casename[64] = "high_velocity", matfile[PETSC_MAX_PATH_LEN];
   std::string cases;
   PetscInt    gf = 0, ev = (PetscInt)sim->scheme.energy_velocity, jv = (PetscInt)sim->scheme.jaumann_velocity, du = (PetscInt)sim->scheme.density_update, gc = (PetscInt)sim->scheme.gradient_correction, ng = 2;
-  char        schemename[64] = "mcsph";
+  const SchemeRegistry *schemes;
   PetscReal   g[2] = {0.0, 0.0};
   PetscBool   evset, duset, gcset, avset[5];
 
@@ -55,14 +55,14 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   PetscCall(CaseListNames(&cases));
   PetscCall(LimiterGetRegistry(&limiters));
   PetscCall(KernelGetRegistry(&kernels));
+  PetscCall(SchemeGetRegistry(&schemes));
   PetscCall(PetscSNPrintf(matfile, sizeof(matfile), "%s/materials.dat", MCSPH_SHARE_DIR));
   PetscOptionsBegin(sim->comm, NULL, "MCSPH: modified compressible SPH for elastic-plastic impact", "mcsph");
   PetscCall(PetscOptionsString("-mcsph_case", cases.c_str(), "SimSetFromOptions", casename, casename, sizeof(casename), NULL));
   PetscCall(PetscOptionsString("-mcsph_material_file", "Material table (name rho0 c0 s Gamma mu Y0 a line)", "SimSetFromOptions", matfile, matfile, sizeof(matfile), NULL));
   PetscCall(PetscOptionsReal("-mcsph_hdx", "Smoothing length over particle spacing, h = hdx dx", "SimSetFromOptions", sim->scheme.hdx, &sim->scheme.hdx, NULL));
-  PetscCall(SchemeRegisterAll());
-  PetscCall(PetscOptionsFList("-mcsph_scheme", "Scheme: mcsph (the paper's three-step split) or conventional (Eqs. 14-16 with artificial viscosity, midpoint predictor-corrector)", "SimSetFromOptions", SchemeList, schemename, schemename, sizeof(schemename), NULL));
-  PetscCall(SchemeCreate(sim->comm, schemename, &sim->ops));
+  PetscCall(schemes->Set("mcsph", "", &sim->ops));
+  PetscCall(schemes->Options(PetscOptionsObject, "-mcsph_scheme", schemes->Help("Scheme").c_str(), "SimSetFromOptions", &sim->ops));
   sim->scheme.type = sim->ops.type;
   sim->scheme.cfl  = sim->ops.default_cfl;
   PetscCall(PetscOptionsReal("-mcsph_cfl", "CFL number of the adaptive step dt = cfl min h/(c + |v|) (default 0.05 for mcsph, 0.2 for conventional)", "SimSetFromOptions", sim->scheme.cfl, &sim->scheme.cfl, NULL));

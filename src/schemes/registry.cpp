@@ -1,67 +1,38 @@
 // The scheme registry (scheme.hpp): one line per scheme.
-#include <cstring>
-#include <string>
 #include "mcsph/scheme.hpp"
 
 namespace mcsph {
-PetscFunctionList SchemeList = nullptr;
-
-PetscErrorCode SchemeRegister(const char name[], SchemeCreateFn create)
-{
-  PetscFunctionBeginUser;
-  PetscCall(PetscFunctionListAdd(&SchemeList, name, create));
-  PetscFunctionReturn(0);
-}
-
-// Every scheme, once: adding one is a folder and a line here.
-static const struct {
-  const char    *name;
-  SchemeCreateFn create;
-} Schemes[] = {
-  {"mcsph",        SchemeCreate_MCSPH       },
-  {"conventional", SchemeCreate_Conventional},
-};
+static SchemeRegistry Schemes("scheme", [](const SchemeOps &ops) { return ops.type; });
 
 static PetscErrorCode SchemeFinalizePackage()
 {
   PetscFunctionBeginUser;
-  PetscCall(PetscFunctionListDestroy(&SchemeList));
+  PetscCall(Schemes.Destroy());
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SchemeRegister(const char name[], SchemeRegistry::SetFn create, const char description[])
+{
+  PetscFunctionBeginUser;
+  PetscCall(Schemes.Add(name, create, description));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode SchemeRegisterAll(void)
 {
   PetscFunctionBeginUser;
-  if (SchemeList) PetscFunctionReturn(0);
+  if (!Schemes.Empty()) PetscFunctionReturn(0);
   PetscCall(PetscRegisterFinalize(SchemeFinalizePackage)); // the list goes with PetscFinalize, as PETSc's own do
-  for (const auto &s : Schemes) PetscCall(SchemeRegister(s.name, s.create));
+  PetscCall(SchemeRegister("mcsph", SchemeCreate_MCSPH, "the paper's three-step split, section 5"));
+  PetscCall(SchemeRegister("conventional", SchemeCreate_Conventional, "Eqs. 14-16 with artificial viscosity, midpoint predictor-corrector"));
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode SchemeListNames(std::string *names)
+PetscErrorCode SchemeGetRegistry(const SchemeRegistry **reg)
 {
-  PetscFunctionBeginUser;
-  names->clear();
-  for (const auto &s : Schemes) *names += std::string(names->empty() ? "" : " ") + s.name;
-  PetscFunctionReturn(0);
-}
-
-PetscErrorCode SchemeCreate(MPI_Comm comm, const char name[], SchemeOps *ops)
-{
-  SchemeCreateFn create = nullptr;
-
   PetscFunctionBeginUser;
   PetscCall(SchemeRegisterAll());
-  PetscCall(PetscFunctionListFind(SchemeList, name, &create));
-  if (!create) {
-    std::string names;
-    PetscCall(SchemeListNames(&names));
-    SETERRQ(comm, PETSC_ERR_ARG_UNKNOWN_TYPE, "Unknown -mcsph_scheme %s; the schemes are: %s", name, names.c_str());
-  }
-  *ops = SchemeOps();
-  PetscCall((*create)(ops));
-  for (const auto &s : Schemes)
-    if (!strcmp(s.name, name)) ops->name = s.name;
+  *reg = &Schemes;
   PetscFunctionReturn(0);
 }
 } // namespace mcsph
