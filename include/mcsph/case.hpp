@@ -1,6 +1,9 @@
 #pragma once
-// Cases registered by name (-mcsph_case). A case builds a Scene: bodies, their particles and materials, the
-// initial state and the case's own options. No stepping code lives in a case.
+// Cases registered by name (-mcsph_case), each a folder src/cases/<case>/: its geometry and options (case.cpp), its
+// measurement (metrics.cpp) and its options file options/<case>.opts. A case builds a Scene: bodies, their
+// particles and materials, the initial state, the case's own options and its measurement. No stepping code lives in
+// a case.
+#include <functional>
 #include <string>
 #include <vector>
 #include "mcsph/sim.hpp"
@@ -10,7 +13,12 @@ struct BodyParticles {
   std::vector<Vec2>      x;
   std::vector<PetscReal> dx;
   std::vector<Vec2>      v; // per-particle initial velocity; empty: the body's v0
+  PetscReal              cantilever_root = 0.0, cantilever_length = 0.0; // the velocity profile cantilever, if any
 };
+
+struct Scene;
+// The case's measurement of a run (monitor.hpp Metrics), made from the scene once the particles exist; empty: none.
+typedef std::function<PetscErrorCode(Sim, const Scene &, Metrics **)> MeasureFn;
 
 struct Scene {
   std::vector<Body>          bodies;
@@ -21,12 +29,7 @@ struct Scene {
   PetscReal                  t_contact = 0.0; // gap / closing speed
   std::vector<Vec2>          gauges;          // initial gauge positions (low_velocity)
   std::vector<PetscReal>     gauge_depth;     // gauge distance from the contact face
-  Vec2                       projectile_centre{0, 0};
-  PetscReal                  projectile_diameter = 0.0;
-  PetscReal                  plate_thickness = 0.0, plate_front = 0.0;
-  PetscReal                  contact_face    = 0.0;                          // x of the contact face at first contact
-  std::string                measure         = "";                           // scene measurement (-mcsph_scene_measure), "" for the named cases
-  PetscReal                  cantilever_root = 0.0, cantilever_length = 0.0; // velocity_profile cantilever
+  MeasureFn                  measure;         // the case's (a named case) or -mcsph_scene_measure's (a scene)
 };
 
 // The cases are one table in src/cases/registry.cpp ({name, create function, description}): adding a case is a row.

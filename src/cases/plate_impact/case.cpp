@@ -2,7 +2,7 @@
 // of length Lt at rest, periodic across (y), so the centre stays one-dimensional: the elastic precursor and plastic
 // wave (400 m/s) or the single shock (3.1 km/s) can be checked against the 1D Rankine-Hugoniot numbers.
 #include <cmath>
-#include "mcsph/case.hpp"
+#include "plate_impact.hpp"
 
 namespace mcsph {
 PetscErrorCode CaseCreate_PlateImpact(Sim sim, Scene *sc)
@@ -31,7 +31,7 @@ PetscErrorCode CaseCreate_PlateImpact(Sim sim, Scene *sc)
   sc->period_lo[1] = 0.0;
   sc->period_hi[1] = W;
   sc->t_end        = 1.5e-6;
-  sc->contact_face = 0.0;
+  sc->measure = [](Sim s, const Scene &scene, Metrics **m) { return PlateImpactMetricsCreate(s, scene, 0.0, m); }; // contact face x = 0
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

@@ -4,10 +4,73 @@
 // initial internal energy and optionally a hold (fixed or prescribed velocity). Bodies may not overlap.
 #include <cmath>
 #include <cctype>
+#include <cstring>
+#include <string>
 #include "mcsph/case.hpp"
 #include "mcsph/shapes.hpp"
 
 namespace mcsph {
+// The scene measures (-mcsph_scene_measure): each name written once, here; the PetscFunctionList and the -help
+// listing come from this table. Each measure is a file of this folder.
+PetscErrorCode MeasureCreate_OscillatingPlate(Sim, const Scene &, Metrics **);
+PetscErrorCode MeasureCreate_RubberRings(Sim, const Scene &, Metrics **);
+PetscErrorCode MeasureCreate_Sod(Sim, const Scene &, Metrics **);
+PetscErrorCode MeasureCreate_RestingBlock(Sim, const Scene &, Metrics **);
+typedef PetscErrorCode (*MeasureCreateFn)(Sim, const Scene &, Metrics **);
+
+static const struct {
+  const char     *name;
+  MeasureCreateFn create;
+  const char     *description;
+} SceneMeasures[] = {
+  {"none",              nullptr,                        "no measurement"                                            },
+  {"oscillating_plate", MeasureCreate_OscillatingPlate, "the period of body 0, a cantilever, against the thin plate" },
+  {"rubber_rings",      MeasureCreate_RubberRings,      "fragments, rebound and separation of two rings"           },
+  {"sod",               MeasureCreate_Sod,              "the star state of bodies 0 and 1, ideal gas, against exact"},
+  {"resting_block",     MeasureCreate_RestingBlock,     "sigma_yy of body 0 resting under gravity against rho g depth"},
+};
+
+static PetscFunctionList SceneMeasureList = nullptr;
+
+static PetscErrorCode SceneMeasureFinalize()
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscFunctionListDestroy(&SceneMeasureList));
+  PetscFunctionReturn(0);
+}
+
+static PetscErrorCode SceneMeasureRegisterAll()
+{
+  PetscFunctionBeginUser;
+  if (SceneMeasureList) PetscFunctionReturn(0);
+  PetscCall(PetscRegisterFinalize(SceneMeasureFinalize));
+  for (const auto &sm : SceneMeasures) PetscCall(PetscFunctionListAdd(&SceneMeasureList, sm.name, sm.create));
+  PetscFunctionReturn(0);
+}
+
+static std::string SceneMeasureHelp()
+{
+  std::string s = "Scene measurement";
+  for (const auto &sm : SceneMeasures) s += std::string(&sm == SceneMeasures ? ": " : ", ") + sm.name + " (" + sm.description + ")";
+  return s;
+}
+
+// The measure of that name (none: no measure), or an error that lists the names.
+static PetscErrorCode SceneMeasureFind(MPI_Comm comm, const char name[], MeasureFn *fn)
+{
+  std::string names;
+
+  PetscFunctionBeginUser;
+  for (const auto &sm : SceneMeasures) {
+    names += std::string(names.empty() ? "" : ", ") + sm.name;
+    if (!strcmp(sm.name, name)) {
+      *fn = sm.create ? MeasureFn(sm.create) : MeasureFn();
+      PetscFunctionReturn(0);
+    }
+  }
+  SETERRQ(comm, PETSC_ERR_ARG_UNKNOWN_TYPE, "Unknown -mcsph_scene_measure '%s'; valid: %s", name, names.c_str());
+}
+
 static const char *const ProfileNames[] = {"uniform", "cantilever", "VelocityProfile", "MCSPH_PROFILE_", NULL};
 
 // First bending mode of a clamped-free beam (Gray, Monaghan & Swift 2001; REFERENCE.md 4.1): the transverse velocity
@@ -42,7 +105,8 @@ PetscErrorCode CaseCreate_Scene(Sim sim, Scene *sc)
   np = 2;
   PetscCall(PetscOptionsRealArray("-mcsph_scene_periodic_y", "Periodic in y over [lo, hi) (m)", "CaseCreate_Scene", per[1], &np, &has_per[1]));
   PetscCheck(!has_per[1] || np == 2, sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_scene_periodic_y takes lo,hi");
-  PetscCall(PetscOptionsString("-mcsph_scene_measure", "Scene measurement: none, oscillating_plate, rubber_rings, sod, resting_block", "CaseCreate_Scene", measure, measure, sizeof(measure), NULL));
+  PetscCall(SceneMeasureRegisterAll());
+  PetscCall(PetscOptionsFList("-mcsph_scene_measure", SceneMeasureHelp().c_str(), "CaseCreate_Scene", SceneMeasureList, measure, measure, sizeof(measure), NULL));
   PetscOptionsEnd();
   PetscCheck(t_end > 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_scene_end_time must be given and positive, got %g", (double)t_end);
   for (int d = 0; d < 2; d++) {
@@ -55,7 +119,7 @@ PetscErrorCode CaseCreate_Scene(Sim sim, Scene *sc)
   }
   sc->t_end     = t_end;
   sc->t_contact = 0.0;
-  sc->measure   = measure;
+  PetscCall(SceneMeasureFind(sim->comm, measure, &sc->measure));
   sc->bodies.resize(nb);
   sc->particles.resize(nb);
   regions.resize(nb);
@@ -108,8 +172,8 @@ PetscErrorCode CaseCreate_Scene(Sim sim, Scene *sc)
       PetscCheck(has_c && nc == 3 && cant[2] > 0.0, sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_%s_velocity_profile cantilever needs -mcsph_%s_cantilever Vf,x_root,L with L > 0", body.name.c_str(), body.name.c_str());
       const PetscReal c0 = body.material.eos.mg.c0;
       for (const Vec2 &p : bp.x) bp.v.push_back({v[0], v[1] + (p.x > cant[1] ? CantileverVelocity(p.x - cant[1], cant[2], cant[0], c0) : 0.0)});
-      sc->cantilever_root   = cant[1];
-      sc->cantilever_length = cant[2];
+      bp.cantilever_root   = cant[1];
+      bp.cantilever_length = cant[2];
     }
   }
   // Bodies may not overlap: a particle of one body inside another body's region is an input error.

@@ -1,7 +1,7 @@
 // High-velocity impact, paper section 7.2: an aluminium disc of diameter 10.0 mm at 3.1 km/s onto an aluminium
 // plate 2.0 mm thick (x) and 50.0 mm high (y), no symmetry plane, 8.0 us after first contact (REFERENCE.md 2.2).
 // The plate's front face is x = 0; the disc moves in +x and touches it at first contact.
-#include "mcsph/case.hpp"
+#include "high_velocity.hpp"
 
 namespace mcsph {
 PetscErrorCode CaseCreate_HighVelocity(Sim sim, Scene *sc)
@@ -25,10 +25,8 @@ PetscErrorCode CaseCreate_HighVelocity(Sim sim, Scene *sc)
   FillDisc(sc->particles[0], c, 0.5 * D, dx, {-gap, 0.0});
   FillRectangle(sc->particles[1], 0.0, T, -0.5 * H, 0.5 * H, dx);
   sc->t_end               = 8.0e-6;
-  sc->projectile_centre   = c;
-  sc->projectile_diameter = D;
-  sc->plate_thickness     = T;
-  sc->plate_front         = 0.0;
+  const HighVelocityGeometry geo{c, D, T, 0.0};
+  sc->measure = [geo](Sim s, const Scene &scene, Metrics **m) { return HighVelocityMetricsCreate(s, scene, geo, m); };
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

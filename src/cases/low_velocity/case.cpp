@@ -4,7 +4,7 @@
 // Optional graded target spacing as in the paper: -mcsph_low_velocity_graded puts spacing dx in a zone near the
 // interface and 2 dx outside it.
 #include <cmath>
-#include "mcsph/case.hpp"
+#include "low_velocity.hpp"
 
 namespace mcsph {
 PetscErrorCode CaseCreate_LowVelocity(Sim sim, Scene *sc)
@@ -48,7 +48,7 @@ PetscErrorCode CaseCreate_LowVelocity(Sim sim, Scene *sc)
     }
   }
   sc->t_end        = 3.0e-6;
-  sc->contact_face = 0.0;
+  sc->measure = LowVelocityMetricsCreate;
   for (PetscInt g = 0; g < 5; g++) {
     sc->gauge_depth.push_back(gauge0 + g * gauge_step);
     sc->gauges.push_back({gauge0 + g * gauge_step, 0.0});
