@@ -330,7 +330,7 @@ int main(int argc, char **argv)
     PetscCall(pid.Get(swarm, field::pid));
     for (PetscInt k = 0; k < N; k++) {
       const PetscInt  q = first + k, a = k % nside, b = k / nside;
-      const PetscInt  bd  = a < nside / 2 ? 0 : 1; // left half aluminium, right half (fluid) copper
+      const PetscInt  bd  = U(gen) > 0.5 ? 1 : 0; // a quarter (fluid) copper, scattered among the aluminium
       const Material &mat = sim->bodies[bd].material;
       const PetscReal r0 = mat.rho0(), vs0 = 200.0, s0 = 2.0e8;
       x[q]    = {(a + 0.5 + 0.3 * U(gen)) * dx, (b + 0.5 + 0.3 * U(gen)) * dx};
