@@ -90,8 +90,8 @@ PetscErrorCode CheckLayer(Particles P, PetscInt N, const char *when)
   const PetscInt ng = P->halo.ng, nx = n + ng;
 
   // The owned particles straight from the swarm, gathered: the brute-force reference.
-  std::vector<Vec2>       lx(n);
-  std::vector<PetscReal>  lh(n), lm(n), lid(n), lbody(n);
+  std::vector<Vec2>      lx(n);
+  std::vector<PetscReal> lh(n), lm(n), lid(n), lbody(n);
   {
     Field<Vec2>       x;
     Field<PetscReal>  h, m;
@@ -205,7 +205,14 @@ PetscErrorCode CheckLayer(Particles P, PetscInt N, const char *when)
     std::vector<Vec2>      v, vs;
     std::vector<PetscReal> p, rho;
     std::vector<Stress>    S;
-    PetscCall(HaloUpdateFields(P, {{field::v, v}, {field::rho, rho}, {field::S, S}, {field::p, p}, {field::v_star, vs}}));
+    PetscCall(HaloUpdateFields(P,
+                               {
+                                 {field::v,      v  },
+                                 {field::rho,    rho},
+                                 {field::S,      S  },
+                                 {field::p,      p  },
+                                 {field::v_star, vs }
+    }));
     packed = (PetscInt)v.size() >= nx && (PetscInt)p.size() >= nx && (PetscInt)S.size() >= nx && (PetscInt)rho.size() >= nx && (PetscInt)vs.size() >= nx;
     for (PetscInt k = 0; packed && k < nx; k++) {
       const PetscInt64 q = g.pid[k];
@@ -220,13 +227,13 @@ PetscErrorCode CheckLayer(Particles P, PetscInt N, const char *when)
   // Pairs: brute force over every pair of the global cloud.
   std::set<std::pair<PetscInt64, PetscInt64>> expect, held, expect_active, active;
   PetscInt                                    total = 0, periodic = 0, cross = 0;
-  const PetscReal                             skin  = P->pairs.skin;
+  const PetscReal                             skin = P->pairs.skin;
   for (PetscInt a = 0; a < N; a++)
     for (PetscInt b = a + 1; b < N; b++) {
       const PetscInt  ia = at[a], ib = at[b];
       const PetscReal hij = 0.5 * (ah[ia] + ah[ib]), rc = kernel::kSupport * hij + skin;
-      const Vec2      d   = dom.Separation(ax[ia], ax[ib]);
-      const PetscReal r2  = Norm2(d);
+      const Vec2      d  = dom.Separation(ax[ia], ax[ib]);
+      const PetscReal r2 = Norm2(d);
       if (r2 >= rc * rc) continue;
       total++;
       if (std::abs(ax[ia].y - ax[ib].y) > 0.5 * dom.Length(1)) periodic++;
@@ -262,7 +269,7 @@ int main(int argc, char **argv)
 {
   Particles   P;
   PetscMPIInt rank, size;
-  PetscInt    N = 900;
+  PetscInt    N     = 900;
   PetscReal   xfrac = 1.0; // the cloud's share of the domain's width (the rest stays empty)
   PetscBool   reordered;
 

@@ -124,7 +124,17 @@ PetscErrorCode WriteCloud(Sim sim, const Cloud &c)
   PetscCall(p.Restore());
   PetscCall(e.Restore());
   PetscCall(S.Restore());
-  PetscCall(HaloUpdateFields(sim->particles, {{field::x, g.x}, {field::v, g.v}, {field::v_prev, g.v_prev}, {field::v_star, g.v_star}, {field::rho, g.rho}, {field::p, g.p}, {field::e, g.e}, {field::S, g.S}}));
+  PetscCall(HaloUpdateFields(sim->particles,
+                             {
+                               {field::x,      g.x     },
+                               {field::v,      g.v     },
+                               {field::v_prev, g.v_prev},
+                               {field::v_star, g.v_star},
+                               {field::rho,    g.rho   },
+                               {field::p,      g.p     },
+                               {field::e,      g.e     },
+                               {field::S,      g.S     }
+  }));
   sim->scratch.step.xstart = c.x;
   sim->scratch.step.rho_n  = c.rho_n;
   PetscFunctionReturn(0);
@@ -276,16 +286,16 @@ int main(int argc, char **argv)
     cu.name              = "projectile";
     sim->bodies          = {al, cu};
   }
-  Scheme &sc = sim->scheme;
-  sc.kernel  = wendland_kernel ? KernelType::WendlandC2 : KernelType::CubicSpline;
-  sc.av_alpha = 1.0; // the remedies on, with non-trivial constants
-  sc.av_beta  = 2.0;
-  sc.av_eta   = 0.1;
-  sc.art_stress_eps       = 0.3;
-  sc.art_stress_n         = 4.0;
-  sim->pipeline.has_S     = true;
-  sim->pipeline.has_e     = true;
-  Particles P             = sim->particles;
+  Scheme &sc          = sim->scheme;
+  sc.kernel           = wendland_kernel ? KernelType::WendlandC2 : KernelType::CubicSpline;
+  sc.av_alpha         = 1.0; // the remedies on, with non-trivial constants
+  sc.av_beta          = 2.0;
+  sc.av_eta           = 0.1;
+  sc.art_stress_eps   = 0.3;
+  sc.art_stress_n     = 4.0;
+  sim->pipeline.has_S = true;
+  sim->pipeline.has_e = true;
+  Particles P         = sim->particles;
   P->geom_n.kernel = P->geom_star.kernel = sc.kernel;
 
   // A jittered nside x nside lattice of spacing dx: no two particles closer than 0.4 dx.
@@ -378,7 +388,7 @@ int main(int argc, char **argv)
 
   // The pair geometry of the start of the step, as SimStep computes it; -drop_pair then removes one interacting
   // pair (an approaching pair with an end in the strength body, away from the copper body's fluid).
-  const PetscReal dt_geom = 0.1 * dx / 200.0; // one step's motion: a tenth of the spacing at the fastest speed
+  const PetscReal dt_geom  = 0.1 * dx / 200.0; // one step's motion: a tenth of the spacing at the fastest speed
   auto            geometry = [&](bool predicted) -> PetscErrorCode {
     PetscFunctionBeginUser;
     PetscCall(WriteCloud(sim, c));
@@ -400,10 +410,10 @@ int main(int argc, char **argv)
   };
 
   for (int config = 0; config < 2; config++) {
-    const bool predicted   = config == 1;
-    sc.predicted_geometry  = predicted ? PETSC_TRUE : PETSC_FALSE;
-    sc.energy_velocity     = predicted ? EnergyVelocity::Centred : EnergyVelocity::New;
-    sc.jaumann_velocity    = predicted ? JaumannVelocity::New : JaumannVelocity::Star;
+    const bool predicted    = config == 1;
+    sc.predicted_geometry   = predicted ? PETSC_TRUE : PETSC_FALSE;
+    sc.energy_velocity      = predicted ? EnergyVelocity::Centred : EnergyVelocity::New;
+    sc.jaumann_velocity     = predicted ? JaumannVelocity::New : JaumannVelocity::Star;
     const bool        defer = sc.energy_velocity == EnergyVelocity::Centred;
     const std::string tag   = predicted ? "[r* geometry, centred energy, Jaumann of v(t)] " : "[r(t - dt) geometry] ";
     PetscCall(geometry(predicted));
@@ -457,8 +467,8 @@ int main(int argc, char **argv)
       return 0;
     };
     {
-      Check<Vec2>      chk_v{field::v, c.v, std::vector<Vec2>(n, Vec2{0.0, 0.0})};
-      Check<PetscReal> chk_e{field::e, c.e, std::vector<PetscReal>(n, 0.0)};
+      Check<Vec2>            chk_v{field::v, c.v, std::vector<Vec2>(n, Vec2{0.0, 0.0})};
+      Check<PetscReal>       chk_e{field::e, c.e, std::vector<PetscReal>(n, 0.0)};
       std::vector<PetscReal> phimax(n, 0.0);
       ref.ForPairs([&](PetscInt i, PetscInt j, Vec2 d, PetscReal hij, Vec2 gn, Vec2) {
         PetscReal       phi;
@@ -472,7 +482,7 @@ int main(int argc, char **argv)
       PetscReal err_e;
       PetscCall(RunAndCompare(sim, c, StageRemedyArtificialViscosity, chk_v, clear_remedies, &ok, &err));
       const std::vector<PetscReal> &sig = sim->scratch.step.av_signal; // signal speed of the next step's limit
-      ok_s = (PetscInt)sig.size() == n;
+      ok_s                              = (PetscInt)sig.size() == n;
       for (PetscInt i = 0; ok_s && i < n; i++) ok_s = std::abs(sig[i] - 0.6 * (sc.av_alpha * c_s[i] + sc.av_beta * phimax[i])) <= kTol * 0.6 * sc.av_alpha * c_s[i];
       if (defer) { // the heating is left to the energy stage: e unchanged
         std::vector<PetscReal> e_out;
@@ -541,7 +551,7 @@ int main(int argc, char **argv)
       const std::vector<Vec2> &u = sc.jaumann_velocity == JaumannVelocity::Star ? c.vs : c.v;
       std::vector<Grad2>       L(n, Grad2{0.0, 0.0, 0.0, 0.0});
       ref.ForPairs([&](PetscInt i, PetscInt j, Vec2, PetscReal, Vec2, Vec2 gs) {
-        const PetscReal V = c.m[j] / c.rho[j];
+        const PetscReal V  = c.m[j] / c.rho[j];
         const Vec2      du = u[j] - u[i];
         L[i].xx += V * du.x * gs.x;
         L[i].xy += V * du.x * gs.y;
@@ -575,11 +585,12 @@ int main(int argc, char **argv)
 /*TEST
   test:
     suffix: 0
+    args: -malloc_dump
   test:
     suffix: wendland
-    args: -wendland
+    args: -wendland -malloc_dump
     output_file: output/test_stages_0.out
   test:
     suffix: drop_pair
-    args: -drop_pair
+    args: -drop_pair -malloc_dump
 TEST*/
