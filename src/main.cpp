@@ -2,6 +2,7 @@ static const char help[] = "mcsph: Modified Compressible SPH (Amanifard & Haghgh
                            "  mcsph -mcsph_case high_velocity|low_velocity|plate_impact [options]; -help lists them.\n\n";
 
 #include <petscts.h>
+#include "mcsph/case.hpp"
 #include "mcsph/checkpoint.hpp"
 #include "mcsph/monitor.hpp"
 #include "mcsph/sim.hpp"
@@ -39,16 +40,26 @@ int main(int argc, char **argv)
   PetscCall(SimCreate(PETSC_COMM_WORLD, &sim));
   PetscCall(SimSetFromOptions(sim));
   PetscCall(CheckpointCreate(sim, argc, argv));
-  PetscCall(SimSetUp(sim));
+  // The scene, then the TS (its end time sizes the domain), then the particles: the scene's, or a restart's with the
+  // checkpointed run's domain.
+  PetscCall(SimSetUpScene(sim));
+  PetscCall(TSCreateMCSPH(sim, &ts));
+  PetscCall(SimSetUpDomain(sim));
+  PetscCall(CheckpointSetUpScene(sim, *sim->scene)); // the setup a checkpoint records; a restart takes its domain
+  PetscCall(SimSetUpParticles(sim));
+  if (CheckpointIsRestart(sim)) PetscCall(CheckpointLoadParticles(sim));
+  else PetscCall(SimSetInitialState(sim));
+  PetscCall(MetricsCreate(sim, *sim->scene, &sim->metrics));
   // The pipeline the scene called for, always printed; -mcsph_view_pipeline prints it and stops before the run.
   PetscCall(PipelineView(sim, PETSC_VIEWER_STDOUT_WORLD));
   if (sim->view_pipeline_only) {
     PetscCall(CheckUnusedOptions(sim));
+    PetscCall(TSDestroy(&ts));
     PetscCall(SimDestroy(&sim));
     PetscCall(PetscFinalize());
     return 0;
   }
-  PetscCall(TSCreateMCSPH(sim, &ts));
+  PetscCall(TSSetUpMCSPH(sim, ts));
   PetscCall(MonitorsSetFromOptions(sim, ts));
   PetscCall(CheckpointSetUp(sim, ts));
   PetscCall(ParticlesGetSize(sim->particles, &N));

@@ -34,7 +34,12 @@ struct Checkpoint {
 
 // Reads the checkpoint options (sim->checkpoint); a restart file that is missing is an error here, before set-up.
 PetscErrorCode CheckpointCreate(Sim sim, int argc, char **argv);
-// Called by SimSetUp once the scene and the domain are known: records the setup fingerprint; on a restart, reads and
+// Whether this run continues a checkpoint (-mcsph_restart).
+[[nodiscard]] inline bool CheckpointIsRestart(Sim sim)
+{
+  return sim->checkpoint && !sim->checkpoint->restart.empty();
+}
+// Called once the scene and the domain are known (SimSetUpDomain), before the particle layer: records the setup fingerprint; on a restart, reads and
 // validates the file (complete, same case, particle count, scheme, bodies and layout) and takes its domain.
 PetscErrorCode CheckpointSetUpScene(Sim sim, const Scene &scene);
 // On a restart, fills the (empty) swarm with the checkpoint's particles, books and reference totals, and rebuilds

@@ -139,6 +139,7 @@ struct Scratch {
 };
 
 struct Metrics;    // case-specific measurements (monitor.hpp)
+struct Scene;      // a case's bodies, particles and measurement (case.hpp)
 struct Monitors;   // monitor and output state (monitor.hpp)
 struct Checkpoint; // checkpoint and restart state (checkpoint.hpp)
 
@@ -161,6 +162,9 @@ struct _p_Sim {
   Counters               counters;
   PetscReal              t_end     = 0.0; // time after first contact at which the run stops
   PetscReal              t_contact = 0.0; // first contact, relative to the initial time (TS starts at -t_contact)
+  PetscReal              t_stop    = 0.0; // this run's end time after first contact (the TS's max time)
+  PetscReal              reach = 0.0, skin = 0.0; // the halo reach and pair-list skin of the domain (SimSetUpDomain)
+  Scene                 *scene = nullptr; // what the case built (SimSetUpScene)
   PetscReal              dt_fixed  = 0.0; // -ts_dt when the CFL step is switched off
   PetscBool              adaptive  = PETSC_TRUE;
   PetscReal              E0 = 0.0, P0x = 0.0, P0y = 0.0, Pscale = 0.0;
@@ -184,6 +188,17 @@ typedef _p_Sim *Sim;
 
 PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim);
 PetscErrorCode SimSetFromOptions(Sim sim);
+// Set-up in four parts, so that the driver decides what comes between them (the TS and its end time after the
+// scene, a restart's domain and particles instead of the scene's):
+//   SimSetUpScene       the case's scene and the pipeline it calls for
+//   SimSetUpDomain      the cell DM's domain for a run to sim->t_stop (the TS's end time; the case's by default)
+//   SimSetUpParticles   the particle layer on that domain, without particles
+//   SimSetInitialState  the scene's particles, neighbours and reference totals
+// SimSetUp runs the four and creates the metrics (a run to the case's end time; tests).
+PetscErrorCode SimSetUpScene(Sim sim);
+PetscErrorCode SimSetUpDomain(Sim sim);
+PetscErrorCode SimSetUpParticles(Sim sim);
+PetscErrorCode SimSetInitialState(Sim sim);
 PetscErrorCode SimSetUp(Sim sim);
 PetscErrorCode SimDestroy(Sim *sim);
 

@@ -34,6 +34,7 @@ PetscErrorCode SimDestroy(Sim *sim)
   PetscCall(MetricsDestroy(&(*sim)->metrics));
   PetscCall(CheckpointDestroy(*sim));
   PetscCall(ParticlesDestroy(&(*sim)->particles));
+  delete (*sim)->scene;
   delete *sim;
   *sim = nullptr;
   PetscFunctionReturn(0);
@@ -194,21 +195,30 @@ static PetscErrorCode AddBodyParticles(Sim sim, PetscInt b, PetscInt n, const Ve
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode SimSetUp(Sim sim)
+PetscErrorCode SimSetUpScene(Sim sim)
 {
-  Scene       scene;
-  PetscReal   lo[2] = {PETSC_MAX_REAL, PETSC_MAX_REAL}, hi[2] = {PETSC_MIN_REAL, PETSC_MIN_REAL}, hmax = 0.0, vmax = 0.0;
-  PetscInt64  next_id = 0;
-  PetscMPIInt rank;
+  PetscFunctionBeginUser;
+  PetscCheck(!sim->scene, sim->comm, PETSC_ERR_ORDER, "SimSetUpScene() runs once");
+  sim->scene = new Scene;
+  PetscCall(CaseCreate(sim, sim->case_name.c_str(), sim->scene));
+  const Scene &scene = *sim->scene;
+  sim->bodies        = scene.bodies;
+  sim->t_end         = scene.t_end;
+  sim->t_contact     = scene.t_contact;
+  sim->t_stop        = scene.t_end;
+  sim->gauge_points  = scene.gauges;
+  sim->gauge_depth   = scene.gauge_depth;
+  PetscCall(PipelineSetUp(sim));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SimSetUpDomain(Sim sim)
+{
+  PetscReal lo[2] = {PETSC_MAX_REAL, PETSC_MAX_REAL}, hi[2] = {PETSC_MIN_REAL, PETSC_MIN_REAL}, hmax = 0.0, vmax = 0.0;
 
   PetscFunctionBeginUser;
-  PetscCall(CaseCreate(sim, sim->case_name.c_str(), &scene));
-  sim->bodies      = scene.bodies;
-  sim->t_end       = scene.t_end;
-  sim->t_contact   = scene.t_contact;
-  sim->gauge_points = scene.gauges;
-  sim->gauge_depth = scene.gauge_depth;
-  PetscCall(PipelineSetUp(sim));
+  PetscCheck(sim->scene, sim->comm, PETSC_ERR_ORDER, "SimSetUpScene() must come before SimSetUpDomain()");
+  const Scene &scene = *sim->scene;
   for (size_t b = 0; b < scene.bodies.size(); b++) {
     for (size_t k = 0; k < scene.particles[b].x.size(); k++) {
       const Vec2 p = scene.particles[b].x[k];
@@ -226,8 +236,7 @@ PetscErrorCode SimSetUp(Sim sim)
   // cells; a particle that still leaves it is removed with accounting (ParticlesMigrate), never silently.
   Domain         &dom  = sim->particles->domain;
   const PetscReal cmin = (kernel::kSupport + sim->scheme.skin) * hmax;
-  PetscReal       tmax = sim->t_end;
-  PetscCall(PetscOptionsGetReal(NULL, NULL, "-ts_max_time", &tmax, NULL));
+  const PetscReal tmax = sim->t_stop;
   PetscCheck(tmax > 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_max_time (the end time after first contact) must be positive, got %g", (double)tmax);
   const PetscReal margin = 1.5 * vmax * (tmax + sim->t_contact) + 2.0 * cmin;
   for (int d = 0; d < 2; d++) {
@@ -243,18 +252,29 @@ PetscErrorCode SimSetUp(Sim sim)
     dom.cell[d]  = dom.Length(d) / dom.ncell[d];
     PetscCheck(!dom.periodic[d] || dom.ncell[d] >= 3, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "A periodic direction needs at least three neighbour cells; widen it or lower -mcsph_hdx/-mcsph_skin");
   }
-  // A restart checks its file against this setup and takes the checkpointed run's domain.
-  PetscCall(CheckpointSetUpScene(sim, scene));
+  sim->reach = cmin;
+  sim->skin  = sim->scheme.skin * hmax;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SimSetUpParticles(Sim sim)
+{
+  PetscFunctionBeginUser;
+  PetscCheck(sim->reach > 0.0, sim->comm, PETSC_ERR_ORDER, "SimSetUpDomain() must come before SimSetUpParticles()");
   PetscCall(ParticlesSetFields(sim->particles, sim->pipeline.has_S, sim->pipeline.has_e));
-  PetscCall(ParticlesSetUp(sim->particles, dom, cmin, sim->scheme.skin * hmax));
+  PetscCall(ParticlesSetUp(sim->particles, sim->particles->domain, sim->reach, sim->skin));
   sim->particles->on_escape  = BookEscapes;
   sim->particles->escape_ctx = sim;
-  if (sim->checkpoint && !sim->checkpoint->restart.empty()) {
-    // The particles, books, reference totals and pair list of the checkpoint instead of the scene's initial state.
-    PetscCall(CheckpointLoadParticles(sim));
-    PetscCall(MetricsCreate(sim, scene, &sim->metrics));
-    PetscFunctionReturn(0);
-  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SimSetInitialState(Sim sim)
+{
+  PetscInt64  next_id = 0;
+  PetscMPIInt rank;
+
+  PetscFunctionBeginUser;
+  const Scene &scene = *sim->scene;
   // Each rank inserts the particles in its own region, with the id they have in the scene (migration moves a
   // particle only to a neighbouring rank; the first migration settles those on a region edge).
   PetscCallMPI(MPI_Comm_rank(sim->comm, &rank));
@@ -279,7 +299,6 @@ PetscErrorCode SimSetUp(Sim sim)
   PetscCall(ParticlesMigrate(sim->particles, &reordered));
   PetscCheck(sim->particles->escaped == 0, sim->comm, PETSC_ERR_PLIB, "Initial particles lie outside the cell DM");
   PetscCall(ParticlesBuildNeighbours(sim->particles));
-  PetscCall(MetricsCreate(sim, scene, &sim->metrics));
   Totals tot;
   PetscCall(SimComputeTotals(sim, &tot));
   sim->E0     = tot.total;
@@ -291,6 +310,17 @@ PetscErrorCode SimSetUp(Sim sim)
     const BodyParticles &bp = scene.particles[b];
     for (size_t k = 0; k < bp.x.size(); k++) sim->Pscale += scene.bodies[b].material.rho0() * bp.dx[k] * bp.dx[k] * std::sqrt(Norm2(bp.v.empty() ? scene.bodies[b].v0 : bp.v[k]));
   }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SimSetUp(Sim sim)
+{
+  PetscFunctionBeginUser;
+  PetscCall(SimSetUpScene(sim));
+  PetscCall(SimSetUpDomain(sim));
+  PetscCall(SimSetUpParticles(sim));
+  PetscCall(SimSetInitialState(sim));
+  PetscCall(MetricsCreate(sim, *sim->scene, &sim->metrics));
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

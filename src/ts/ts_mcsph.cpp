@@ -104,7 +104,6 @@ PetscErrorCode TSCreateMCSPH(Sim sim, TS *ts)
   static PetscBool registered = PETSC_FALSE;
   Vec              clock;
   PetscBool        dtset, ismcsph;
-  PetscReal        dt;
   TSType           type;
 
   PetscFunctionBeginUser;
@@ -118,8 +117,6 @@ PetscErrorCode TSCreateMCSPH(Sim sim, TS *ts)
   PetscCall(TSSetMaxSteps(*ts, PETSC_MAX_INT));
   PetscCall(TSSetExactFinalTime(*ts, TS_EXACTFINALTIME_MATCHSTEP));
   PetscCall(TSSetErrorIfStepFails(*ts, PETSC_FALSE));
-  PetscCall(SimComputeStableStep(sim, &dt));
-  PetscCall(TSSetTimeStep(*ts, dt));
   // The particle state lives in the swarm; TS holds only this empty vector as its "solution".
   PetscCall(VecCreateMPI(sim->comm, 0, PETSC_DETERMINE, &clock));
   PetscCall(TSSetSolution(*ts, clock));
@@ -129,11 +126,24 @@ PetscErrorCode TSCreateMCSPH(Sim sim, TS *ts)
   PetscCall(TSGetType(*ts, &type));
   PetscCall(PetscStrcmp(type, "mcsph", &ismcsph));
   PetscCheck(ismcsph, sim->comm, PETSC_ERR_ARG_WRONG, "mcsph integrates with its own TS type: -ts_type must be mcsph, got %s", type);
+  PetscCall(TSGetMaxTime(*ts, &sim->t_stop));
   if (dtset) {
     PetscCall(TSGetTimeStep(*ts, &sim->dt_fixed));
     PetscCheck(sim->dt_fixed > 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_dt must be positive");
     sim->adaptive = PETSC_FALSE;
-    PetscCall(PetscInfo(*ts, "Fixed step %g s (CFL-limited step at start %g s)\n", (double)sim->dt_fixed, (double)dt));
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode TSSetUpMCSPH(Sim sim, TS ts)
+{
+  PetscReal dt;
+
+  PetscFunctionBeginUser;
+  PetscCall(SimComputeStableStep(sim, &dt));
+  if (sim->adaptive) PetscCall(TSSetTimeStep(ts, dt));
+  else {
+    PetscCall(PetscInfo(ts, "Fixed step %g s (CFL-limited step at start %g s)\n", (double)sim->dt_fixed, (double)dt));
     if (sim->dt_fixed > dt / sim->scheme.cfl) PetscCall(PetscPrintf(sim->comm, "mcsph: warning: -ts_dt %g exceeds the CFL-1 step %g s at start; expect instability\n", (double)sim->dt_fixed, (double)(dt / sim->scheme.cfl)));
   }
   PetscFunctionReturn(0);

@@ -198,8 +198,7 @@ PetscErrorCode PlateImpactMetricsCreate(Sim sim, const Scene &sc, PetscReal cont
   pm->dx             = sc.bodies[kTarget].dx;
   pm->h              = sim->scheme.hdx * pm->dx;
   pm->hel            = mt.mu > 0 ? (K + 4.0 * mt.mu / 3.0) * mt.Y0 / (2.0 * mt.mu) : 0.0;
-  pm->t_end          = sim->t_end;
-  PetscCall(PetscOptionsGetReal(NULL, NULL, "-ts_max_time", &pm->t_end, NULL));
+  pm->t_end          = sim->t_stop;
   pm->col.assign(N, -1);
   const size_t np = sc.particles[kProjectile].x.size();
   for (size_t k = 0; k < sc.particles[kTarget].x.size(); k++) {

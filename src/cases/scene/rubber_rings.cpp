@@ -129,7 +129,7 @@ struct RubberRingsMetrics final : Metrics {
 
 } // namespace
 
-PetscErrorCode MeasureCreate_RubberRings(Sim sim, const Scene &sc, Metrics **m)
+PetscErrorCode MeasureCreate_RubberRings(Sim, const Scene &sc, Metrics **m)
 {
   PetscFunctionBeginUser;
   auto *rm = new RubberRingsMetrics;
