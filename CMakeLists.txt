@@ -30,7 +30,7 @@ file(GLOB_RECURSE MCSPH_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*
 list(REMOVE_ITEM MCSPH_CORE_SOURCES ${CMAKE_SOURCE_DIR}/src/main.cpp)
 add_library(mcsph_core STATIC ${MCSPH_CORE_SOURCES})
 target_include_directories(mcsph_core PUBLIC ${CMAKE_SOURCE_DIR}/include ${HDF5_C_INCLUDE_DIRS})
-target_compile_definitions(mcsph_core PUBLIC MCSPH_SHARE_DIR="${CMAKE_SOURCE_DIR}/share")
+target_compile_definitions(mcsph_core PUBLIC MCSPH_SHARE_DIR="${CMAKE_SOURCE_DIR}/share" MCSPH_OPTIONS_DIR="${CMAKE_SOURCE_DIR}/options")
 target_link_libraries(mcsph_core PUBLIC PkgConfig::PETSC MPI::MPI_CXX ${HDF5_C_LIBRARIES})
 
 add_executable(mcsph src/main.cpp)

@@ -38,7 +38,10 @@ PetscErrorCode CaseRegisterAll();
 // Builds the scene of the named case; an unknown name is an error listing the valid names.
 PetscErrorCode CaseCreate(Sim sim, const char name[], Scene *scene);
 // The -help text of -mcsph_case: every registered case with its one-line description.
-PetscErrorCode CaseListNames(std::string *names);
+PetscErrorCode CaseListNames(std::string *names); // the -mcsph_case help: names, descriptions, options files
+PetscErrorCode CaseListAll(std::vector<std::string> *names);
+// The case's options file (options/<case>.opts; options/scenes/ for the scene, a directory of scene files).
+PetscErrorCode CaseOptionsFile(const char name[], std::string *path);
 
 // Helpers for case files: lattice fills of simple shapes and the body options every case shares.
 void           FillRectangle(BodyParticles &bp, PetscReal x0, PetscReal x1, PetscReal y0, PetscReal y1, PetscReal dx);

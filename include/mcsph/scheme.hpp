@@ -22,6 +22,7 @@ struct SchemeOps {
   PetscReal   default_cfl = 0.05; // the CFL number unless -mcsph_cfl is given
   PetscInt    passes      = 1;    // times the stage list runs per step (PipelineView says so)
   const char *passes_view = "";   // what the passes are
+  bool        viscous_step_limit = false; // the step limit adds the viscosity's signal speed from the last step
   // The stages of a run in the order they run, from the effects the scene calls for and the scheme's options.
   PetscErrorCode (*stages)(_p_Sim *, std::vector<Stage> &) = nullptr;
   // One step of size dt from t (collective): neighbours, the stages, the finiteness check. *ok false on a

@@ -1,5 +1,6 @@
 // Case registry (-mcsph_case) and the shape-filling and body-option helpers the case files share.
 #include <cmath>
+#include <cstring>
 #include "mcsph/case.hpp"
 
 namespace mcsph {
@@ -13,11 +14,12 @@ static const struct {
   const char  *name;
   CaseCreateFn create;
   const char  *description;
+  const char  *options_file; // under options/: the case's defaults written out (a directory of files for the scene)
 } CaseTable[] = {
-  {"low_velocity",  CaseCreate_LowVelocity,  "paper 7.1: aluminium projectile onto a target at 400 m/s, five gauges"},
-  {"high_velocity", CaseCreate_HighVelocity, "paper 7.2: aluminium disc onto a 2 mm plate at 3.1 km/s"              },
-  {"plate_impact",  CaseCreate_PlateImpact,  "planar symmetric impact, periodic across: 1D Rankine-Hugoniot checks" },
-  {"scene",         CaseCreate_Scene,        "bodies from options: -mcsph_scene_bodies, options/scenes/"            },
+  {"low_velocity",  CaseCreate_LowVelocity,  "paper 7.1: aluminium projectile onto a target at 400 m/s, five gauges", "low_velocity.opts" },
+  {"high_velocity", CaseCreate_HighVelocity, "paper 7.2: aluminium disc onto a 2 mm plate at 3.1 km/s",               "high_velocity.opts"},
+  {"plate_impact",  CaseCreate_PlateImpact,  "planar symmetric impact, periodic across: 1D Rankine-Hugoniot checks",  "plate_impact.opts" },
+  {"scene",         CaseCreate_Scene,        "bodies from options: -mcsph_scene_bodies",                              "scenes/"           },
 };
 
 static PetscFunctionList CaseList = nullptr;
@@ -51,7 +53,25 @@ PetscErrorCode CaseListNames(std::string *names)
   PetscFunctionBeginUser;
   PetscCall(CaseRegisterAll());
   names->clear();
-  for (const auto &c : CaseTable) *names += std::string(names->empty() ? "Case: " : "; ") + c.name + " (" + c.description + ")";
+  for (const auto &c : CaseTable) *names += std::string(names->empty() ? "Case: " : "; ") + c.name + " (" + c.description + "; options/" + c.options_file + ")";
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CaseOptionsFile(const char name[], std::string *path)
+{
+  PetscFunctionBeginUser;
+  path->clear();
+  for (const auto &c : CaseTable)
+    if (!strcmp(c.name, name)) *path = std::string(MCSPH_OPTIONS_DIR) + "/" + c.options_file;
+  PetscCheck(!path->empty(), PETSC_COMM_SELF, PETSC_ERR_ARG_UNKNOWN_TYPE, "Unknown case '%s'", name);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode CaseListAll(std::vector<std::string> *names)
+{
+  PetscFunctionBeginUser;
+  names->clear();
+  for (const auto &c : CaseTable) names->push_back(c.name);
   PetscFunctionReturn(0);
 }
 

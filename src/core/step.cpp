@@ -77,7 +77,7 @@ PetscErrorCode SimComputeStableStep(Sim sim, PetscReal *dt)
     const PetscReal c   = SimWaveSpeed(sim, mat, rho[i], e.Value(i));
     // The conventional scheme's artificial viscosity adds its signal speed (Monaghan 1992), from the last step's phi
     // (the MCSPH remedy's enters through the rates below).
-    const bool      av  = sim->scheme.type == SchemeType::Conventional;
+    const bool      av  = sim->ops.viscous_step_limit;
     const PetscReal phm = (PetscInt)sim->scratch.step.av_phimax.size() == n ? sim->scratch.step.av_phimax[i] : 0.0;
     const PetscReal cav = av ? pair::ViscositySignalSpeed(c, phm, sim->scheme.av_alpha, sim->scheme.av_beta) : 0.0;
     dtmin               = std::min(dtmin, h[i] / (c + cav + std::sqrt(Norm2(v[i]))));

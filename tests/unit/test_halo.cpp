@@ -57,7 +57,7 @@ int main(int argc, char **argv)
     PetscCall(ParticlesGetLocalSize(sim->particles, &n));
     PetscCall(x.Get(sim->particles->swarm, field::x));
     PetscCall(pid.Get(sim->particles->swarm, field::pid));
-    // Anywhere in the domain: most particles move beyond the neighbouring ranks, which SwarmMigrate must handle.
+    // Anywhere in the domain: most particles move beyond the neighbouring ranks, which ParticlesMigrate must handle.
     for (PetscInt i = 0; i < n; i++) {
       const PetscInt64 k = pid[i];
       Vec2             p;

@@ -4,8 +4,10 @@
 // that lists the valid names. Also records why that check is the registry's: PetscOptionsFList of PETSc 3.18
 // returns an unknown name without an error.
 #include <string>
+#include <unistd.h>
 #include <petscsys.h>
 #include "mcsph/case.hpp"
+#include "mcsph/scheme.hpp"
 #include "mcsph/registry.hpp"
 
 using namespace mcsph;
@@ -69,6 +71,21 @@ int main(int argc, char **argv)
     bool ok = true;
     for (const char *c : {"low_velocity (", "high_velocity (", "plate_impact (", "scene ("}) ok = ok && cases.find(c) != std::string::npos;
     Verdict("case help lists low_velocity high_velocity plate_impact scene, each with its description", ok);
+    // A case is one unit: its geometry, its measurement and its options file; the file must exist.
+    std::vector<std::string> all;
+    PetscCall(CaseListAll(&all));
+    bool files = all.size() == 4;
+    for (const std::string &c : all) {
+      std::string path;
+      PetscCall(CaseOptionsFile(c.c_str(), &path));
+      files = files && access(path.c_str(), R_OK) == 0;
+    }
+    Verdict("every case's options file exists", files);
+  }
+  {
+    const SchemeRegistry *schemes;
+    PetscCall(SchemeGetRegistry(&schemes));
+    Verdict("scheme names: mcsph conventional", schemes->Names(" ") == "mcsph conventional");
   }
   Verdict("each EOS type and strength model has its registered name", std::string(EOSTypeName(eos::Type::MieGruneisen)) == "mie_gruneisen" && std::string(EOSTypeName(eos::Type::Linear)) == "linear" && std::string(EOSTypeName(eos::Type::IdealGas)) == "ideal_gas" && std::string(StrengthModelName(StrengthModel::None)) == "none" && std::string(StrengthModelName(StrengthModel::Elastic)) == "elastic" && std::string(StrengthModelName(StrengthModel::ElasticPlastic)) == "elastic_plastic" && std::string(EOSTypeNames[2]) == "ideal_gas");
   Verdict("kernel and limiter values have their registered names", std::string(kernels->NameOf(KernelType::WendlandC2)) == "wendland_c2" && std::string(limiters->NameOf(strength::Limiter::PaperEq34)) == "paper_eq34");

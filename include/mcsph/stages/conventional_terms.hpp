@@ -1,5 +1,5 @@
 #pragma once
-// Pure pair physics of the conventional SPH baseline (-mcsph_scheme conventional, src/stages/conventional.cpp):
+// Pure pair physics of the conventional SPH baseline (-mcsph_scheme conventional, src/schemes/conventional/):
 // Monaghan's artificial viscosity (paper Eqs. 20-21), Monaghan's artificial stress (Monaghan, JCP 159 (2000) 290;
 // Gray, Monaghan & Swift, CMAME 190 (2001) 6641) and XSPH (Monaghan, JCP 82 (1989) 1). The momentum and energy
 // brackets of Eqs. 15-16 reuse pair::StressBracket and pair::EnergyTerm (pair_terms.hpp). No PETSc objects, no

@@ -133,6 +133,7 @@ PetscErrorCode SchemeCreate_Conventional(SchemeOps *ops)
   ops->default_cfl = 0.2; // the midpoint integrator is stable at a larger CFL than the split's energy budget allows
   ops->passes      = 2;
   ops->passes_view = "predictor dt/2, corrector dt";
+  ops->viscous_step_limit = true; // its artificial viscosity is always on (Monaghan 1992: the signal speed)
   ops->stages      = ConventionalStageList;
   ops->step        = ConventionalStep;
   PetscFunctionReturn(0);

@@ -13,9 +13,9 @@
 // with dx/dt the (XSPH) velocity of the same stage and the yield limit applied after each stress update. Every
 // force is pairwise antisymmetric, so linear momentum is conserved to round-off in both stages.
 //
-// The pipeline (pipeline.hpp) lists this scheme's stages (ConventionalStages) for one right-hand side and its update;
-// SimStepConventional runs that list twice, for the predictor (tau = dt/2) and the corrector (tau = dt). Each stage
-// has the StageFn signature with tau as its step; the rate stages read the pair geometry of the current pass
+// The scheme's stage list (scheme.cpp) is one right-hand side and its update; its step runs that list twice, for the
+// predictor (tau = dt/2) and the corrector (tau = dt). Each stage has the StageFn signature with tau as its step; the
+// rate stages accumulate into the scheme's own state (Scratch::conv) on the pair geometry of the current pass
 // (sim->scratch.conv.geom, set by StageConvGeometry).
 #include <algorithm>
 #include <cmath>

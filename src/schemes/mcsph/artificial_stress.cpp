@@ -8,7 +8,7 @@
 // pipeline turns the energy effect on for it. The velocity is v* here, except with -mcsph_energy_velocity centred:
 // then StageEnergy books b_ij with the time-centred velocity of every other force, and the books stay exact. The pair
 // physics is that of the conventional scheme (conventional_terms.hpp); neighbours are read through the halo
-// (sim->particles->ghost; StageHaloRefresh refreshes v*, p).
+// (sim->particles->ghost; the pipeline refreshes the ghosts its record names).
 #include <cmath>
 #include "mcsph/stages.hpp"
 #include "mcsph/swarm.hpp"

@@ -5,7 +5,7 @@
 // viscous heating e_i += dt/2 sum_j m_j Pi_ij v_ij . grad_i W_ij (Monaghan 1992, Eq. 4.4), so the energy it takes
 // from the motion goes into internal energy (the pipeline turns the energy effect on for it). The pair physics is
 // that of the conventional scheme (conventional_terms.hpp); neighbours are read through the halo (sim->particles->ghost;
-// StageHaloRefresh refreshes v(t), e and rho*). Its signal speed 0.6 (alpha c + beta max_j |phi_ij|) (Monaghan 1992)
+// the pipeline refreshes v(t), e and rho*, the ghosts its record names). Its signal speed 0.6 (alpha c + beta max_j |phi_ij|) (Monaghan 1992)
 // enters the next step's limit through the rates of the step (SimStep), which the checkpoint keeps. With
 // -mcsph_energy_velocity centred the heating is booked by StageEnergy with the time-centred velocity instead
 // (RemedyBracketAdd), so that the books stay exact.
