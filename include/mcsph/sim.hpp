@@ -214,4 +214,6 @@ struct Totals {
   PetscInt  n;
 };
 PetscErrorCode SimComputeTotals(Sim sim, Totals *tot);
+// The total energy as a plain (rank-order dependent, to rounding) sum: the step's energy check.
+PetscErrorCode SimComputeEnergy(Sim sim, PetscReal *E);
 } // namespace mcsph

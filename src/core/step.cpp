@@ -134,4 +134,27 @@ PetscErrorCode SimComputeTotals(Sim sim, Totals *tot)
   PetscCall(ParticlesGetSize(sim->particles, &tot->n));
   PetscFunctionReturn(0);
 }
+
+PetscErrorCode SimComputeEnergy(Sim sim, PetscReal *E)
+{
+  PetscInt         n;
+  PetscReal        local = 0.0;
+  Field<Vec2>      v;
+  Field<PetscReal> m, e, rho;
+  Field<Stress>    S;
+  Field<PetscInt>  body;
+
+  PetscFunctionBeginUser;
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  PetscCall(v.Get(sim->particles->swarm, field::v));
+  PetscCall(m.Get(sim->particles->swarm, field::m));
+  PetscCall(e.GetOptional(sim->particles->swarm, field::e, sim->pipeline.has_e));
+  PetscCall(rho.Get(sim->particles->swarm, field::rho));
+  PetscCall(S.GetOptional(sim->particles->swarm, field::S, sim->pipeline.has_S));
+  PetscCall(body.Get(sim->particles->swarm, field::body));
+  for (PetscInt i = 0; i < n; i++) local += m[i] * (0.5 * Norm2(v[i]) + (e.Present() ? e[i] : StoredElasticEnergy(sim->bodies[body[i]].material, rho[i], S.Value(i))));
+  local += sim->counters.escaped_energy;
+  PetscCall(MPIU_Allreduce(&local, E, 1, MPIU_REAL, MPIU_SUM, sim->comm));
+  PetscFunctionReturn(0);
+}
 } // namespace mcsph

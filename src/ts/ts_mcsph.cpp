@@ -9,15 +9,16 @@
 namespace mcsph {
 // Every sim->check.interval steps: a run that has lost (or gained) more than the bound on its energy is no longer a
 // simulation (the step can shrink towards zero there instead of producing a non-finite value). The message names the
-// state; the run then ends at its next step.
+// state; the run then ends at its next step. The energy is a plain sum (SimComputeEnergy): against a bound of order
+// 0.1-1 its rounding, some 1e-16, cannot decide, and it costs a tenth of the exact sum of the conservation totals.
 static PetscErrorCode EnergyCheck(Sim sim, PetscInt step, PetscReal t)
 {
-  Totals tot;
+  PetscReal E;
 
   PetscFunctionBeginUser;
   if (!(sim->check.max_energy_error > 0.0) || step % sim->check.interval) PetscFunctionReturn(0);
-  PetscCall(SimComputeTotals(sim, &tot));
-  const PetscReal err = sim->E0 != 0.0 ? (tot.total - sim->E0) / sim->E0 : NAN;
+  PetscCall(SimComputeEnergy(sim, &E));
+  const PetscReal err = sim->E0 != 0.0 ? (E - sim->E0) / sim->E0 : NAN;
   if (std::isfinite(err) && std::abs(err) > sim->check.max_energy_error) {
     StabilitySample st;
     PetscInt        full = 0;
