@@ -1,5 +1,6 @@
-static const char help[] = "mcsph: Modified Compressible SPH (Amanifard & Haghghat Namini 2012) for elastic-plastic impacts.\n"
-                           "  mcsph -mcsph_case high_velocity|low_velocity|plate_impact [options]; -help lists them.\n\n";
+static const char
+  help[] = "mcsph: Modified Compressible SPH (Amanifard & Haghghat Namini 2012) for elastic-plastic impacts.\n"
+           "  mcsph -mcsph_case high_velocity|low_velocity|plate_impact [options]; -help lists them.\n\n";
 
 #include <petscts.h>
 #include "mcsph/case.hpp"
@@ -18,10 +19,13 @@ static PetscErrorCode CheckUnusedOptions(Sim sim)
   char   **names, **values;
   PetscFunctionBeginUser;
   PetscCall(PetscOptionsLeftGet(NULL, &N, &names, &values));
-  for (PetscInt k = 0; k < N; k++) PetscCall(PetscPrintf(sim->comm, "mcsph: option -%s%s%s was not used (misspelled?)\n", names[k], values[k] ? " " : "", values[k] ? values[k] : ""));
+  for (PetscInt k = 0; k < N; k++)
+    PetscCall(PetscPrintf(sim->comm, "mcsph: option -%s%s%s was not used (misspelled?)\n", names[k],
+                          values[k] ? " " : "", values[k] ? values[k] : ""));
   unused = N; // PetscOptionsLeftRestore zeroes N
   PetscCall(PetscOptionsLeftRestore(NULL, &N, &names, &values));
-  PetscCheck(!unused || !sim->strict, sim->comm, PETSC_ERR_ARG_WRONG, "%" PetscInt_FMT " option(s) were not used (see above) and -mcsph_strict is set", unused);
+  PetscCheck(!unused || !sim->strict, sim->comm, PETSC_ERR_ARG_WRONG,
+             "%" PetscInt_FMT " option(s) were not used (see above) and -mcsph_strict is set", unused);
   PetscFunctionReturn(0);
 }
 
@@ -63,7 +67,9 @@ int main(int argc, char **argv)
   PetscCall(MonitorsSetFromOptions(sim, ts));
   PetscCall(CheckpointSetUp(sim, ts));
   PetscCall(ParticlesGetSize(sim->particles, &N));
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "mcsph: case %s, %" PetscInt_FMT " particles, end time %g us after first contact\n", sim->case_name.c_str(), N, (double)(sim->t_end * 1e6)));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD,
+                        "mcsph: case %s, %" PetscInt_FMT " particles, end time %g us after first contact\n",
+                        sim->case_name.c_str(), N, (double)(sim->t_end * 1e6)));
   PetscCall(PetscTime(&t0));
   c0 = CPUSeconds();
   PetscCall(TSSolve(ts, NULL));
@@ -72,7 +78,9 @@ int main(int argc, char **argv)
   PetscCall(TSGetConvergedReason(ts, &reason));
   if (reason < 0) {
     // The message lives on the rank that found the bad value.
-    if (sim->diverged_msg[0]) PetscCall(PetscSynchronizedPrintf(PETSC_COMM_WORLD, "mcsph: TS diverged (%s): %s\n", TSConvergedReasons[reason], sim->diverged_msg));
+    if (sim->diverged_msg[0])
+      PetscCall(PetscSynchronizedPrintf(PETSC_COMM_WORLD, "mcsph: TS diverged (%s): %s\n", TSConvergedReasons[reason],
+                                        sim->diverged_msg));
     PetscCall(PetscSynchronizedFlush(PETSC_COMM_WORLD, PETSC_STDOUT));
     status = 3;
   } else PetscCall(PetscPrintf(PETSC_COMM_WORLD, "mcsph: TS converged (%s)\n", TSConvergedReasons[reason]));
@@ -81,7 +89,9 @@ int main(int argc, char **argv)
   // monitor and output time is taken out of it in MetricsFinish. A restarted run adds the solve time of the runs it
   // continues (the checkpoint's wall_before); its CPU time and set-up are this run's.
   PetscCall(CheckpointFinish(sim, ts, &interrupted));
-  if (!interrupted) PetscCall(MetricsFinish(sim, ts, (PetscReal)(t0 - ts0), (PetscReal)(t1 - t0 + sim->checkpoint->wall_before), (PetscReal)(c1 - c0)));
+  if (!interrupted)
+    PetscCall(MetricsFinish(sim, ts, (PetscReal)(t0 - ts0), (PetscReal)(t1 - t0 + sim->checkpoint->wall_before),
+                            (PetscReal)(c1 - c0)));
   PetscCall(MonitorsDestroy(sim, reason >= 0 && !interrupted ? PETSC_TRUE : PETSC_FALSE));
   PetscCall(TSDestroy(&ts));
   PetscCall(CheckUnusedOptions(sim));

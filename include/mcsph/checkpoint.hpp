@@ -16,12 +16,12 @@ struct Scene;
 struct CheckpointData; // a checkpoint read for a restart (checkpoint.cpp)
 
 struct Checkpoint {
-  std::string              path;                        // -mcsph_checkpoint FILE
-  std::string              restart;                     // -mcsph_restart FILE (empty: a fresh run)
-  PetscInt                 interval = 0;                // -mcsph_checkpoint_interval: steps between checkpoints (0: none)
-  PetscReal                wall     = 0.0;              // -mcsph_checkpoint_wall: seconds of wall time between checkpoints
-  std::vector<std::string> argv;                        // the command line, for the resume message
-  std::vector<std::string> setup_keys, setup_values;    // what a restart must match (case, scheme, bodies, layout)
+  std::string              path;                     // -mcsph_checkpoint FILE
+  std::string              restart;                  // -mcsph_restart FILE (empty: a fresh run)
+  PetscInt                 interval = 0;             // -mcsph_checkpoint_interval: steps between checkpoints (0: none)
+  PetscReal                wall     = 0.0;           // -mcsph_checkpoint_wall: seconds of wall time between checkpoints
+  std::vector<std::string> argv;                     // the command line, for the resume message
+  std::vector<std::string> setup_keys, setup_values; // what a restart must match (case, scheme, bodies, layout)
   PetscLogDouble           t_solve = 0.0, t_last = 0.0; // wall clock at the solve's start and the last checkpoint
   PetscLogDouble           wall_before = 0.0;           // wall seconds of the runs this one continues
   PetscInt                 last_step   = -1;            // step of the last checkpoint written
@@ -33,14 +33,15 @@ struct Checkpoint {
 };
 
 // Reads the checkpoint options (sim->checkpoint); a restart file that is missing is an error here, before set-up.
-PetscErrorCode CheckpointCreate(Sim sim, int argc, char **argv);
+PetscErrorCode            CheckpointCreate(Sim sim, int argc, char **argv);
 // Whether this run continues a checkpoint (-mcsph_restart).
 [[nodiscard]] inline bool CheckpointIsRestart(Sim sim)
 {
   return sim->checkpoint && !sim->checkpoint->restart.empty();
 }
-// Called once the scene and the domain are known (SimSetUpDomain), before the particle layer: records the setup fingerprint; on a restart, reads and
-// validates the file (complete, same case, particle count, scheme, bodies and layout) and takes its domain.
+// Called once the scene and the domain are known (SimSetUpDomain), before the particle layer: records the setup
+// fingerprint; on a restart, reads and validates the file (complete, same case, particle count, scheme, bodies and
+// layout) and takes its domain.
 PetscErrorCode CheckpointSetUpScene(Sim sim, const Scene &scene);
 // On a restart, fills the (empty) swarm with the checkpoint's particles, books and reference totals, and rebuilds
 // the cell and pair lists from the stored build positions.

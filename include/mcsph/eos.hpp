@@ -58,20 +58,24 @@ struct HugoniotCoefficients {
 }
 
 // P(rho, e), Eq. 30 with eta = rho/rho0 - 1.
-[[nodiscard]] inline PetscReal Pressure(const MieGruneisen &m, const HugoniotCoefficients &a, PetscReal rho, PetscReal e) noexcept
+[[nodiscard]] inline PetscReal Pressure(const MieGruneisen &m, const HugoniotCoefficients &a, PetscReal rho,
+                                        PetscReal e) noexcept
 {
   const PetscReal eta = rho / m.rho0 - 1.0;
   return HugoniotFactor(m, eta) * HugoniotPressure(a, eta) + GammaRho(m, rho) * e;
 }
 
 // Squared adiabatic sound speed of Eq. 30: c^2 = dP/drho|_e + (P/rho^2) dP/de|_rho.
-[[nodiscard]] inline PetscReal SoundSpeed2(const MieGruneisen &m, const HugoniotCoefficients &a, PetscReal rho, PetscReal e) noexcept
+[[nodiscard]] inline PetscReal SoundSpeed2(const MieGruneisen &m, const HugoniotCoefficients &a, PetscReal rho,
+                                           PetscReal e) noexcept
 {
   const PetscReal eta    = rho / m.rho0 - 1.0;
   const PetscReal ph     = HugoniotPressure(a, eta);
   const PetscReal dgr    = m.form == GruneisenForm::PaperEq30 ? m.gamma : 0.0; // d(Gamma rho)/drho
-  const PetscReal dpdrho = (HugoniotFactor(m, eta) * HugoniotSlope(a, eta) + HugoniotFactorSlope(m, eta) * ph) / m.rho0 + dgr * e;
-  const PetscReal p      = Pressure(m, a, rho, e);
+  const PetscReal dpdrho = (HugoniotFactor(m, eta) * HugoniotSlope(a, eta) + HugoniotFactorSlope(m, eta) * ph) /
+      m.rho0 +
+    dgr * e;
+  const PetscReal p = Pressure(m, a, rho, e);
   return dpdrho + p * GammaRho(m, rho) / (rho * rho);
 }
 

@@ -24,16 +24,16 @@ struct RankRegion {
 };
 
 struct Halo {
-  PetscSF                                        sf = nullptr; // roots: owned particles [0, n); leaves: ghost slots [0, ng) (extended n + k)
-  PetscInt                                       n = 0, ng = 0;
-  PetscMPIInt                                    rank = 0, size = 1;
-  PetscInt                                       nproc[2] = {1, 1};                                                          // DMDA process grid; rank = px + py nproc[0]
-  std::vector<PetscInt>                          estart[2];                                                                  // first cell of each process column/row, and the cell count at the end
-  std::vector<RankRegion>                        regions;                                                                    // by rank
-  PetscReal                                      reach = 0.0;                                                                // kernel support of the largest h plus the pair-list skin
-  std::vector<PetscInt>                          sends_per_rank;                                                             // ghosts this rank provides to each rank (the last build)
-  PetscBool                                      stale       = PETSC_FALSE;                                                  // some particle on some rank moved more than half the skin (StageCheckFinite)
-  MPI_Datatype                                   vec2 = MPI_DATATYPE_NULL, stress = MPI_DATATYPE_NULL;
+  PetscSF                 sf = nullptr; // roots: owned particles [0, n); leaves: ghost slots [0, ng) (extended n + k)
+  PetscInt                n = 0, ng = 0;
+  PetscMPIInt             rank = 0, size = 1;
+  PetscInt                nproc[2] = {1, 1}; // DMDA process grid; rank = px + py nproc[0]
+  std::vector<PetscInt>   estart[2];         // first cell of each process column/row, and the cell count at the end
+  std::vector<RankRegion> regions;           // by rank
+  PetscReal               reach = 0.0;       // kernel support of the largest h plus the pair-list skin
+  std::vector<PetscInt>   sends_per_rank;    // ghosts this rank provides to each rank (the last build)
+  PetscBool    stale = PETSC_FALSE; // some particle on some rank moved more than half the skin (StageCheckFinite)
+  MPI_Datatype vec2 = MPI_DATATYPE_NULL, stress = MPI_DATATYPE_NULL;
   std::vector<std::pair<PetscInt, MPI_Datatype>> packed; // contiguous reals of each width used by HaloUpdateFields
   std::vector<PetscReal>                         buf;    // packed owned + ghost values
 };
@@ -102,7 +102,9 @@ template <class T>
 PetscErrorCode HaloUpdateArray(const Halo &halo, std::vector<T> &ext)
 {
   PetscFunctionBeginUser;
-  PetscCheck((PetscInt)ext.size() >= halo.n + halo.ng, PETSC_COMM_SELF, PETSC_ERR_PLIB, "Extended array of %zu entries for %" PetscInt_FMT " owned and %" PetscInt_FMT " ghost particles", ext.size(), halo.n, halo.ng);
+  PetscCheck((PetscInt)ext.size() >= halo.n + halo.ng, PETSC_COMM_SELF, PETSC_ERR_PLIB,
+             "Extended array of %zu entries for %" PetscInt_FMT " owned and %" PetscInt_FMT " ghost particles",
+             ext.size(), halo.n, halo.ng);
   PetscCall(HaloBcast(halo, HaloUnit<T>(halo), sizeof(T), ext.data()));
   PetscFunctionReturn(0);
 }
@@ -116,19 +118,19 @@ PetscErrorCode HaloUpdateField(_p_Particles *P, const char fname[], std::vector<
 
 // One real-valued swarm field and its extended array, for HaloUpdateFields.
 struct HaloItem {
-  const char             *field = nullptr;
-  PetscInt                bs    = 0; // reals per particle
+  const char             *field      = nullptr;
+  PetscInt                bs         = 0; // reals per particle
   std::vector<PetscReal> *ext_real   = nullptr;
   std::vector<Vec2>      *ext_vec2   = nullptr;
   std::vector<Stress>    *ext_stress = nullptr;
-  HaloItem() = default;
+  HaloItem()                         = default;
   HaloItem(const char *f, std::vector<PetscReal> &e) : field(f), bs(1), ext_real(&e) { }
   HaloItem(const char *f, std::vector<Vec2> &e) : field(f), bs(2), ext_vec2(&e) { }
   HaloItem(const char *f, std::vector<Stress> &e) : field(f), bs(4), ext_stress(&e) { }
 };
 // Collective. HaloUpdateField for several real-valued fields at once, packed into one message per neighbouring
 // rank: a stage's refresh costs one exchange, whatever the number of fields it needs.
-PetscErrorCode HaloUpdateFields(_p_Particles *P, const HaloItem *items, size_t nitems);
+PetscErrorCode        HaloUpdateFields(_p_Particles *P, const HaloItem *items, size_t nitems);
 inline PetscErrorCode HaloUpdateFields(_p_Particles *P, std::initializer_list<HaloItem> items)
 {
   return HaloUpdateFields(P, items.begin(), items.size());

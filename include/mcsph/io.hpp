@@ -17,7 +17,8 @@ struct SwarmWriter {
 };
 // continue_from >= 0 (a restarted run): an existing FILE is continued, its frames from that step on (written after
 // the checkpoint) removed and its complete flag cleared; otherwise FILE is created anew.
-PetscErrorCode SwarmWriterCreate(Sim sim, const char path[], PetscInt interval, PetscInt continue_from, SwarmWriter **w);
+PetscErrorCode SwarmWriterCreate(Sim sim, const char path[], PetscInt interval, PetscInt continue_from,
+                                 SwarmWriter **w);
 PetscErrorCode SwarmWriterWrite(Sim sim, SwarmWriter *w, PetscInt step, PetscReal t);
 PetscErrorCode SwarmWriterClose(SwarmWriter **w, PetscBool complete);
 } // namespace mcsph
@@ -34,7 +35,8 @@ struct AsciiOutput {
 // With continue_below (a restarted run), the table of the run it continues (FILE.tmp left by a killed run, else
 // FILE) is copied first: its comment lines and the rows whose first column is below *continue_below, so that the
 // table goes on from the checkpoint.
-PetscErrorCode AsciiOutputOpen(MPI_Comm comm, const char option[], const char spec[], const PetscReal *continue_below, AsciiOutput *out);
+PetscErrorCode AsciiOutputOpen(MPI_Comm comm, const char option[], const char spec[], const PetscReal *continue_below,
+                               AsciiOutput *out);
 // keep: rename FILE.tmp to FILE; otherwise remove FILE.tmp (an output that was not completed).
 PetscErrorCode AsciiOutputClose(MPI_Comm comm, AsciiOutput *out, PetscBool keep);
 } // namespace mcsph

@@ -59,6 +59,7 @@ PetscErrorCode MaterialTableFind(const std::vector<Material> &table, const char 
 // and strength model are names of their registries (registry.hpp).
 PetscErrorCode MaterialSetFromOptions(PetscOptionItems *PetscOptionsObject, const char prefix[], Material &m);
 // Checks the constants the material's EOS and strength model need (positive density, sound speed ...) and derives
-// the Mie-Grueneisen coefficients. where starts every message: an option prefix (-mcsph_target_) or "file:line (name): ".
+// the Mie-Grueneisen coefficients. where starts every message: an option prefix (-mcsph_target_) or
+// "file:line (name): ".
 PetscErrorCode MaterialFinish(const char where[], Material &m);
 } // namespace mcsph

@@ -16,9 +16,10 @@ typedef std::vector<std::pair<std::string, PetscReal>> MetricList;
 // the same on every rank (every measurement is a reduction over all ranks).
 typedef std::vector<std::pair<std::string, std::vector<PetscReal>>> StateList;
 // The entry called name, which must hold n values (n < 0: any number); a missing entry is an error.
-PetscErrorCode                                                      StateGet(MPI_Comm comm, const StateList &in, const char name[], PetscInt n, std::vector<PetscReal> &v);
+PetscErrorCode StateGet(MPI_Comm comm, const StateList &in, const char name[], PetscInt n, std::vector<PetscReal> &v);
 // The entry `name` of exactly dst.size() scalars, read into *dst[0], *dst[1], ... (the Save side lists them in order).
-PetscErrorCode                                                      StateGetScalars(MPI_Comm comm, const StateList &in, const char name[], std::initializer_list<PetscReal *> dst);
+PetscErrorCode StateGetScalars(MPI_Comm comm, const StateList &in, const char name[],
+                               std::initializer_list<PetscReal *> dst);
 
 // Case-specific measurements, observed after every step and reported at the end.
 struct Metrics {
@@ -52,10 +53,10 @@ struct StabilitySample {
   PetscReal min_pair_distance_rel, low_neighbour_fraction, max_density_ratio, energy_error_rel, overshoot_rel;
   PetscInt  escaped;
 };
-PetscErrorCode                       StabilityEvaluate(Sim sim, PetscReal low_fraction, PetscInt *full_neighbours, StabilitySample *s);
+PetscErrorCode StabilityEvaluate(Sim sim, PetscReal low_fraction, PetscInt *full_neighbours, StabilitySample *s);
 // Folds s into the run's extremes: smallest pair distance, largest fraction, ratio, overshoot and escaped count, and
 // the energy error of largest magnitude (signed). A NaN overshoot (no plateau yet) leaves the extreme unchanged.
-void                                 StabilityAccumulate(StabilitySample &worst, const StabilitySample &s);
+void           StabilityAccumulate(StabilitySample &worst, const StabilitySample &s);
 [[nodiscard]] inline StabilitySample StabilityWorstInit()
 {
   return {PETSC_MAX_REAL, 0.0, 0.0, 0.0, NAN, 0};

@@ -24,7 +24,10 @@ struct Domain {
     if (periodic[1]) d.y -= Length(1) * std::nearbyint(d.y / Length(1));
     return d;
   }
-  [[nodiscard]] bool Contains(Vec2 x) const noexcept { return x.x >= lo[0] && x.x < hi[0] && x.y >= lo[1] && x.y < hi[1]; }
+  [[nodiscard]] bool Contains(Vec2 x) const noexcept
+  {
+    return x.x >= lo[0] && x.x < hi[0] && x.y >= lo[1] && x.y < hi[1];
+  }
 };
 
 // Particles sorted by cell (counting sort): the particles of cell c are order[start[c] .. start[c+1]).
@@ -50,21 +53,25 @@ struct PairGeometry {
   PetscInt               active = 0;
 };
 
-PetscErrorCode     CellListBuild(const Domain &dom, PetscInt n, const Vec2 *x, CellList &cl);
+PetscErrorCode CellListBuild(const Domain &dom, PetscInt n, const Vec2 *x, CellList &cl);
 // All pairs i < j with |x_ij| < 2 h_ij + skin, h_ij = (h_i + h_j)/2 (the symmetric average where spacings differ).
-PetscErrorCode     PairListBuild(const Domain &dom, const CellList &cl, PetscInt n, const Vec2 *x, const PetscReal *h, PetscReal skin, PairList &pl);
-PetscErrorCode     PairListBuildBruteForce(const Domain &dom, PetscInt n, const Vec2 *x, const PetscReal *h, PetscReal skin, PairList &pl);
+PetscErrorCode PairListBuild(const Domain &dom, const CellList &cl, PetscInt n, const Vec2 *x, const PetscReal *h,
+                             PetscReal skin, PairList &pl);
+PetscErrorCode PairListBuildBruteForce(const Domain &dom, PetscInt n, const Vec2 *x, const PetscReal *h, PetscReal skin,
+                                       PairList &pl);
 // Drops the pairs of two ghosts (points >= nowned) and orders the rest by the particle ids (i the smaller, then
 // (pid_i, pid_j) ascending), so that every sum over a particle's neighbours runs in the same order whatever the
 // rank layout and the local numbering: N ranks then reproduce one rank's arithmetic.
-PetscErrorCode     PairListOrder(PairList &pl, PetscInt nowned, const PetscInt64 *pid);
+PetscErrorCode PairListOrder(PairList &pl, PetscInt nowned, const PetscInt64 *pid);
 // True when some particle moved more than skin/2 since the list was built (then a pair could be missing).
 [[nodiscard]] bool PairListStale(const Domain &dom, const PairList &pl, PetscInt n, const Vec2 *x);
-PetscErrorCode     PairGeometryCompute(const Domain &dom, const PairList &pl, const Vec2 *x, const PetscReal *h, PairGeometry &g);
+PetscErrorCode     PairGeometryCompute(const Domain &dom, const PairList &pl, const Vec2 *x, const PetscReal *h,
+                                       PairGeometry &g);
 // The geometry of a nearby configuration (r* of Eq. 23.3, one step's motion away) over the pairs active in base:
 // a pair entering the support within the step is left out; its kernel gradient is O(((|v| dt)/h)^2) of the peak.
 // g holds only the gradients, indexed like base (g.i and g.j stay empty).
-PetscErrorCode     PairGeometryUpdate(const Domain &dom, const PairGeometry &base, const Vec2 *x, const PetscReal *h, PairGeometry &g);
+PetscErrorCode     PairGeometryUpdate(const Domain &dom, const PairGeometry &base, const Vec2 *x, const PetscReal *h,
+                                      PairGeometry &g);
 
 // Whether g carries a gradient per particle (-mcsph_gradient_correction linear), and the gradient particle j's sums
 // use for pair k, in i's convention (so that every stage keeps its signs): grad_i W_ij itself when not corrected.

@@ -17,18 +17,18 @@ namespace mcsph {
 typedef PetscErrorCode (*ParticlesEscapeFn)(void *ctx, DM swarm, const std::vector<PetscInt> &out);
 
 struct _p_Particles {
-  MPI_Comm                 comm   = MPI_COMM_NULL;
-  DM                       swarm  = nullptr, celldm = nullptr;
+  MPI_Comm                 comm  = MPI_COMM_NULL;
+  DM                       swarm = nullptr, celldm = nullptr;
   Domain                   domain;
   CellList                 cells;
   PairList                 pairs; // pairs on the geometry at the start of the step
   PairGeometry             geom_n, geom_star;
-  Halo                     halo;  // ghost particles of the other ranks (halo.hpp)
-  Ghosted                  ghost; // owned plus ghost values of the fields read at a neighbour
-  std::vector<std::string> fields; // swarm fields registered, DMSwarm's own first
+  Halo                     halo;                         // ghost particles of the other ranks (halo.hpp)
+  Ghosted                  ghost;                        // owned plus ghost values of the fields read at a neighbour
+  std::vector<std::string> fields;                       // swarm fields registered, DMSwarm's own first
   bool                     has_S = false, has_e = false; // the optional fields S and e are registered
-  PetscInt                 escaped = 0; // particles removed outside the domain, over all ranks
-  ParticlesEscapeFn        on_escape = nullptr;
+  PetscInt                 escaped    = 0;               // particles removed outside the domain, over all ranks
+  ParticlesEscapeFn        on_escape  = nullptr;
   void                    *escape_ctx = nullptr;
 };
 typedef _p_Particles *Particles;

@@ -56,19 +56,19 @@ struct Stage {
   const char               *equations; // what it implements (paper equations)
   PetscLogEvent            *event;
   int                       effect; // the Effect it belongs to, or -1 for the core of the scheme (always present)
-  std::vector<const char *> reads, writes;     // swarm fields (field::); S and e only where the effect has them
-  std::vector<Ghost>        ghost_reads;       // read at a neighbour
+  std::vector<const char *> reads, writes;      // swarm fields (field::); S and e only where the effect has them
+  std::vector<Ghost>        ghost_reads;        // read at a neighbour
   std::vector<const char *> consumes, produces; // step products (Scratch::StepData members)
-  const char               *scratch;           // its own scratch, or null
+  const char               *scratch;            // its own scratch, or null
   StageFn                   apply;
   bool (*when)(const _p_Sim *) = nullptr; // also needs this (an option of the scheme); null: always
 };
 
 struct Pipeline {
   bool                     on[(int)Effect::Count] = {false, false, false, false, false};
-  bool                     has_S = false, has_e = false; // registered swarm fields
-  std::vector<Stage>       stages;                       // in the order they run
-  std::vector<std::string> why;                          // per effect: what in the scene called for it
+  bool                     has_S = false, has_e = false;  // registered swarm fields
+  std::vector<Stage>       stages;                        // in the order they run
+  std::vector<std::string> why;                           // per effect: what in the scene called for it
   bool                     fresh[(int)Ghost::Count] = {}; // ghost copies equal to their owners' values
 };
 

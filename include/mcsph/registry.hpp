@@ -71,7 +71,8 @@ public:
   [[nodiscard]] std::string Help(const char title[]) const
   {
     std::string s = title;
-    for (size_t k = 0; k < entries_.size(); k++) s += (k ? ", " : ": ") + entries_[k].first + " (" + entries_[k].second + ")";
+    for (size_t k = 0; k < entries_.size(); k++)
+      s += (k ? ", " : ": ") + entries_[k].first + " (" + entries_[k].second + ")";
     return s;
   }
 
@@ -93,7 +94,8 @@ public:
     SetFn set;
     PetscFunctionBeginUser;
     PetscCall(Find(name, &set));
-    PetscCheck(set, PETSC_COMM_SELF, PETSC_ERR_ARG_UNKNOWN_TYPE, "%sunknown %s '%s'; valid: %s", where, what_, name, Names(", ").c_str());
+    PetscCheck(set, PETSC_COMM_SELF, PETSC_ERR_ARG_UNKNOWN_TYPE, "%sunknown %s '%s'; valid: %s", where, what_, name,
+               Names(", ").c_str());
     PetscCall((*set)(obj));
     PetscFunctionReturn(0);
   }
@@ -101,7 +103,8 @@ public:
   // Reads option opt (PetscOptionsFList: -help lists the names after text) and, when it is given, applies the named
   // setter to obj; the default shown is obj's own choice. PetscOptionsFList accepts any string, so an unknown name
   // is checked here, with the message PetscOptionsEList gives.
-  PetscErrorCode Options(PetscOptionItems *PetscOptionsObject, const char opt[], const char text[], const char man[], T *obj, PetscBool *set = nullptr) const
+  PetscErrorCode Options(PetscOptionItems *PetscOptionsObject, const char opt[], const char text[], const char man[],
+                         T *obj, PetscBool *set = nullptr) const
   {
     const char *current = NameOf(*obj);
     char        value[256];
@@ -114,7 +117,8 @@ public:
     if (set) *set = flg;
     if (!flg) PetscFunctionReturn(0);
     PetscCall(Find(value, &fn));
-    PetscCheck(fn, PETSC_COMM_SELF, PETSC_ERR_USER, "Unknown option %s for %s. Available options: %s", value, opt, Names(" ").c_str());
+    PetscCheck(fn, PETSC_COMM_SELF, PETSC_ERR_USER, "Unknown option %s for %s. Available options: %s", value, opt,
+               Names(" ").c_str());
     PetscCall((*fn)(obj));
     PetscFunctionReturn(0);
   }

@@ -11,5 +11,6 @@ enum class SmoothedQuantity {
 };
 // out[i]: the Shepard-normalised kernel average over body's particles; support[i]: sum_j V_j W_ij (about 1 in the
 // bulk, below 1/2 for a particle that has lost half its neighbourhood: a free-flying fragment).
-PetscErrorCode SmoothOverBody(Sim sim, PetscInt body, SmoothedQuantity q, std::vector<PetscReal> &out, std::vector<PetscReal> *support = nullptr);
+PetscErrorCode SmoothOverBody(Sim sim, PetscInt body, SmoothedQuantity q, std::vector<PetscReal> &out,
+                              std::vector<PetscReal> *support = nullptr);
 } // namespace mcsph

@@ -17,14 +17,14 @@ enum class SchemeType {
 };
 
 struct SchemeOps {
-  SchemeType  type        = SchemeType::MCSPH;
-  const char *description = "";
-  PetscReal   default_cfl = 0.05; // the CFL number unless -mcsph_cfl is given
-  PetscInt    passes      = 1;    // times the stage list runs per step (PipelineView says so)
-  const char *passes_view = "";   // what the passes are
+  SchemeType  type               = SchemeType::MCSPH;
+  const char *description        = "";
+  PetscReal   default_cfl        = 0.05;  // the CFL number unless -mcsph_cfl is given
+  PetscInt    passes             = 1;     // times the stage list runs per step (PipelineView says so)
+  const char *passes_view        = "";    // what the passes are
   bool        viscous_step_limit = false; // the step limit adds the viscosity's signal speed from the last step
   // The stages of a run in the order they run, from the effects the scene calls for and the scheme's options.
-  PetscErrorCode (*stages)(_p_Sim *, std::vector<Stage> &) = nullptr;
+  PetscErrorCode (*stages)(_p_Sim *, std::vector<Stage> &)                   = nullptr;
   // One step of size dt from t (collective): neighbours, the stages, the finiteness check. *ok false on a
   // non-finite value, with the run's diverged message naming the field, particle, position and time.
   PetscErrorCode (*step)(_p_Sim *, PetscReal t, PetscReal dt, PetscBool *ok) = nullptr;

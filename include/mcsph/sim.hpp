@@ -164,9 +164,9 @@ struct _p_Sim {
   PetscReal              t_contact = 0.0; // first contact, relative to the initial time (TS starts at -t_contact)
   PetscReal              t_stop    = 0.0; // this run's end time after first contact (the TS's max time)
   PetscReal              reach = 0.0, skin = 0.0; // the halo reach and pair-list skin of the domain (SimSetUpDomain)
-  Scene                 *scene = nullptr; // what the case built (SimSetUpScene)
-  PetscReal              dt_fixed  = 0.0; // -ts_dt when the CFL step is switched off
-  PetscBool              adaptive  = PETSC_TRUE;
+  Scene                 *scene    = nullptr;      // what the case built (SimSetUpScene)
+  PetscReal              dt_fixed = 0.0;          // -ts_dt when the CFL step is switched off
+  PetscBool              adaptive = PETSC_TRUE;
   PetscReal              E0 = 0.0, P0x = 0.0, P0y = 0.0, Pscale = 0.0;
   PetscInt               N0         = 0;
   Metrics               *metrics    = nullptr;
@@ -180,9 +180,9 @@ struct _p_Sim {
     PetscInt  interval         = 10;  // -mcsph_stability_interval (also the stability monitor's)
     PetscReal max_energy_error = 0.5; // -mcsph_stability_max_energy_error
   } check;
-  PetscBool              strict             = PETSC_FALSE;
-  PetscBool              view_pipeline_only = PETSC_FALSE; // -mcsph_view_pipeline: set up, print, stop
-  char                   diverged_msg[1024] = {0}; // why the run diverged (the step's checks write it)
+  PetscBool strict             = PETSC_FALSE;
+  PetscBool view_pipeline_only = PETSC_FALSE; // -mcsph_view_pipeline: set up, print, stop
+  char      diverged_msg[1024] = {0};         // why the run diverged (the step's checks write it)
 };
 typedef _p_Sim *Sim;
 

@@ -8,17 +8,21 @@
 namespace mcsph {
 // Every stage has the signature of StageFn (pipeline.hpp) so that the pipeline lists them.
 PetscErrorCode StageBodyForce(Sim sim, PetscReal dt); // Eq. 22: v* = v(t - dt) + g dt
-// Remedies outside MCSPH, off by default (README "Numerical stability"); the pipeline lists them when their option is on.
-PetscErrorCode StageRemedyArtificialStress(Sim sim, PetscReal dt);    // Monaghan 2000 / Gray et al. 2001, after Eq. 22
-PetscErrorCode StageRemedyArtificialViscosity(Sim sim, PetscReal dt); // Monaghan 1992 Eq. 4.1 (Eqs. 20-21), after Eq. 25.2
-PetscErrorCode StageDeviatoric(Sim sim, PetscReal dt);                // Eq. 23.2: v** = v* + (1/rho) div S dt
-PetscErrorCode StageHoldStar(Sim sim, PetscReal dt);                  // held bodies: v** = v_hold
-PetscErrorCode StageHoldNew(Sim sim, PetscReal dt);                   // held bodies: v(t) = v_hold
-PetscErrorCode StagePredictedGeometry(Sim sim, PetscReal dt);         // Eq. 23.3: r* = r + v** dt, kernel gradients on r*
+// Remedies outside MCSPH, off by default (README "Numerical stability"); the pipeline lists them when their option
+// is on.
+PetscErrorCode StageRemedyArtificialStress(Sim sim, PetscReal dt); // Monaghan 2000 / Gray et al. 2001, after Eq. 22
+PetscErrorCode StageRemedyArtificialViscosity(Sim       sim,
+                                              PetscReal dt);  // Monaghan 1992 Eq. 4.1 (Eqs. 20-21), after Eq. 25.2
+PetscErrorCode StageDeviatoric(Sim sim, PetscReal dt);        // Eq. 23.2: v** = v* + (1/rho) div S dt
+PetscErrorCode StageHoldStar(Sim sim, PetscReal dt);          // held bodies: v** = v_hold
+PetscErrorCode StageHoldNew(Sim sim, PetscReal dt);           // held bodies: v(t) = v_hold
+PetscErrorCode StagePredictedGeometry(Sim sim, PetscReal dt); // Eq. 23.3: r* = r + v** dt, kernel gradients on r*
 // Collective. -mcsph_gradient_correction linear: replaces g's kernel gradients (on positions x, owned and ghost) by
-// each particle's corrected one, B_i^-T grad_i W_ij in g.gradW and B_j^-T grad_i W_ij in g.gradWj (src/schemes/mcsph/gradient_correction.cpp).
+// each particle's corrected one, B_i^-T grad_i W_ij in g.gradW and B_j^-T grad_i W_ij in g.gradWj
+// (src/schemes/mcsph/gradient_correction.cpp).
 PetscErrorCode PairGeometryCorrect(Sim sim, const Vec2 *x, PairGeometry &g);
-// A remedy's pair bracket b of pair k (a_i += m_j b, a_j -= m_i b) kept for StageEnergy to book with the energy velocity.
+// A remedy's pair bracket b of pair k (a_i += m_j b, a_j -= m_i b) kept for StageEnergy to book with the energy
+// velocity.
 inline void    RemedyBracketAdd(Sim sim, size_t k, Vec2 b)
 {
   std::vector<Vec2> &rb = sim->scratch.step.remedy_b;
@@ -28,14 +32,15 @@ inline void    RemedyBracketAdd(Sim sim, size_t k, Vec2 b)
 PetscErrorCode StageContinuity(Sim sim, PetscReal dt); // Eq. 24: rho* = rho - rho div v** dt
 // The velocity divergence of Eq. 7, div_i = sum_j V_j (v_j - v_i) . grad_i W_ij, over the pairs of `pairs` with the
 // kernel gradients of `g` (which shares them), into divv[0, nx); shared by the continuity and density stages.
-void           PairDivergence(const PairGeometry &pairs, const PairGeometry &g, const std::vector<PetscReal> &V, const std::vector<Vec2> &v, PetscInt nx, std::vector<PetscReal> &divv);
+void           PairDivergence(const PairGeometry &pairs, const PairGeometry &g, const std::vector<PetscReal> &V,
+                              const std::vector<Vec2> &v, PetscInt nx, std::vector<PetscReal> &divv);
 PetscErrorCode StageEOS(Sim sim, PetscReal dt);                // Eqs. 30-32 (or the material's EOS): P = P(rho*, e)
 PetscErrorCode StagePressureCorrection(Sim sim, PetscReal dt); // Eq. 25.1-25.2: v(t) = v** - (1/rho) grad P dt
 PetscErrorCode StagePositionUpdate(Sim sim, PetscReal dt);     // Eq. 25.3: r(t) = r(t - dt) + dt/2 (v(t) + v(t - dt))
-PetscErrorCode StageEnergy(Sim sim, PetscReal dt);             // Eqs. 19, 26 with Eq. 16: e += dt (1/rho) sigma : grad v
-PetscErrorCode StageDensity(Sim sim, PetscReal dt);            // -mcsph_density_update motion: rho(t) from the motion
-PetscErrorCode StageJaumann(Sim sim, PetscReal dt);            // Eqs. 27-29 (plane strain: S_zz with eps_zz = 0)
-PetscErrorCode StagePlasticity(Sim sim, PetscReal dt);         // Eqs. 33-35 von Mises limit
+PetscErrorCode StageEnergy(Sim sim, PetscReal dt);     // Eqs. 19, 26 with Eq. 16: e += dt (1/rho) sigma : grad v
+PetscErrorCode StageDensity(Sim sim, PetscReal dt);    // -mcsph_density_update motion: rho(t) from the motion
+PetscErrorCode StageJaumann(Sim sim, PetscReal dt);    // Eqs. 27-29 (plane strain: S_zz with eps_zz = 0)
+PetscErrorCode StagePlasticity(Sim sim, PetscReal dt); // Eqs. 33-35 von Mises limit
 PetscErrorCode StageCheckFinite(Sim sim, PetscReal t, PetscBool *ok);
 
 // The conventional SPH baseline (-mcsph_scheme conventional, src/schemes/conventional/). The rate stages

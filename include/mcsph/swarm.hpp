@@ -30,7 +30,7 @@ struct Field {
   const char *name = nullptr;
   T          *data = nullptr;
 
-  Field() = default;
+  Field()                         = default;
   Field(const Field &)            = delete;
   Field &operator=(const Field &) = delete;
   ~Field()

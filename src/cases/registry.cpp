@@ -16,10 +16,16 @@ static const struct {
   const char  *description;
   const char  *options_file; // under options/: the case's defaults written out (a directory of files for the scene)
 } CaseTable[] = {
-  {"low_velocity",  CaseCreate_LowVelocity,  "paper 7.1: aluminium projectile onto a target at 400 m/s, five gauges", "low_velocity.opts" },
-  {"high_velocity", CaseCreate_HighVelocity, "paper 7.2: aluminium disc onto a 2 mm plate at 3.1 km/s",               "high_velocity.opts"},
-  {"plate_impact",  CaseCreate_PlateImpact,  "planar symmetric impact, periodic across: 1D Rankine-Hugoniot checks",  "plate_impact.opts" },
-  {"scene",         CaseCreate_Scene,        "bodies from options: -mcsph_scene_bodies",                              "scenes/"           },
+  // clang-format off
+  {"low_velocity",  CaseCreate_LowVelocity,
+   "paper 7.1: aluminium projectile onto a target at 400 m/s, five gauges", "low_velocity.opts"},
+  {"high_velocity", CaseCreate_HighVelocity,
+   "paper 7.2: aluminium disc onto a 2 mm plate at 3.1 km/s",               "high_velocity.opts"},
+  {"plate_impact",  CaseCreate_PlateImpact,
+   "planar symmetric impact, periodic across: 1D Rankine-Hugoniot checks",  "plate_impact.opts"},
+  {"scene",         CaseCreate_Scene,
+   "bodies from options: -mcsph_scene_bodies",                              "scenes/"},
+  // clang-format on
 };
 
 static PetscFunctionList CaseList = nullptr;
@@ -53,7 +59,9 @@ PetscErrorCode CaseListNames(std::string *names)
   PetscFunctionBeginUser;
   PetscCall(CaseRegisterAll());
   names->clear();
-  for (const auto &c : CaseTable) *names += std::string(names->empty() ? "Case: " : "; ") + c.name + " (" + c.description + "; options/" + c.options_file + ")";
+  for (const auto &c : CaseTable)
+    *names += std::string(names->empty() ? "Case: " : "; ") + c.name + " (" + c.description + "; options/" +
+      c.options_file + ")";
   PetscFunctionReturn(0);
 }
 
@@ -82,10 +90,15 @@ PetscErrorCode CaseCreate(Sim sim, const char name[], Scene *scene)
   PetscFunctionBeginUser;
   PetscCall(CaseRegisterAll());
   PetscCall(PetscFunctionListFind(CaseList, name, &create));
-  PetscCheck(create, sim->comm, PETSC_ERR_ARG_UNKNOWN_TYPE, "Unknown case '%s' for -mcsph_case; valid cases: %s", name, CaseNames().c_str());
+  PetscCheck(create, sim->comm, PETSC_ERR_ARG_UNKNOWN_TYPE, "Unknown case '%s' for -mcsph_case; valid cases: %s", name,
+             CaseNames().c_str());
   PetscCall((*create)(sim, scene));
-  PetscCheck(scene->bodies.size() == scene->particles.size() && !scene->bodies.empty(), sim->comm, PETSC_ERR_PLIB, "Case %s built an inconsistent scene", name);
-  for (size_t b = 0; b < scene->bodies.size(); b++) PetscCheck(!scene->particles[b].x.empty(), sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "Body %s of case %s has no particles: check its dimensions against -mcsph_dx", scene->bodies[b].name.c_str(), name);
+  PetscCheck(scene->bodies.size() == scene->particles.size() && !scene->bodies.empty(), sim->comm, PETSC_ERR_PLIB,
+             "Case %s built an inconsistent scene", name);
+  for (size_t b = 0; b < scene->bodies.size(); b++)
+    PetscCheck(!scene->particles[b].x.empty(), sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "Body %s of case %s has no particles: check its dimensions against -mcsph_dx",
+               scene->bodies[b].name.c_str(), name);
   PetscFunctionReturn(0);
 }
 
@@ -102,8 +115,10 @@ void FillRectangle(BodyParticles &bp, PetscReal x0, PetscReal x1, PetscReal y0, 
 void FillDisc(BodyParticles &bp, Vec2 c, PetscReal R, PetscReal dx, Vec2 o)
 {
   // Square lattice o + (i + 1/2, j + 1/2) dx, kept where the point lies inside the disc.
-  const PetscInt i0 = (PetscInt)std::floor((c.x - R - o.x) / dx) - 1, i1 = (PetscInt)std::ceil((c.x + R - o.x) / dx) + 1;
-  const PetscInt j0 = (PetscInt)std::floor((c.y - R - o.y) / dx) - 1, j1 = (PetscInt)std::ceil((c.y + R - o.y) / dx) + 1;
+  const PetscInt i0 = (PetscInt)std::floor((c.x - R - o.x) / dx) - 1,
+                 i1 = (PetscInt)std::ceil((c.x + R - o.x) / dx) + 1;
+  const PetscInt j0 = (PetscInt)std::floor((c.y - R - o.y) / dx) - 1,
+                 j1 = (PetscInt)std::ceil((c.y + R - o.y) / dx) + 1;
   for (PetscInt j = j0; j <= j1; j++)
     for (PetscInt i = i0; i <= i1; i++) {
       const Vec2 p{o.x + (i + 0.5) * dx, o.y + (j + 0.5) * dx};
@@ -132,9 +147,11 @@ PetscErrorCode BodySetFromOptions(Sim sim, Body &b, const char default_material[
   PetscCall(MaterialTableFind(sim->materials, matname, b.material));
   PetscCall(MaterialSetFromOptions(PetscOptionsObject, prefix, b.material));
   PetscCall(PetscSNPrintf(opt, sizeof(opt), "-%se0", prefix));
-  PetscCall(PetscOptionsReal(opt, "Initial specific internal energy (J/kg)", "BodySetFromOptions", b.e_init, &b.e_init, NULL));
+  PetscCall(
+    PetscOptionsReal(opt, "Initial specific internal energy (J/kg)", "BodySetFromOptions", b.e_init, &b.e_init, NULL));
   PetscCall(PetscSNPrintf(opt, sizeof(opt), "-%shold", prefix));
-  PetscCall(PetscOptionsBool(opt, "Hold the body's velocity at its initial value (fixed when at rest): a boundary", "BodySetFromOptions", hold, &hold, NULL));
+  PetscCall(PetscOptionsBool(opt, "Hold the body's velocity at its initial value (fixed when at rest): a boundary",
+                             "BodySetFromOptions", hold, &hold, NULL));
   PetscOptionsEnd();
   b.hold = hold ? true : false;
   PetscFunctionReturn(0);
@@ -147,13 +164,18 @@ PetscErrorCode ImpactSetFromOptions(Sim sim, const char casename[], Impact *imp)
   PetscFunctionBeginUser;
   PetscCall(PetscSNPrintf(title, sizeof(title), "Impact (%s)", casename));
   PetscOptionsBegin(sim->comm, NULL, title, "mcsph");
-  PetscCall(PetscOptionsReal("-mcsph_velocity", "Impact velocity of the projectile (m/s)", "ImpactSetFromOptions", imp->v, &imp->v, NULL));
-  PetscCall(PetscOptionsReal("-mcsph_dx", "Particle spacing dL (m); the finest spacing of a graded body", "ImpactSetFromOptions", imp->dx, &imp->dx, NULL));
-  PetscCall(PetscOptionsReal("-mcsph_gap", "Gap between projectile and target surfaces (m); first contact at gap/v", "ImpactSetFromOptions", imp->gap, &imp->gap, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_velocity", "Impact velocity of the projectile (m/s)", "ImpactSetFromOptions",
+                             imp->v, &imp->v, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_dx", "Particle spacing dL (m); the finest spacing of a graded body",
+                             "ImpactSetFromOptions", imp->dx, &imp->dx, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_gap", "Gap between projectile and target surfaces (m); first contact at gap/v",
+                             "ImpactSetFromOptions", imp->gap, &imp->gap, NULL));
   PetscOptionsEnd();
-  PetscCheck(imp->v > 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_velocity must be positive, got %g", (double)imp->v);
+  PetscCheck(imp->v > 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_velocity must be positive, got %g",
+             (double)imp->v);
   PetscCheck(imp->dx > 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_dx must be positive, got %g", (double)imp->dx);
-  PetscCheck(imp->gap >= 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_gap must be non-negative (a negative gap makes the bodies overlap), got %g", (double)imp->gap);
+  PetscCheck(imp->gap >= 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-mcsph_gap must be non-negative (a negative gap makes the bodies overlap), got %g", (double)imp->gap);
   PetscFunctionReturn(0);
 }
 

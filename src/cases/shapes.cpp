@@ -11,11 +11,14 @@ void Region::Bounds(PetscReal lo[2], PetscReal hi[2]) const noexcept
   hi[0] = hi[1] = PETSC_MIN_REAL;
   for (const Shape &s : parts) {
     if (s.subtract) continue;
-    const PetscReal b[4] = {s.kind == Shape::Rectangle ? s.a[0] : s.a[0] - s.a[2], s.kind == Shape::Rectangle ? s.a[1] : s.a[0] + s.a[2], s.kind == Shape::Rectangle ? s.a[2] : s.a[1] - s.a[2], s.kind == Shape::Rectangle ? s.a[3] : s.a[1] + s.a[2]};
+    const PetscReal b[4] = {s.kind == Shape::Rectangle ? s.a[0] : s.a[0] - s.a[2],
+                            s.kind == Shape::Rectangle ? s.a[1] : s.a[0] + s.a[2],
+                            s.kind == Shape::Rectangle ? s.a[2] : s.a[1] - s.a[2],
+                            s.kind == Shape::Rectangle ? s.a[3] : s.a[1] + s.a[2]};
     lo[0] = std::min(lo[0], b[0]);
-    hi[0]                = std::max(hi[0], b[1]);
-    lo[1]                = std::min(lo[1], b[2]);
-    hi[1]                = std::max(hi[1], b[3]);
+    hi[0] = std::max(hi[0], b[1]);
+    lo[1] = std::min(lo[1], b[2]);
+    hi[1] = std::max(hi[1], b[3]);
   }
 }
 

@@ -33,7 +33,8 @@ PetscErrorCode PipelineSetUp(Sim sim)
   if (sim->scheme.g.x != 0.0 || sim->scheme.g.y != 0.0) add(Effect::BodyForce, "g is non-zero");
   // The MCSPH remedies put their work into e (Monaghan 2000 Eq. 4.12, Monaghan 1992 Eq. 4.4): they need the energy.
   const bool mcsph      = sim->scheme.type == SchemeType::MCSPH;
-  const bool art_stress = mcsph && sim->scheme.art_stress_eps > 0.0, art_visc = mcsph && (sim->scheme.av_alpha > 0.0 || sim->scheme.av_beta > 0.0);
+  const bool art_stress = mcsph && sim->scheme.art_stress_eps > 0.0,
+             art_visc   = mcsph && (sim->scheme.av_alpha > 0.0 || sim->scheme.av_beta > 0.0);
   for (const Body &b : sim->bodies) {
     if (b.material.HasStrength()) add(Effect::Strength, b.name);
     if (b.material.HasPlasticity()) add(Effect::Plasticity, b.name);
@@ -42,23 +43,37 @@ PetscErrorCode PipelineSetUp(Sim sim)
   }
   if (art_stress) add(Effect::Energy, "-mcsph_artificial_stress (its work)");
   if (art_visc) add(Effect::Energy, "-mcsph_av_alpha/-mcsph_av_beta (viscous heating)");
-  static const char *const hint[] = {"set -mcsph_gravity 0,0", "make those bodies fluids with -mcsph_<body>_strength none", "make those bodies elastic with -mcsph_<body>_strength elastic", "their EOS depends on e: choose one that does not (-mcsph_<body>_eos linear -mcsph_<body>_gamma 0)", "release those bodies with -mcsph_<body>_hold 0"};
-  static const char *const help[] = {"Body force, Eq. 22: auto (when g is non-zero), on or off", "Deviatoric strength, Eqs. 23 and 27-29: auto (bodies with a strength model), on or off", "von Mises plasticity, Eqs. 33-35: auto (elastic_plastic bodies), on or off", "Energy equation, Eqs. 19 and 26: auto (an EOS depends on e), on or off", "Held (fixed or prescribed-velocity) bodies: auto, on or off"};
+  static const char *const hint[] =
+    {"set -mcsph_gravity 0,0", "make those bodies fluids with -mcsph_<body>_strength none",
+     "make those bodies elastic with -mcsph_<body>_strength elastic",
+     "their EOS depends on e: choose one that does not (-mcsph_<body>_eos linear -mcsph_<body>_gamma 0)",
+     "release those bodies with -mcsph_<body>_hold 0"};
+  static const char *const help[] =
+    {"Body force, Eq. 22: auto (when g is non-zero), on or off",
+     "Deviatoric strength, Eqs. 23 and 27-29: auto (bodies with a strength model), on or off",
+     "von Mises plasticity, Eqs. 33-35: auto (elastic_plastic bodies), on or off",
+     "Energy equation, Eqs. 19 and 26: auto (an EOS depends on e), on or off",
+     "Held (fixed or prescribed-velocity) bodies: auto, on or off"};
   PetscOptionsBegin(sim->comm, NULL, "Effects of the pipeline (README \"Effects and the pipeline\")", "mcsph");
   for (int e = 0; e < (int)Effect::Count; e++) {
     char opt[64];
     PetscCall(PetscSNPrintf(opt, sizeof(opt), "-mcsph_effect_%s", EffectNames[e]));
-    PetscCall(PetscOptionsEList(opt, help[e], "PipelineSetUp", EffectModeNames, 3, EffectModeNames[mode[e]], &mode[e], NULL));
+    PetscCall(
+      PetscOptionsEList(opt, help[e], "PipelineSetUp", EffectModeNames, 3, EffectModeNames[mode[e]], &mode[e], NULL));
   }
   PetscOptionsEnd();
   pl.why.assign((int)Effect::Count, "");
   for (int e = 0; e < (int)Effect::Count; e++) {
-    PetscCheck(!(needs[e] && mode[e] == (PetscInt)EffectMode::Off), sim->comm, PETSC_ERR_ARG_INCOMP, "-mcsph_effect_%s off: the scene needs it (%s%s); %s", EffectNames[e], e == (int)Effect::BodyForce ? "" : "bodies: ", who[e].c_str(), hint[e]);
+    PetscCheck(!(needs[e] && mode[e] == (PetscInt)EffectMode::Off), sim->comm, PETSC_ERR_ARG_INCOMP,
+               "-mcsph_effect_%s off: the scene needs it (%s%s); %s", EffectNames[e],
+               e == (int)Effect::BodyForce ? "" : "bodies: ", who[e].c_str(), hint[e]);
     pl.on[e]  = mode[e] == (PetscInt)EffectMode::On || (mode[e] == (PetscInt)EffectMode::Auto && needs[e]);
-    pl.why[e] = needs[e] ? (e == (int)Effect::BodyForce ? who[e] : "bodies " + who[e]) : (pl.on[e] ? "forced on" : "not called for");
+    pl.why[e] = needs[e] ? (e == (int)Effect::BodyForce ? who[e] : "bodies " + who[e])
+                         : (pl.on[e] ? "forced on" : "not called for");
     if (needs[e] && mode[e] == (PetscInt)EffectMode::On) pl.why[e] += " (also forced on)";
   }
-  PetscCheck(!pl.on[(int)Effect::Plasticity] || pl.on[(int)Effect::Strength], sim->comm, PETSC_ERR_ARG_INCOMP, "-mcsph_effect_plasticity on needs the strength effect (plasticity limits the deviatoric stress)");
+  PetscCheck(!pl.on[(int)Effect::Plasticity] || pl.on[(int)Effect::Strength], sim->comm, PETSC_ERR_ARG_INCOMP,
+             "-mcsph_effect_plasticity on needs the strength effect (plasticity limits the deviatoric stress)");
   pl.has_S = pl.on[(int)Effect::Strength];
   pl.has_e = pl.on[(int)Effect::Energy];
   // The fields: DMSwarm's and the core ones always, S and e when their effect is on (the fields of the Strength and
@@ -70,7 +85,8 @@ PetscErrorCode PipelineSetUp(Sim sim)
     for (const auto *list : {&s.reads, &s.writes})
       for (const char *f : *list) {
         const bool optional = !strcmp(f, field::S) || !strcmp(f, field::e);
-        PetscCheck(!optional || (!strcmp(f, field::S) ? pl.has_S : pl.has_e), sim->comm, PETSC_ERR_PLIB, "Stage %s names field %s, which the pipeline does not register (its effect is off)", s.name, f);
+        PetscCheck(!optional || (!strcmp(f, field::S) ? pl.has_S : pl.has_e), sim->comm, PETSC_ERR_PLIB,
+                   "Stage %s names field %s, which the pipeline does not register (its effect is off)", s.name, f);
       }
   PetscFunctionReturn(0);
 }
@@ -80,22 +96,14 @@ static HaloItem GhostItem(Sim sim, Ghost gf)
 {
   Ghosted &g = sim->particles->ghost;
   switch (gf) {
-  case Ghost::x:
-    return {field::x, g.x};
-  case Ghost::v_prev:
-    return {field::v_prev, g.v_prev};
-  case Ghost::v_star:
-    return {field::v_star, g.v_star};
-  case Ghost::v:
-    return {field::v, g.v};
-  case Ghost::rho:
-    return {field::rho, g.rho};
-  case Ghost::p:
-    return {field::p, g.p};
-  case Ghost::e:
-    return {field::e, g.e};
-  default:
-    return {field::S, g.S};
+  case Ghost::x: return {field::x, g.x};
+  case Ghost::v_prev: return {field::v_prev, g.v_prev};
+  case Ghost::v_star: return {field::v_star, g.v_star};
+  case Ghost::v: return {field::v, g.v};
+  case Ghost::rho: return {field::rho, g.rho};
+  case Ghost::p: return {field::p, g.p};
+  case Ghost::e: return {field::e, g.e};
+  default: return {field::S, g.S};
   }
 }
 
@@ -105,14 +113,14 @@ static Ghost GhostOfField(const char *f, bool *found)
     const char *name;
     Ghost       g;
   } map[] = {
-    {field::x,   Ghost::x  },
+    {field::x,      Ghost::x     },
     {field::v_prev, Ghost::v_prev},
     {field::v_star, Ghost::v_star},
-    {field::v,   Ghost::v  },
-    {field::rho, Ghost::rho},
-    {field::p,   Ghost::p  },
-    {field::e,   Ghost::e  },
-    {field::S,   Ghost::S  },
+    {field::v,      Ghost::v     },
+    {field::rho,    Ghost::rho   },
+    {field::p,      Ghost::p     },
+    {field::e,      Ghost::e     },
+    {field::S,      Ghost::S     },
   };
   for (const auto &m : map)
     if (!strcmp(m.name, f)) {
@@ -132,7 +140,7 @@ PetscErrorCode PipelineRefreshGhosts(Sim sim, const std::vector<Ghost> &ghosts)
   PetscFunctionBeginUser;
   for (Ghost gf : ghosts) {
     if (pl.fresh[(int)gf]) continue;
-    items[nitems++]    = GhostItem(sim, gf);
+    items[nitems++]   = GhostItem(sim, gf);
     pl.fresh[(int)gf] = true;
   }
   if (nitems) PetscCall(HaloUpdateFields(sim->particles, items, nitems));
@@ -174,18 +182,31 @@ PetscErrorCode PipelineView(Sim sim, PetscViewer viewer)
   std::string     fields;
 
   PetscFunctionBeginUser;
-  PetscCall(PetscViewerASCIIPrintf(viewer, "mcsph pipeline (case %s, %d bodies):\n", sim->case_name.c_str(), (int)sim->bodies.size()));
+  PetscCall(PetscViewerASCIIPrintf(viewer, "mcsph pipeline (case %s, %d bodies):\n", sim->case_name.c_str(),
+                                   (int)sim->bodies.size()));
   PetscCall(PetscViewerASCIIPushTab(viewer));
-  for (int e = 0; e < (int)Effect::Count; e++) PetscCall(PetscViewerASCIIPrintf(viewer, "effect %-10s %-3s  %s\n", EffectNames[e], pl.on[e] ? "on" : "off", pl.why[e].c_str()));
-  if (sim->ops.passes == 2) PetscCall(PetscViewerASCIIPrintf(viewer, "scheme %s: stages, in order, run twice per step (%s):\n", SchemeName(sim->ops), sim->ops.passes_view));
+  for (int e = 0; e < (int)Effect::Count; e++)
+    PetscCall(PetscViewerASCIIPrintf(viewer, "effect %-10s %-3s  %s\n", EffectNames[e], pl.on[e] ? "on" : "off",
+                                     pl.why[e].c_str()));
+  if (sim->ops.passes == 2)
+    PetscCall(PetscViewerASCIIPrintf(viewer, "scheme %s: stages, in order, run twice per step (%s):\n",
+                                     SchemeName(sim->ops), sim->ops.passes_view));
   else PetscCall(PetscViewerASCIIPrintf(viewer, "stages, in order:\n"));
-  if (sim->scheme.gradient_correction == GradientCorrection::Linear) PetscCall(PetscViewerASCIIPrintf(viewer, "  kernel gradient of every stage: corrected, B_i^-T grad_i W_ij (Bonet & Lok 1999), on r(t - dt) and on r* (event MCSPHGradCorrect)\n"));
-  for (size_t k = 0; k < pl.stages.size(); k++) PetscCall(PetscViewerASCIIPrintf(viewer, "  stage %2d %-10s %s\n", (int)k + 1, pl.stages[k].name, pl.stages[k].equations));
+  if (sim->scheme.gradient_correction == GradientCorrection::Linear)
+    PetscCall(PetscViewerASCIIPrintf(viewer,
+                                     "  kernel gradient of every stage: corrected, B_i^-T grad_i W_ij (Bonet & Lok "
+                                     "1999), on r(t - dt) and on r* (event MCSPHGradCorrect)\n"));
+  for (size_t k = 0; k < pl.stages.size(); k++)
+    PetscCall(
+      PetscViewerASCIIPrintf(viewer, "  stage %2d %-10s %s\n", (int)k + 1, pl.stages[k].name, pl.stages[k].equations));
   for (const auto &f : sim->particles->fields) fields += (fields.empty() ? "" : " ") + f;
   PetscCall(PetscViewerASCIIPrintf(viewer, "fields: %s\n", fields.c_str()));
   for (const Body &b : sim->bodies) {
     const Material &m = b.material;
-    PetscCall(PetscViewerASCIIPrintf(viewer, "body %s: material %s, eos %s, strength %s%s%s%s%s\n", b.name.c_str(), m.name.c_str(), EOSTypeNames[(int)m.eos.type], StrengthModelNames[(int)m.strength], m.HasStrength() ? "; strength" : "", m.HasPlasticity() ? ", plasticity" : "", eos::DependsOnEnergy(m.eos) ? "; p depends on e" : "", b.hold ? "; held" : ""));
+    PetscCall(PetscViewerASCIIPrintf(viewer, "body %s: material %s, eos %s, strength %s%s%s%s%s\n", b.name.c_str(),
+                                     m.name.c_str(), EOSTypeNames[(int)m.eos.type], StrengthModelNames[(int)m.strength],
+                                     m.HasStrength() ? "; strength" : "", m.HasPlasticity() ? ", plasticity" : "",
+                                     eos::DependsOnEnergy(m.eos) ? "; p depends on e" : "", b.hold ? "; held" : ""));
   }
   PetscCall(PetscViewerASCIIPopTab(viewer));
   PetscFunctionReturn(0);

@@ -11,11 +11,13 @@
 #include "mcsph/kernels/cubic_spline.hpp"
 
 namespace mcsph {
-static const char *const GruneisenForms[]          = {"gamma_rho_constant", "paper_eq30", "GruneisenForm", "MCSPH_GRUNEISEN_", NULL};
-static const char *const EnergyVelocityTypes[]     = {"new", "centred", "EnergyVelocity", "MCSPH_ENERGY_VELOCITY_", NULL};
-static const char *const JaumannVelocityTypes[]    = {"star", "new", "JaumannVelocity", "MCSPH_JAUMANN_VELOCITY_", NULL};
-static const char *const DensityUpdateTypes[]      = {"star", "motion", "DensityUpdate", "MCSPH_DENSITY_UPDATE_", NULL};
-static const char *const GradientCorrectionTypes[] = {"none", "linear", "GradientCorrection", "MCSPH_GRADIENT_CORRECTION_", NULL};
+static const char *const GruneisenForms[] = {"gamma_rho_constant", "paper_eq30", "GruneisenForm", "MCSPH_GRUNEISEN_",
+                                             NULL};
+static const char *const EnergyVelocityTypes[]  = {"new", "centred", "EnergyVelocity", "MCSPH_ENERGY_VELOCITY_", NULL};
+static const char *const JaumannVelocityTypes[] = {"star", "new", "JaumannVelocity", "MCSPH_JAUMANN_VELOCITY_", NULL};
+static const char *const DensityUpdateTypes[]   = {"star", "motion", "DensityUpdate", "MCSPH_DENSITY_UPDATE_", NULL};
+static const char *const GradientCorrectionTypes[] = {"none", "linear", "GradientCorrection",
+                                                      "MCSPH_GRADIENT_CORRECTION_", NULL};
 
 PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
 {
@@ -44,10 +46,11 @@ PetscErrorCode SimSetFromOptions(Sim sim)
 {
   char        casename[64] = "high_velocity", matfile[PETSC_MAX_PATH_LEN];
   std::string cases;
-  PetscInt    gf = 0, ev = (PetscInt)sim->scheme.energy_velocity, jv = (PetscInt)sim->scheme.jaumann_velocity, du = (PetscInt)sim->scheme.density_update, gc = (PetscInt)sim->scheme.gradient_correction, ng = 2;
+  PetscInt    gf = 0, ev = (PetscInt)sim->scheme.energy_velocity, jv = (PetscInt)sim->scheme.jaumann_velocity,
+           du = (PetscInt)sim->scheme.density_update, gc = (PetscInt)sim->scheme.gradient_correction, ng = 2;
   const SchemeRegistry *schemes;
-  PetscReal   g[2] = {0.0, 0.0};
-  PetscBool   evset, duset, gcset, avset[5];
+  PetscReal             g[2] = {0.0, 0.0};
+  PetscBool             evset, duset, gcset, avset[5];
 
   const LimiterRegistry *limiters;
   const KernelRegistry  *kernels;
@@ -59,65 +62,141 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   PetscCall(SchemeGetRegistry(&schemes));
   PetscCall(PetscSNPrintf(matfile, sizeof(matfile), "%s/materials.dat", MCSPH_SHARE_DIR));
   PetscOptionsBegin(sim->comm, NULL, "MCSPH: modified compressible SPH for elastic-plastic impact", "mcsph");
-  PetscCall(PetscOptionsString("-mcsph_case", cases.c_str(), "SimSetFromOptions", casename, casename, sizeof(casename), NULL));
-  PetscCall(PetscOptionsString("-mcsph_material_file", "Material table (name rho0 c0 s Gamma mu Y0 a line)", "SimSetFromOptions", matfile, matfile, sizeof(matfile), NULL));
-  PetscCall(PetscOptionsReal("-mcsph_hdx", "Smoothing length over particle spacing, h = hdx dx", "SimSetFromOptions", sim->scheme.hdx, &sim->scheme.hdx, NULL));
+  PetscCall(
+    PetscOptionsString("-mcsph_case", cases.c_str(), "SimSetFromOptions", casename, casename, sizeof(casename), NULL));
+  PetscCall(PetscOptionsString("-mcsph_material_file", "Material table (name rho0 c0 s Gamma mu Y0 a line)",
+                               "SimSetFromOptions", matfile, matfile, sizeof(matfile), NULL));
+  PetscCall(PetscOptionsReal("-mcsph_hdx", "Smoothing length over particle spacing, h = hdx dx", "SimSetFromOptions",
+                             sim->scheme.hdx, &sim->scheme.hdx, NULL));
   PetscCall(schemes->Set("mcsph", "", &sim->ops));
-  PetscCall(schemes->Options(PetscOptionsObject, "-mcsph_scheme", schemes->Help("Scheme").c_str(), "SimSetFromOptions", &sim->ops));
+  PetscCall(schemes->Options(PetscOptionsObject, "-mcsph_scheme", schemes->Help("Scheme").c_str(), "SimSetFromOptions",
+                             &sim->ops));
   sim->scheme.type = sim->ops.type;
   sim->scheme.cfl  = sim->ops.default_cfl;
-  PetscCall(PetscOptionsReal("-mcsph_cfl", "CFL number of the adaptive step dt = cfl min h/(c + |v|) (default 0.05 for mcsph, 0.2 for conventional)", "SimSetFromOptions", sim->scheme.cfl, &sim->scheme.cfl, NULL));
-  PetscCall(PetscOptionsReal("-mcsph_av_alpha", "alpha of Monaghan's artificial viscosity (Eq. 20; Monaghan 1992 Eq. 4.1): conventional scheme default 1; MCSPH: a remedy, off (0) unless set, 1 typical for impacts", "SimSetFromOptions", sim->scheme.av_alpha,
-                             &sim->scheme.av_alpha, &avset[0]));
-  PetscCall(PetscOptionsReal("-mcsph_av_beta", "beta (quadratic term) of Monaghan's artificial viscosity (Eq. 20): conventional scheme default 1; MCSPH: off (0) unless set", "SimSetFromOptions", sim->scheme.av_beta, &sim->scheme.av_beta, &avset[1]));
-  PetscCall(PetscOptionsReal("-mcsph_av_eta", "Artificial viscosity: eta/h of Eq. 21 (eta^2 = (av_eta h)^2 keeps phi finite)", "SimSetFromOptions", sim->scheme.av_eta, &sim->scheme.av_eta, &avset[2]));
-  PetscCall(PetscOptionsReal("-mcsph_artificial_stress", "epsilon of the artificial stress against the tensile instability (Monaghan 2000, Gray et al. 2001; either scheme, for MCSPH a remedy outside the method): 0 off, 0.3 usual", "SimSetFromOptions",
-                             sim->scheme.art_stress_eps, &sim->scheme.art_stress_eps, &avset[3]));
-  PetscCall(PetscOptionsReal("-mcsph_artificial_stress_n", "Artificial stress: exponent n of the artificial-stress weight (W/W(dp))^n", "SimSetFromOptions", sim->scheme.art_stress_n, &sim->scheme.art_stress_n, NULL));
-  PetscCall(PetscOptionsReal("-mcsph_xsph", "Conventional scheme: XSPH epsilon (0 off; 0.5 usual)", "SimSetFromOptions", sim->scheme.xsph_eps, &sim->scheme.xsph_eps, &avset[4]));
-  PetscCall(PetscOptionsReal("-mcsph_skin", "Pair-list skin in units of the largest h", "SimSetFromOptions", sim->scheme.skin, &sim->scheme.skin, NULL));
-  PetscCall(limiters->Options(PetscOptionsObject, "-mcsph_yield_limiter", limiters->Help("von Mises limiter").c_str(), "SimSetFromOptions", &sim->scheme.limiter));
-  PetscCall(kernels->Options(PetscOptionsObject, "-mcsph_kernel", kernels->Help("SPH kernel").c_str(), "SimSetFromOptions", &sim->scheme.kernel));
-  PetscCall(PetscOptionsEList("-mcsph_eos_gruneisen", "Grueneisen term of the Mie-Grueneisen EOS: gamma_rho_constant (Gamma rho = Gamma0 rho0) or paper_eq30 (Gamma constant, as printed)", "SimSetFromOptions", GruneisenForms, 2, GruneisenForms[gf], &gf, NULL));
-  PetscCall(PetscOptionsEList("-mcsph_energy_velocity", "Velocity in the energy equation: new v(t) (paper) or centred (v(t) + v(t - dt))/2", "SimSetFromOptions", EnergyVelocityTypes, 2, EnergyVelocityTypes[ev], &ev, &evset));
-  PetscCall(PetscOptionsEList("-mcsph_jaumann_velocity", "Velocity of the strain rate in the Jaumann update: star v** (as continuity; stable) or new v(t) (paper's order)", "SimSetFromOptions", JaumannVelocityTypes, 2, JaumannVelocityTypes[jv], &jv, NULL));
-  PetscCall(PetscOptionsEList("-mcsph_density_update", "Density at the end of the step: star rho* of Eq. 24 (paper, Eq. 25.4) or motion (continuity with the velocity that moves the particles, (v(t) + v(t - dt))/2)", "SimSetFromOptions", DensityUpdateTypes, 2, DensityUpdateTypes[du], &du, &duset));
-  PetscCall(PetscOptionsEList("-mcsph_gradient_correction", "Kernel gradient: none (the paper) or linear (Bonet & Lok 1999: B_i^-T grad W, exact for linear fields, also at free surfaces)", "SimSetFromOptions", GradientCorrectionTypes, 2, GradientCorrectionTypes[gc], &gc, &gcset));
-  PetscCall(PetscOptionsBool("-mcsph_predicted_geometry", "Evaluate continuity and pressure correction on r* of Eq. 23.3 (else on r(t - dt))", "SimSetFromOptions", sim->scheme.predicted_geometry, &sim->scheme.predicted_geometry, NULL));
-  PetscCall(PetscOptionsBool("-mcsph_plane_strain_szz", "Track S_zz (plane strain); false is the paper's 2D J2 without S_zz", "SimSetFromOptions", sim->scheme.keep_szz, &sim->scheme.keep_szz, NULL));
-  PetscCall(PetscOptionsRealArray("-mcsph_gravity", "Body force g (gx,gy) in m/s^2 (Eq. 22)", "SimSetFromOptions", g, &ng, NULL));
-  PetscCall(PetscOptionsBool("-mcsph_view_pipeline", "Print the pipeline the scene calls for (effects, stages, fields, bodies) and stop before the run", "SimSetFromOptions", sim->view_pipeline_only, &sim->view_pipeline_only, NULL));
-  PetscCall(PetscOptionsInt("-mcsph_stability_interval", "Steps between stability evaluations: the energy check of the step and the stability monitor (its extremes go to the metrics)", "SimSetFromOptions", sim->check.interval, &sim->check.interval, NULL));
-  PetscCall(PetscOptionsReal("-mcsph_stability_max_energy_error", "End the run (diverged) when |energy error| exceeds this at a stability evaluation (0: never)", "SimSetFromOptions", sim->check.max_energy_error, &sim->check.max_energy_error, NULL));
-  PetscCall(PetscOptionsBool("-mcsph_strict", "Error on any option nobody used (tests pass it)", "SimSetFromOptions", sim->strict, &sim->strict, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_cfl",
+                             "CFL number of the adaptive step dt = cfl min h/(c + |v|) (default 0.05 for mcsph, 0.2 "
+                             "for conventional)",
+                             "SimSetFromOptions", sim->scheme.cfl, &sim->scheme.cfl, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_av_alpha",
+                             "alpha of Monaghan's artificial viscosity (Eq. 20; Monaghan 1992 Eq. 4.1): conventional "
+                             "scheme default 1; MCSPH: a remedy, off (0) unless set, 1 typical for impacts",
+                             "SimSetFromOptions", sim->scheme.av_alpha, &sim->scheme.av_alpha, &avset[0]));
+  PetscCall(PetscOptionsReal("-mcsph_av_beta",
+                             "beta (quadratic term) of Monaghan's artificial viscosity (Eq. 20): conventional scheme "
+                             "default 1; MCSPH: off (0) unless set",
+                             "SimSetFromOptions", sim->scheme.av_beta, &sim->scheme.av_beta, &avset[1]));
+  PetscCall(PetscOptionsReal("-mcsph_av_eta",
+                             "Artificial viscosity: eta/h of Eq. 21 (eta^2 = (av_eta h)^2 keeps phi finite)",
+                             "SimSetFromOptions", sim->scheme.av_eta, &sim->scheme.av_eta, &avset[2]));
+  PetscCall(PetscOptionsReal("-mcsph_artificial_stress",
+                             "epsilon of the artificial stress against the tensile instability (Monaghan 2000, Gray et "
+                             "al. 2001; either scheme, for MCSPH a remedy outside the method): 0 off, 0.3 usual",
+                             "SimSetFromOptions", sim->scheme.art_stress_eps, &sim->scheme.art_stress_eps, &avset[3]));
+  PetscCall(PetscOptionsReal("-mcsph_artificial_stress_n",
+                             "Artificial stress: exponent n of the artificial-stress weight (W/W(dp))^n",
+                             "SimSetFromOptions", sim->scheme.art_stress_n, &sim->scheme.art_stress_n, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_xsph", "Conventional scheme: XSPH epsilon (0 off; 0.5 usual)", "SimSetFromOptions",
+                             sim->scheme.xsph_eps, &sim->scheme.xsph_eps, &avset[4]));
+  PetscCall(PetscOptionsReal("-mcsph_skin", "Pair-list skin in units of the largest h", "SimSetFromOptions",
+                             sim->scheme.skin, &sim->scheme.skin, NULL));
+  PetscCall(limiters->Options(PetscOptionsObject, "-mcsph_yield_limiter", limiters->Help("von Mises limiter").c_str(),
+                              "SimSetFromOptions", &sim->scheme.limiter));
+  PetscCall(kernels->Options(PetscOptionsObject, "-mcsph_kernel", kernels->Help("SPH kernel").c_str(),
+                             "SimSetFromOptions", &sim->scheme.kernel));
+  PetscCall(PetscOptionsEList("-mcsph_eos_gruneisen",
+                              "Grueneisen term of the Mie-Grueneisen EOS: gamma_rho_constant (Gamma rho = Gamma0 rho0) "
+                              "or paper_eq30 (Gamma constant, as printed)",
+                              "SimSetFromOptions", GruneisenForms, 2, GruneisenForms[gf], &gf, NULL));
+  PetscCall(PetscOptionsEList("-mcsph_energy_velocity",
+                              "Velocity in the energy equation: new v(t) (paper) or centred (v(t) + v(t - dt))/2",
+                              "SimSetFromOptions", EnergyVelocityTypes, 2, EnergyVelocityTypes[ev], &ev, &evset));
+  PetscCall(PetscOptionsEList("-mcsph_jaumann_velocity",
+                              "Velocity of the strain rate in the Jaumann update: star v** (as continuity; stable) or "
+                              "new v(t) (paper's order)",
+                              "SimSetFromOptions", JaumannVelocityTypes, 2, JaumannVelocityTypes[jv], &jv, NULL));
+  PetscCall(PetscOptionsEList("-mcsph_density_update",
+                              "Density at the end of the step: star rho* of Eq. 24 (paper, Eq. 25.4) or motion "
+                              "(continuity with the velocity that moves the particles, (v(t) + v(t - dt))/2)",
+                              "SimSetFromOptions", DensityUpdateTypes, 2, DensityUpdateTypes[du], &du, &duset));
+  PetscCall(PetscOptionsEList("-mcsph_gradient_correction",
+                              "Kernel gradient: none (the paper) or linear (Bonet & Lok 1999: B_i^-T grad W, exact for "
+                              "linear fields, also at free surfaces)",
+                              "SimSetFromOptions", GradientCorrectionTypes, 2, GradientCorrectionTypes[gc], &gc,
+                              &gcset));
+  PetscCall(PetscOptionsBool("-mcsph_predicted_geometry",
+                             "Evaluate continuity and pressure correction on r* of Eq. 23.3 (else on r(t - dt))",
+                             "SimSetFromOptions", sim->scheme.predicted_geometry, &sim->scheme.predicted_geometry,
+                             NULL));
+  PetscCall(PetscOptionsBool("-mcsph_plane_strain_szz",
+                             "Track S_zz (plane strain); false is the paper's 2D J2 without S_zz", "SimSetFromOptions",
+                             sim->scheme.keep_szz, &sim->scheme.keep_szz, NULL));
+  PetscCall(PetscOptionsRealArray("-mcsph_gravity", "Body force g (gx,gy) in m/s^2 (Eq. 22)", "SimSetFromOptions", g,
+                                  &ng, NULL));
+  PetscCall(
+    PetscOptionsBool("-mcsph_view_pipeline",
+                     "Print the pipeline the scene calls for (effects, stages, fields, bodies) and stop before the run",
+                     "SimSetFromOptions", sim->view_pipeline_only, &sim->view_pipeline_only, NULL));
+  PetscCall(PetscOptionsInt("-mcsph_stability_interval",
+                            "Steps between stability evaluations: the energy check of the step and the stability "
+                            "monitor (its extremes go to the metrics)",
+                            "SimSetFromOptions", sim->check.interval, &sim->check.interval, NULL));
+  PetscCall(
+    PetscOptionsReal("-mcsph_stability_max_energy_error",
+                     "End the run (diverged) when |energy error| exceeds this at a stability evaluation (0: never)",
+                     "SimSetFromOptions", sim->check.max_energy_error, &sim->check.max_energy_error, NULL));
+  PetscCall(PetscOptionsBool("-mcsph_strict", "Error on any option nobody used (tests pass it)", "SimSetFromOptions",
+                             sim->strict, &sim->strict, NULL));
   PetscOptionsEnd();
-  PetscCheck(sim->check.interval > 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_stability_interval must be positive");
-  PetscCheck(sim->check.max_energy_error >= 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_stability_max_energy_error must be non-negative, got %g", (double)sim->check.max_energy_error);
-  PetscCheck(sim->scheme.hdx >= 1.0 && sim->scheme.hdx <= 2.5, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_hdx must lie in [1, 2.5], got %g", (double)sim->scheme.hdx);
-  PetscCheck(sim->scheme.cfl > 0.0 && sim->scheme.cfl <= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_cfl must lie in (0, 1], got %g", (double)sim->scheme.cfl);
-  PetscCheck(sim->scheme.skin >= 0.0 && sim->scheme.skin <= 2.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_skin must lie in [0, 2], got %g", (double)sim->scheme.skin);
+  PetscCheck(sim->check.interval > 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-mcsph_stability_interval must be positive");
+  PetscCheck(sim->check.max_energy_error >= 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-mcsph_stability_max_energy_error must be non-negative, got %g", (double)sim->check.max_energy_error);
+  PetscCheck(sim->scheme.hdx >= 1.0 && sim->scheme.hdx <= 2.5, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-mcsph_hdx must lie in [1, 2.5], got %g", (double)sim->scheme.hdx);
+  PetscCheck(sim->scheme.cfl > 0.0 && sim->scheme.cfl <= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-mcsph_cfl must lie in (0, 1], got %g", (double)sim->scheme.cfl);
+  PetscCheck(sim->scheme.skin >= 0.0 && sim->scheme.skin <= 2.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-mcsph_skin must lie in [0, 2], got %g", (double)sim->scheme.skin);
   // -mcsph_artificial_stress and the artificial viscosity serve both schemes (README "Numerical stability"); XSPH
   // belongs to the conventional scheme. MCSPH has no artificial viscosity unless it is asked for.
-  PetscCheck(sim->scheme.type == SchemeType::Conventional || !avset[4], sim->comm, PETSC_ERR_ARG_INCOMP, "-mcsph_xsph belongs to -mcsph_scheme conventional; MCSPH does not use it");
+  PetscCheck(sim->scheme.type == SchemeType::Conventional || !avset[4], sim->comm, PETSC_ERR_ARG_INCOMP,
+             "-mcsph_xsph belongs to -mcsph_scheme conventional; MCSPH does not use it");
   if (sim->scheme.type == SchemeType::MCSPH) {
     if (!avset[0]) sim->scheme.av_alpha = 0.0;
     if (!avset[1]) sim->scheme.av_beta = 0.0;
   }
-  PetscCheck(sim->scheme.av_alpha >= 0.0 && sim->scheme.av_beta >= 0.0 && sim->scheme.av_eta > 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_av_alpha and -mcsph_av_beta must be non-negative and -mcsph_av_eta positive");
-  PetscCheck(sim->scheme.art_stress_eps >= 0.0 && sim->scheme.art_stress_eps <= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_artificial_stress must lie in [0, 1], got %g", (double)sim->scheme.art_stress_eps);
-  PetscCheck(sim->scheme.art_stress_n >= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_artificial_stress_n must be at least 1, got %g", (double)sim->scheme.art_stress_n);
-  PetscCheck(sim->scheme.xsph_eps >= 0.0 && sim->scheme.xsph_eps <= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_xsph must lie in [0, 1], got %g", (double)sim->scheme.xsph_eps);
-  PetscCheck(!(du == (PetscInt)DensityUpdate::Motion && jv != (PetscInt)JaumannVelocity::New), sim->comm, PETSC_ERR_ARG_INCOMP, "-mcsph_density_update motion needs -mcsph_jaumann_velocity new: with v** in the Jaumann update the volumetric and deviatoric strain rates come from different velocities (measured: the oscillating plate's period doubles; README \"The density update\")");
-  PetscCheck(sim->scheme.type == SchemeType::MCSPH || !duset, sim->comm, PETSC_ERR_ARG_INCOMP, "-mcsph_density_update belongs to -mcsph_scheme mcsph (the conventional scheme integrates the continuity equation with its own stages)");
-  PetscCheck(sim->scheme.type == SchemeType::MCSPH || !(gcset && gc != (PetscInt)GradientCorrection::None), sim->comm, PETSC_ERR_ARG_INCOMP, "-mcsph_gradient_correction linear belongs to -mcsph_scheme mcsph (the conventional scheme's stages use the plain kernel gradient)");
-  PetscCheck(sim->scheme.type == SchemeType::MCSPH || !evset, sim->comm, PETSC_ERR_ARG_INCOMP, "-mcsph_energy_velocity belongs to -mcsph_scheme mcsph (the conventional scheme integrates Eq. 16 with its own stages)");
+  PetscCheck(sim->scheme.av_alpha >= 0.0 && sim->scheme.av_beta >= 0.0 && sim->scheme.av_eta > 0.0, sim->comm,
+             PETSC_ERR_ARG_OUTOFRANGE,
+             "-mcsph_av_alpha and -mcsph_av_beta must be non-negative and -mcsph_av_eta positive");
+  PetscCheck(sim->scheme.art_stress_eps >= 0.0 && sim->scheme.art_stress_eps <= 1.0, sim->comm,
+             PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_artificial_stress must lie in [0, 1], got %g",
+             (double)sim->scheme.art_stress_eps);
+  PetscCheck(sim->scheme.art_stress_n >= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-mcsph_artificial_stress_n must be at least 1, got %g", (double)sim->scheme.art_stress_n);
+  PetscCheck(sim->scheme.xsph_eps >= 0.0 && sim->scheme.xsph_eps <= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-mcsph_xsph must lie in [0, 1], got %g", (double)sim->scheme.xsph_eps);
+  PetscCheck(!(du == (PetscInt)DensityUpdate::Motion && jv != (PetscInt)JaumannVelocity::New), sim->comm,
+             PETSC_ERR_ARG_INCOMP,
+             "-mcsph_density_update motion needs -mcsph_jaumann_velocity new: with v** in the Jaumann update the "
+             "volumetric and deviatoric strain rates come from different velocities (measured: the oscillating plate's "
+             "period doubles; README \"The density update\")");
+  PetscCheck(sim->scheme.type == SchemeType::MCSPH || !duset, sim->comm, PETSC_ERR_ARG_INCOMP,
+             "-mcsph_density_update belongs to -mcsph_scheme mcsph (the conventional scheme integrates the continuity "
+             "equation with its own stages)");
+  PetscCheck(sim->scheme.type == SchemeType::MCSPH || !(gcset && gc != (PetscInt)GradientCorrection::None), sim->comm,
+             PETSC_ERR_ARG_INCOMP,
+             "-mcsph_gradient_correction linear belongs to -mcsph_scheme mcsph (the conventional scheme's stages use "
+             "the plain kernel gradient)");
+  PetscCheck(sim->scheme.type == SchemeType::MCSPH || !evset, sim->comm, PETSC_ERR_ARG_INCOMP,
+             "-mcsph_energy_velocity belongs to -mcsph_scheme mcsph (the conventional scheme integrates Eq. 16 with "
+             "its own stages)");
   sim->particles->geom_n.kernel = sim->particles->geom_star.kernel = sim->scheme.kernel;
-  sim->scheme.energy_velocity                = (EnergyVelocity)ev;
-  sim->scheme.jaumann_velocity               = (JaumannVelocity)jv;
-  sim->scheme.density_update                 = (DensityUpdate)du;
-  sim->scheme.gradient_correction            = (GradientCorrection)gc;
-  sim->scheme.g                              = {g[0], g[1]};
-  sim->case_name                             = casename;
+  sim->scheme.energy_velocity                                      = (EnergyVelocity)ev;
+  sim->scheme.jaumann_velocity                                     = (JaumannVelocity)jv;
+  sim->scheme.density_update                                       = (DensityUpdate)du;
+  sim->scheme.gradient_correction                                  = (GradientCorrection)gc;
+  sim->scheme.g                                                    = {g[0], g[1]};
+  sim->case_name                                                   = casename;
   PetscCall(MaterialTableLoad(sim->comm, matfile, sim->materials));
   for (auto &m : sim->materials) m.eos.mg.form = (eos::GruneisenForm)gf;
   PetscFunctionReturn(0);
@@ -127,11 +206,11 @@ PetscErrorCode SimSetFromOptions(Sim sim)
 // the conservation monitor stays honest.
 static PetscErrorCode BookEscapes(void *ctx, DM swarm, const std::vector<PetscInt> &out)
 {
-  Sim               sim = (Sim)ctx;
-  Field<Vec2>       v;
-  Field<PetscReal>  m, e, rho;
-  Field<Stress>     S;
-  Field<PetscInt>   body;
+  Sim              sim = (Sim)ctx;
+  Field<Vec2>      v;
+  Field<PetscReal> m, e, rho;
+  Field<Stress>    S;
+  Field<PetscInt>  body;
 
   PetscFunctionBeginUser;
   PetscCall(v.Get(swarm, field::v));
@@ -144,14 +223,17 @@ static PetscErrorCode BookEscapes(void *ctx, DM swarm, const std::vector<PetscIn
     sim->counters.escaped_mass += m[q];
     sim->counters.escaped_px += m[q] * v[q].x;
     sim->counters.escaped_py += m[q] * v[q].y;
-    sim->counters.escaped_energy += m[q] * (0.5 * Norm2(v[q]) + (e.Present() ? e[q] : StoredElasticEnergy(sim->bodies[body[q]].material, rho[q], S.Value(q))));
+    sim->counters.escaped_energy += m[q] *
+      (0.5 * Norm2(v[q]) +
+       (e.Present() ? e[q] : StoredElasticEnergy(sim->bodies[body[q]].material, rho[q], S.Value(q))));
   }
   PetscFunctionReturn(0);
 }
 
 // Appends n particles of body b with positions x and spacing dx (mass rho0 dx^2), velocity v (null: the body's), the
 // body's initial internal energy and its EOS pressure, and ids.
-static PetscErrorCode AddBodyParticles(Sim sim, PetscInt b, PetscInt n, const Vec2 *xin, const PetscReal *dx, const Vec2 *vin, const PetscInt64 *ids)
+static PetscErrorCode AddBodyParticles(Sim sim, PetscInt b, PetscInt n, const Vec2 *xin, const PetscReal *dx,
+                                       const Vec2 *vin, const PetscInt64 *ids)
 {
   DM                swarm = sim->particles->swarm;
   PetscInt          n0;
@@ -237,7 +319,8 @@ PetscErrorCode SimSetUpDomain(Sim sim)
   Domain         &dom  = sim->particles->domain;
   const PetscReal cmin = (kernel::kSupport + sim->scheme.skin) * hmax;
   const PetscReal tmax = sim->t_stop;
-  PetscCheck(tmax > 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-ts_max_time (the end time after first contact) must be positive, got %g", (double)tmax);
+  PetscCheck(tmax > 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-ts_max_time (the end time after first contact) must be positive, got %g", (double)tmax);
   const PetscReal margin = 1.5 * vmax * (tmax + sim->t_contact) + 2.0 * cmin;
   for (int d = 0; d < 2; d++) {
     dom.periodic[d] = scene.periodic[d];
@@ -250,7 +333,8 @@ PetscErrorCode SimSetUpDomain(Sim sim)
     }
     dom.ncell[d] = std::max((PetscInt)1, (PetscInt)std::floor(dom.Length(d) / cmin));
     dom.cell[d]  = dom.Length(d) / dom.ncell[d];
-    PetscCheck(!dom.periodic[d] || dom.ncell[d] >= 3, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "A periodic direction needs at least three neighbour cells; widen it or lower -mcsph_hdx/-mcsph_skin");
+    PetscCheck(!dom.periodic[d] || dom.ncell[d] >= 3, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "A periodic direction needs at least three neighbour cells; widen it or lower -mcsph_hdx/-mcsph_skin");
   }
   sim->reach = cmin;
   sim->skin  = sim->scheme.skin * hmax;
@@ -291,7 +375,8 @@ PetscErrorCode SimSetInitialState(Sim sim)
       if (hasv) vs.push_back(scene.particles[b].v[k]);
       ids.push_back(next_id + k);
     }
-    PetscCall(AddBodyParticles(sim, (PetscInt)b, (PetscInt)xs.size(), xs.data(), dxs.data(), hasv ? vs.data() : nullptr, ids.data()));
+    PetscCall(AddBodyParticles(sim, (PetscInt)b, (PetscInt)xs.size(), xs.data(), dxs.data(), hasv ? vs.data() : nullptr,
+                               ids.data()));
     next_id += n;
   }
   PetscBool reordered;
@@ -308,7 +393,9 @@ PetscErrorCode SimSetInitialState(Sim sim)
   // Momentum scale sum m |v| of the initial state, for the relative momentum error.
   for (size_t b = 0; b < scene.bodies.size(); b++) {
     const BodyParticles &bp = scene.particles[b];
-    for (size_t k = 0; k < bp.x.size(); k++) sim->Pscale += scene.bodies[b].material.rho0() * bp.dx[k] * bp.dx[k] * std::sqrt(Norm2(bp.v.empty() ? scene.bodies[b].v0 : bp.v[k]));
+    for (size_t k = 0; k < bp.x.size(); k++)
+      sim->Pscale += scene.bodies[b].material.rho0() * bp.dx[k] * bp.dx[k] *
+        std::sqrt(Norm2(bp.v.empty() ? scene.bodies[b].v0 : bp.v[k]));
   }
   PetscFunctionReturn(0);
 }

@@ -8,7 +8,8 @@
 
 namespace mcsph {
 // Longitudinal wave speed of the step limit: the EOS sound speed (floored at 10% of the reference sound speed, so a
-// state in deep tension cannot make the step unbounded) plus the shear stiffness 4 mu / (3 rho) of a body with strength.
+// state in deep tension cannot make the step unbounded) plus the shear stiffness 4 mu / (3 rho) of a body with
+// strength.
 PetscReal SimWaveSpeed(Sim sim, const Material &mat, PetscReal rho, PetscReal e)
 {
   const PetscReal c2 = std::max(eos::SoundSpeed2(mat.eos, rho, e), 0.01 * eos::ReferenceSoundSpeed2(mat.eos));
@@ -40,18 +41,23 @@ PetscErrorCode StageCheckFinite(Sim sim, PetscReal t, PetscBool *ok)
     else if (!std::isfinite(rho[i]) || !(rho[i] > 0.0)) what = "density";
     else if (!std::isfinite(e.Value(i))) what = "internal energy";
     else if (!std::isfinite(p[i])) what = "pressure";
-    else if (S.Present() && (!std::isfinite(S[i].xx) || !std::isfinite(S[i].xy) || !std::isfinite(S[i].yy) || !std::isfinite(S[i].zz))) what = "deviatoric stress";
+    else if (S.Present() &&
+             (!std::isfinite(S[i].xx) || !std::isfinite(S[i].xy) || !std::isfinite(S[i].yy) || !std::isfinite(S[i].zz)))
+      what = "deviatoric stress";
     else continue;
     bad = i;
-    PetscCall(PetscSNPrintf(sim->diverged_msg, sizeof(sim->diverged_msg), "non-finite or non-positive %s at particle id %" PetscInt64_FMT " (x, y) = (%g, %g) m, t = %g s (rho %g, p %g, v (%g, %g))", what, (PetscInt64)pid[i], (double)x[i].x,
-                            (double)x[i].y, (double)t, (double)rho[i], (double)p[i], (double)v[i].x, (double)v[i].y));
+    PetscCall(PetscSNPrintf(sim->diverged_msg, sizeof(sim->diverged_msg),
+                            "non-finite or non-positive %s at particle id %" PetscInt64_FMT
+                            " (x, y) = (%g, %g) m, t = %g s (rho %g, p %g, v (%g, %g))",
+                            what, (PetscInt64)pid[i], (double)x[i].x, (double)x[i].y, (double)t, (double)rho[i],
+                            (double)p[i], (double)v[i].x, (double)v[i].y));
   }
   // The same reduction tells every rank whether the pair list is stale for the next step (UpdateNeighbours).
   PetscInt red[2] = {bad, PairListStale(sim->particles->domain, sim->particles->pairs, n, x.data) ? 1 : 0}, gred[2];
   PetscCall(MPIU_Allreduce(red, gred, 2, MPIU_INT, MPI_MAX, sim->comm));
-  badg            = gred[0];
+  badg                       = gred[0];
   sim->particles->halo.stale = gred[1] ? PETSC_TRUE : PETSC_FALSE;
-  *ok             = badg < 0 ? PETSC_TRUE : PETSC_FALSE;
+  *ok                        = badg < 0 ? PETSC_TRUE : PETSC_FALSE;
   PetscCall(PetscLogEventEnd(MCSPH_FiniteCheck, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
@@ -83,7 +89,8 @@ PetscErrorCode SimComputeStableStep(Sim sim, PetscReal *dt)
     dtmin               = std::min(dtmin, h[i] / (c + cav + std::sqrt(Norm2(v[i]))));
     // Acceleration and compression limits (Monaghan's sqrt(h/|a|); |div v| dt bounds the density change per step)
     // from the last step's rates: the sound-speed limit alone misses a particle whose state stiffens within a step.
-    if ((PetscInt)sim->scratch.step.rate.size() == n && sim->scratch.step.rate[i] > 0.0) dtmin = std::min(dtmin, 1.0 / std::sqrt(sim->scratch.step.rate[i]));
+    if ((PetscInt)sim->scratch.step.rate.size() == n && sim->scratch.step.rate[i] > 0.0)
+      dtmin = std::min(dtmin, 1.0 / std::sqrt(sim->scratch.step.rate[i]));
   }
   PetscCall(MPIU_Allreduce(&dtmin, dt, 1, MPIU_REAL, MPI_MIN, sim->comm));
   *dt *= sim->scheme.cfl;
@@ -152,7 +159,10 @@ PetscErrorCode SimComputeEnergy(Sim sim, PetscReal *E)
   PetscCall(rho.Get(sim->particles->swarm, field::rho));
   PetscCall(S.GetOptional(sim->particles->swarm, field::S, sim->pipeline.has_S));
   PetscCall(body.Get(sim->particles->swarm, field::body));
-  for (PetscInt i = 0; i < n; i++) local += m[i] * (0.5 * Norm2(v[i]) + (e.Present() ? e[i] : StoredElasticEnergy(sim->bodies[body[i]].material, rho[i], S.Value(i))));
+  for (PetscInt i = 0; i < n; i++)
+    local += m[i] *
+      (0.5 * Norm2(v[i]) +
+       (e.Present() ? e[i] : StoredElasticEnergy(sim->bodies[body[i]].material, rho[i], S.Value(i))));
   local += sim->counters.escaped_energy;
   PetscCall(MPIU_Allreduce(&local, E, 1, MPIU_REAL, MPIU_SUM, sim->comm));
   PetscFunctionReturn(0);

@@ -9,7 +9,8 @@
 #include "mcsph/io.hpp"
 
 namespace mcsph {
-PetscErrorCode AsciiOutputOpen(MPI_Comm comm, const char option[], const char spec[], const PetscReal *continue_below, AsciiOutput *out)
+PetscErrorCode AsciiOutputOpen(MPI_Comm comm, const char option[], const char spec[], const PetscReal *continue_below,
+                               AsciiOutput *out)
 {
   PetscMPIInt rank;
   std::string kept;
@@ -22,8 +23,10 @@ PetscErrorCode AsciiOutputOpen(MPI_Comm comm, const char option[], const char sp
     PetscCall(PetscObjectReference((PetscObject)out->viewer));
     PetscFunctionReturn(0);
   }
-  PetscCheck(!strncmp(spec, "ascii:", 6) && spec[6], comm, PETSC_ERR_ARG_WRONG, "%s takes ascii[:FILE], got '%s'", option, spec);
-  PetscCheck(!strchr(spec + 6, ':'), comm, PETSC_ERR_ARG_WRONG, "%s takes ascii[:FILE] (no viewer format), got '%s'", option, spec);
+  PetscCheck(!strncmp(spec, "ascii:", 6) && spec[6], comm, PETSC_ERR_ARG_WRONG, "%s takes ascii[:FILE], got '%s'",
+             option, spec);
+  PetscCheck(!strchr(spec + 6, ':'), comm, PETSC_ERR_ARG_WRONG, "%s takes ascii[:FILE] (no viewer format), got '%s'",
+             option, spec);
   out->path             = spec + 6;
   const std::string tmp = out->path + ".tmp";
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
@@ -68,7 +71,8 @@ PetscErrorCode AsciiOutputClose(MPI_Comm comm, AsciiOutput *out, PetscBool keep)
     else remove(tmp.c_str());
   }
   PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, comm));
-  PetscCheck(!err, comm, PETSC_ERR_FILE_WRITE, "Cannot rename %s to %s: %s", tmp.c_str(), out->path.c_str(), strerror(err));
+  PetscCheck(!err, comm, PETSC_ERR_FILE_WRITE, "Cannot rename %s to %s: %s", tmp.c_str(), out->path.c_str(),
+             strerror(err));
   out->path.clear();
   PetscFunctionReturn(0);
 }

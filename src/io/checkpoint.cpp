@@ -46,19 +46,21 @@ struct FieldSpec {
   int         need = 0;
 };
 const FieldSpec kFields[] = {
-  {"x",         field::x,      2, Kind::Real             },
-  {"v",         field::v,      2, Kind::Real             },
-  {"v_prev",    field::v_prev, 2, Kind::Real             },
-  {"v_star",    field::v_star, 2, Kind::Real             },
-  {"x_star",    field::x_star, 2, Kind::Real             },
-  {"m",         field::m,      1, Kind::Real             },
-  {"rho",       field::rho,    1, Kind::Real             },
-  {"e",         field::e,      1, Kind::Real,              2},
-  {"p",           field::p,                      1,     Kind::Real     },
-  {"S",           field::S,                      4,     Kind::Real, 1},
-  {"h",          field::h,                       1,                      Kind::Real                           },
-  {"body", field::body,              1,Kind::Int},
-  {"pid",  field::pid,               1,                        Kind::Int64                                                              },
+  // clang-format off
+  {"x",      field::x,       2, Kind::Real  },
+  {"v",      field::v,       2, Kind::Real  },
+  {"v_prev", field::v_prev,  2, Kind::Real  },
+  {"v_star", field::v_star,  2, Kind::Real  },
+  {"x_star", field::x_star,  2, Kind::Real  },
+  {"m",      field::m,       1, Kind::Real  },
+  {"rho",    field::rho,     1, Kind::Real  },
+  {"e",      field::e,       1, Kind::Real,  2},
+  {"p",      field::p,       1, Kind::Real  },
+  {"S",      field::S,       4, Kind::Real,  1},
+  {"h",      field::h,       1, Kind::Real  },
+  {"body",   field::body,    1, Kind::Int   },
+  {"pid",    field::pid,     1, Kind::Int64 },
+  // clang-format on
 };
 constexpr size_t kNumFields = sizeof(kFields) / sizeof(kFields[0]);
 
@@ -81,7 +83,8 @@ hid_t H5Type(Kind k)
 // Scalars of the run, stored as root attributes: integers as int64, reals as double.
 struct Scalars {
   PetscInt64 step = 0, particles = 0, particles_initial = 0, ranks = 0, escaped = 0, counted_steps = 0, rate_valid = 0;
-  PetscReal  time = 0, dt = 0, t_contact = 0, escaped_mass = 0, escaped_px = 0, escaped_py = 0, escaped_energy = 0, pair_evaluations = 0, E0 = 0, P0x = 0, P0y = 0, Pscale = 0, wall_s = 0, dt_fixed = 0;
+  PetscReal  time = 0, dt = 0, t_contact = 0, escaped_mass = 0, escaped_px = 0, escaped_py = 0, escaped_energy = 0,
+            pair_evaluations = 0, E0 = 0, P0x = 0, P0y = 0, Pscale = 0, wall_s = 0, dt_fixed = 0;
 };
 template <class F>
 void ForEachScalar(Scalars &s, F &&f)
@@ -133,8 +136,8 @@ struct H5Writer {
     static const double dummy   = 0.0; // HDF5 wants a buffer even for an empty dataset
     hsize_t             dims[2] = {n, bs};
     hid_t               space   = H5Screate_simple(bs > 1 ? 2 : 1, dims, NULL);
-    hid_t               d       = space < 0 ? -1 : H5Dcreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    const bool          ok      = d >= 0 && H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf ? buf : &dummy) >= 0;
+    hid_t               d  = space < 0 ? -1 : H5Dcreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const bool          ok = d >= 0 && H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf ? buf : &dummy) >= 0;
     if (d >= 0) H5Dclose(d);
     if (space >= 0) H5Sclose(space);
     return ok || Fail(std::string("cannot write dataset ") + name);
@@ -276,7 +279,10 @@ struct Hash {
 // The shell form of one argument, for the resume command.
 std::string Quote(const std::string &a)
 {
-  if (!a.empty() && a.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=.,/:@%") == std::string::npos) return a;
+  if (!a.empty() &&
+      a.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-+=.,/:@%") ==
+        std::string::npos)
+    return a;
   std::string q = "'";
   for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
@@ -295,29 +301,43 @@ PetscErrorCode CheckpointCreate(Sim sim, int argc, char **argv)
   for (int k = 0; k < argc; k++) ck->argv.push_back(argv[k]);
   PetscCall(PetscSNPrintf(path, sizeof(path), "%s_checkpoint.h5", sim->case_name.c_str()));
   PetscOptionsBegin(sim->comm, NULL, "Checkpoint and restart", "mcsph");
-  PetscCall(PetscOptionsString("-mcsph_checkpoint", "Checkpoint file (HDF5; written to FILE.tmp and renamed over FILE when complete)", "CheckpointCreate", path, path, sizeof(path), &pathset));
-  PetscCall(PetscOptionsInt("-mcsph_checkpoint_interval", "Steps between checkpoints (0: none; SIGINT and SIGTERM always write one)", "CheckpointCreate", ck->interval, &ck->interval, NULL));
-  PetscCall(PetscOptionsReal("-mcsph_checkpoint_wall", "Wall-clock seconds between checkpoints (0: none)", "CheckpointCreate", ck->wall, &ck->wall, NULL));
-  PetscCall(PetscOptionsString("-mcsph_restart", "Continue the run stored in this checkpoint file", "CheckpointCreate", restart, restart, sizeof(restart), &rset));
+  PetscCall(PetscOptionsString("-mcsph_checkpoint",
+                               "Checkpoint file (HDF5; written to FILE.tmp and renamed over FILE when complete)",
+                               "CheckpointCreate", path, path, sizeof(path), &pathset));
+  PetscCall(PetscOptionsInt("-mcsph_checkpoint_interval",
+                            "Steps between checkpoints (0: none; SIGINT and SIGTERM always write one)",
+                            "CheckpointCreate", ck->interval, &ck->interval, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_checkpoint_wall", "Wall-clock seconds between checkpoints (0: none)",
+                             "CheckpointCreate", ck->wall, &ck->wall, NULL));
+  PetscCall(PetscOptionsString("-mcsph_restart", "Continue the run stored in this checkpoint file", "CheckpointCreate",
+                               restart, restart, sizeof(restart), &rset));
   PetscOptionsEnd();
-  PetscCheck(ck->interval >= 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_checkpoint_interval must be non-negative, got %" PetscInt_FMT, ck->interval);
-  PetscCheck(ck->wall >= 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_checkpoint_wall must be non-negative, got %g", (double)ck->wall);
+  PetscCheck(ck->interval >= 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-mcsph_checkpoint_interval must be non-negative, got %" PetscInt_FMT, ck->interval);
+  PetscCheck(ck->wall >= 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-mcsph_checkpoint_wall must be non-negative, got %g", (double)ck->wall);
   PetscCheck(path[0], sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_checkpoint needs a file name");
   PetscCheck(!rset || restart[0], sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_restart needs a file name");
   // The conventional scheme's step limit uses the last step's artificial-viscosity phi, which the checkpoint does not
   // hold: a restart would not continue the run bit for bit.
-  PetscCheck(!rset || sim->scheme.type == SchemeType::MCSPH, sim->comm, PETSC_ERR_SUP, "-mcsph_restart supports -mcsph_scheme mcsph only for now (the conventional scheme's step-limit state is not checkpointed)");
+  PetscCheck(!rset || sim->scheme.type == SchemeType::MCSPH, sim->comm, PETSC_ERR_SUP,
+             "-mcsph_restart supports -mcsph_scheme mcsph only for now (the conventional scheme's step-limit state is "
+             "not checkpointed)");
   ck->path    = path;
   ck->restart = restart;
   PetscCallMPI(MPI_Comm_rank(sim->comm, &rank));
   {
     // Fail now, not after hours: a restart file that cannot be read, a checkpoint path that cannot be written.
     char msg[PETSC_MAX_PATH_LEN + 128] = "";
-    if (!rank && !ck->restart.empty() && access(restart, R_OK) != 0) PetscCall(PetscSNPrintf(msg, sizeof(msg), "Restart file %s %s (-mcsph_restart)", restart, errno == ENOENT ? "does not exist" : strerror(errno)));
+    if (!rank && !ck->restart.empty() && access(restart, R_OK) != 0)
+      PetscCall(PetscSNPrintf(msg, sizeof(msg), "Restart file %s %s (-mcsph_restart)", restart,
+                              errno == ENOENT ? "does not exist" : strerror(errno)));
     if (!rank && !msg[0] && (pathset || ck->interval > 0 || ck->wall > 0.0)) {
       const std::string tmp = ck->path + ".tmp";
       FILE             *f   = fopen(tmp.c_str(), "w");
-      if (!f) PetscCall(PetscSNPrintf(msg, sizeof(msg), "Cannot write the checkpoint file %s: %s (-mcsph_checkpoint)", tmp.c_str(), strerror(errno)));
+      if (!f)
+        PetscCall(PetscSNPrintf(msg, sizeof(msg), "Cannot write the checkpoint file %s: %s (-mcsph_checkpoint)",
+                                tmp.c_str(), strerror(errno)));
       else {
         fclose(f);
         remove(tmp.c_str());
@@ -344,9 +364,14 @@ static std::string ReadCheckpoint(const Sim sim, const std::string &path, const 
   };
   std::string format;
   PetscInt64  version = 0, complete = 0;
-  if (!ReadAttrString(f, "format", format) || format != kFormat) return done("is not an mcsph checkpoint (no format attribute)");
-  if (!ReadAttr(f, "complete", H5T_NATIVE_INT64, &complete) || complete != 1) return done("is incomplete: the run stopped while writing it (its complete attribute is missing); use the previous checkpoint");
-  if (!ReadAttr(f, "version", H5T_NATIVE_INT64, &version) || version != kVersion) return done("has checkpoint format version " + std::to_string(version) + ", this mcsph reads version " + std::to_string(kVersion));
+  if (!ReadAttrString(f, "format", format) || format != kFormat)
+    return done("is not an mcsph checkpoint (no format attribute)");
+  if (!ReadAttr(f, "complete", H5T_NATIVE_INT64, &complete) || complete != 1)
+    return done("is incomplete: the run stopped while writing it (its complete attribute is missing); use the previous "
+                "checkpoint");
+  if (!ReadAttr(f, "version", H5T_NATIVE_INT64, &version) || version != kVersion)
+    return done("has checkpoint format version " + std::to_string(version) + ", this mcsph reads version " +
+                std::to_string(kVersion));
   bool ok = true;
   ForEachScalar(d.s, [&](const char *name, auto *v) {
     using T = std::remove_pointer_t<decltype(v)>;
@@ -367,9 +392,15 @@ static std::string ReadCheckpoint(const Sim sim, const std::string &path, const 
     }
     if (v != ck.setup_values[k]) {
       H5Gclose(g);
-      if (ck.setup_keys[k] == "particles") return done("holds a run of " + v + " particles, this setup makes " + ck.setup_values[k] + " (-mcsph_dx and the case's dimensions set the count); a restart must use the options of the run it continues");
-      if (ck.setup_keys[k] == "scene_hash") return done("was written for another initial particle layout (a case option such as a body's dimensions differs); a restart must use the options of the run it continues");
-      return done("was written with " + ck.setup_keys[k] + " " + v + ", this run has " + ck.setup_values[k] + "; a restart must use the options of the run it continues");
+      if (ck.setup_keys[k] == "particles")
+        return done("holds a run of " + v + " particles, this setup makes " + ck.setup_values[k] +
+                    " (-mcsph_dx and the case's dimensions set the count); a restart must use the options of the run "
+                    "it continues");
+      if (ck.setup_keys[k] == "scene_hash")
+        return done("was written for another initial particle layout (a case option such as a body's dimensions "
+                    "differs); a restart must use the options of the run it continues");
+      return done("was written with " + ck.setup_keys[k] + " " + v + ", this run has " + ck.setup_values[k] +
+                  "; a restart must use the options of the run it continues");
     }
   }
   H5Gclose(g);
@@ -377,7 +408,11 @@ static std::string ReadCheckpoint(const Sim sim, const std::string &path, const 
   g = H5Gopen2(f, "domain", H5P_DEFAULT);
   if (g < 0) return done("is damaged: group domain is missing");
   PetscInt64 ncell[2], periodic[2];
-  ok = ReadData(g, "lo", H5T_NATIVE_DOUBLE, 2, 1, d.dom.lo, 8) && ReadData(g, "hi", H5T_NATIVE_DOUBLE, 2, 1, d.dom.hi, 8) && ReadData(g, "cell", H5T_NATIVE_DOUBLE, 2, 1, d.dom.cell, 8) && ReadData(g, "ncell", H5T_NATIVE_INT64, 2, 1, ncell, 8) && ReadData(g, "periodic", H5T_NATIVE_INT64, 2, 1, periodic, 8);
+  ok = ReadData(g, "lo", H5T_NATIVE_DOUBLE, 2, 1, d.dom.lo, 8) &&
+    ReadData(g, "hi", H5T_NATIVE_DOUBLE, 2, 1, d.dom.hi, 8) &&
+    ReadData(g, "cell", H5T_NATIVE_DOUBLE, 2, 1, d.dom.cell, 8) &&
+    ReadData(g, "ncell", H5T_NATIVE_INT64, 2, 1, ncell, 8) &&
+    ReadData(g, "periodic", H5T_NATIVE_INT64, 2, 1, periodic, 8);
   H5Gclose(g);
   if (!ok) return done("is damaged: the domain is incomplete");
   for (int k = 0; k < 2; k++) {
@@ -406,7 +441,9 @@ static std::string ReadCheckpoint(const Sim sim, const std::string &path, const 
     d.fields.push_back(std::move(buf));
   }
   H5Gclose(g);
-  if (!ok) return done("is damaged or truncated: particle dataset " + (what.empty() ? std::string("rank_counts") : what) + " is missing or has the wrong size");
+  if (!ok)
+    return done("is damaged or truncated: particle dataset " + (what.empty() ? std::string("rank_counts") : what) +
+                " is missing or has the wrong size");
   PetscInt64 total = 0;
   for (PetscInt64 c : d.rank_counts) total += c;
   if (total != d.s.particles) return done("is damaged: its rank counts do not add up to its particle count");
@@ -476,7 +513,8 @@ PetscErrorCode CheckpointSetUpScene(Sim sim, const Scene &scene)
   add("-mcsph_av_alpha", Num(sc.av_alpha));
   add("-mcsph_av_beta", Num(sc.av_beta));
   add("-mcsph_av_eta", Num(sc.av_eta));
-  for (int k = 0; k < (int)Effect::Count; k++) add(std::string("-mcsph_effect_") + EffectNames[k], sim->pipeline.on[k] ? "on" : "off");
+  for (int k = 0; k < (int)Effect::Count; k++)
+    add(std::string("-mcsph_effect_") + EffectNames[k], sim->pipeline.on[k] ? "on" : "off");
   add("-mcsph_gravity", Num(sc.g.x) + "," + Num(sc.g.y));
   add("first-contact time (-mcsph_gap)", Num(scene.t_contact));
   for (const Body &b : scene.bodies) {
@@ -520,7 +558,10 @@ PetscErrorCode CheckpointSetUpScene(Sim sim, const Scene &scene)
   }
   // The particles live in the checkpointed run's domain (its margin grew with that run's -ts_max_time): the cell
   // grid, and so the pair order, is that run's.
-  PetscCheck(d.dom.periodic[0] == sim->particles->domain.periodic[0] && d.dom.periodic[1] == sim->particles->domain.periodic[1], sim->comm, PETSC_ERR_FILE_UNEXPECTED, "Restart file %s has another periodicity than this case", ck->restart.c_str());
+  PetscCheck(d.dom.periodic[0] == sim->particles->domain.periodic[0] &&
+               d.dom.periodic[1] == sim->particles->domain.periodic[1],
+             sim->comm, PETSC_ERR_FILE_UNEXPECTED, "Restart file %s has another periodicity than this case",
+             ck->restart.c_str());
   sim->particles->domain = d.dom;
   PetscFunctionReturn(0);
 }
@@ -552,7 +593,8 @@ PetscErrorCode CheckpointLoadParticles(Sim sim)
       bc[r] = (int)(counts[r] * elem);
       bd[r] = (int)(displs[r] * elem);
     }
-    PetscCallMPI(MPI_Scatterv(rank ? nullptr : d.fields[k].data(), bc.data(), bd.data(), MPI_BYTE, out, bc[rank], MPI_BYTE, 0, sim->comm));
+    PetscCallMPI(MPI_Scatterv(rank ? nullptr : d.fields[k].data(), bc.data(), bd.data(), MPI_BYTE, out, bc[rank],
+                              MPI_BYTE, 0, sim->comm));
     PetscFunctionReturn(0);
   };
   for (size_t k = 0; k < kNumFields; k++) {
@@ -578,7 +620,7 @@ PetscErrorCode CheckpointLoadParticles(Sim sim)
   d.fields.clear();
   sim->N0                        = (PetscInt)d.s.particles_initial;
   sim->counters.steps            = (PetscInt)d.s.counted_steps;
-  sim->particles->escaped          = (PetscInt)d.s.escaped;
+  sim->particles->escaped        = (PetscInt)d.s.escaped;
   sim->counters.escaped_mass     = rank ? 0.0 : d.s.escaped_mass; // each rank books its own; rank 0 keeps the sum
   sim->counters.escaped_px       = rank ? 0.0 : d.s.escaped_px;
   sim->counters.escaped_py       = rank ? 0.0 : d.s.escaped_py;
@@ -651,15 +693,19 @@ PetscErrorCode CheckpointSetUp(Sim sim, TS ts)
   if (ck->data) {
     CheckpointData &d        = *ck->data;
     const PetscReal dt_fixed = sim->adaptive ? 0.0 : sim->dt_fixed;
-    PetscCheck(d.s.dt_fixed == dt_fixed, sim->comm, PETSC_ERR_FILE_UNEXPECTED, "Restart file %s was written with %s, this run has %s; a restart must use the options of the run it continues", ck->restart.c_str(),
-               d.s.dt_fixed > 0 ? ("-ts_dt " + Num(d.s.dt_fixed)).c_str() : "the CFL step", dt_fixed > 0 ? ("-ts_dt " + Num(dt_fixed)).c_str() : "the CFL step");
+    PetscCheck(d.s.dt_fixed == dt_fixed, sim->comm, PETSC_ERR_FILE_UNEXPECTED,
+               "Restart file %s was written with %s, this run has %s; a restart must use the options of the run it "
+               "continues",
+               ck->restart.c_str(), d.s.dt_fixed > 0 ? ("-ts_dt " + Num(d.s.dt_fixed)).c_str() : "the CFL step",
+               dt_fixed > 0 ? ("-ts_dt " + Num(dt_fixed)).c_str() : "the CFL step");
     PetscCall(TSSetTime(ts, d.s.time));
     PetscCall(TSSetStepNumber(ts, (PetscInt)d.s.step));
     PetscCall(TSSetTimeStep(ts, d.s.dt));
     PetscCall(MonitorsLoadState(sim, d.state));
     ck->wall_before = d.s.wall_s;
     ck->last_step   = (PetscInt)d.s.step;
-    PetscCall(PetscPrintf(sim->comm, "mcsph: restart from %s at step %" PetscInt64_FMT ", t = %g us\n", ck->restart.c_str(), d.s.step, (double)(d.s.time * 1e6)));
+    PetscCall(PetscPrintf(sim->comm, "mcsph: restart from %s at step %" PetscInt64_FMT ", t = %g us\n",
+                          ck->restart.c_str(), d.s.step, (double)(d.s.time * 1e6)));
     delete ck->data;
     ck->data = nullptr;
   }
@@ -670,7 +716,8 @@ PetscErrorCode CheckpointSetUp(Sim sim, TS ts)
   sa.sa_flags   = SA_RESETHAND;
   sigemptyset(&sa.sa_mask);
   g_signal = 0;
-  PetscCheck(sigaction(SIGINT, &sa, &ck->old_int) == 0 && sigaction(SIGTERM, &sa, &ck->old_term) == 0, PETSC_COMM_SELF, PETSC_ERR_SYS, "Cannot install the SIGINT/SIGTERM handlers");
+  PetscCheck(sigaction(SIGINT, &sa, &ck->old_int) == 0 && sigaction(SIGTERM, &sa, &ck->old_term) == 0, PETSC_COMM_SELF,
+             PETSC_ERR_SYS, "Cannot install the SIGINT/SIGTERM handlers");
   ck->handlers = PETSC_TRUE;
   PetscCall(PetscTime(&ck->t_solve));
   ck->t_last = ck->t_solve;
@@ -698,7 +745,8 @@ PetscErrorCode CheckpointWrite(Sim sim, TS ts)
   PetscCall(TSGetStepNumber(ts, &step));
   PetscCall(TSGetTime(ts, &t));
   PetscCall(TSGetTimeStep(ts, &dt));
-  PetscCheck((PetscInt)sim->particles->pairs.x_build.size() == n, PETSC_COMM_SELF, PETSC_ERR_PLIB, "The pair list's build positions do not match the particles");
+  PetscCheck((PetscInt)sim->particles->pairs.x_build.size() == n, PETSC_COMM_SELF, PETSC_ERR_PLIB,
+             "The pair list's build positions do not match the particles");
   {
     int nn = (int)n;
     counts.resize(size);
@@ -716,7 +764,8 @@ PetscErrorCode CheckpointWrite(Sim sim, TS ts)
       bd[r] = (int)(displs[r] * elem);
     }
     if (!rank) all[k].resize(N * elem + 1);
-    PetscCallMPI(MPI_Gatherv(in, (int)(n * elem), MPI_BYTE, rank ? nullptr : all[k].data(), bc.data(), bd.data(), MPI_BYTE, 0, sim->comm));
+    PetscCallMPI(MPI_Gatherv(in, (int)(n * elem), MPI_BYTE, rank ? nullptr : all[k].data(), bc.data(), bd.data(),
+                             MPI_BYTE, 0, sim->comm));
     PetscFunctionReturn(0);
   };
   for (size_t k = 0; k < kNumFields; k++) {
@@ -736,7 +785,9 @@ PetscErrorCode CheckpointWrite(Sim sim, TS ts)
   PetscCall(MonitorsSaveState(sim, state));
   PetscCall(PetscTime(&now));
   {
-    PetscReal loc[4] = {sim->counters.escaped_mass, sim->counters.escaped_px, sim->counters.escaped_py, sim->counters.escaped_energy}, glob[4];
+    PetscReal loc[4] = {sim->counters.escaped_mass, sim->counters.escaped_px, sim->counters.escaped_py,
+                        sim->counters.escaped_energy},
+              glob[4];
     PetscCall(MPIU_Allreduce(loc, glob, 4, MPIU_REAL, MPI_SUM, sim->comm));
     s.escaped_mass   = glob[0];
     s.escaped_px     = glob[1];
@@ -770,28 +821,36 @@ PetscErrorCode CheckpointWrite(Sim sim, TS ts)
     if (f < 0) w.Fail("cannot create " + tmp);
     else {
       const PetscInt64 version = kVersion, one = 1;
-      bool             ok = w.Str(f, "format", kFormat) && w.Attr(f, "version", H5T_NATIVE_INT64, &version) && w.Str(f, "case", sim->case_name);
+      bool             ok = w.Str(f, "format", kFormat) && w.Attr(f, "version", H5T_NATIVE_INT64, &version) &&
+        w.Str(f, "case", sim->case_name);
       ForEachScalar(s, [&](const char *name, auto *v) {
         using T = std::remove_pointer_t<decltype(v)>;
         ok      = ok && w.Attr(f, name, std::is_same<T, PetscReal>::value ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT64, v);
       });
       hid_t g = H5Gcreate2(f, "setup", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-      for (size_t k = 0; ok && k < ck->setup_keys.size(); k++) ok = w.Str(g, ck->setup_keys[k].c_str(), ck->setup_values[k]);
+      for (size_t k = 0; ok && k < ck->setup_keys.size(); k++)
+        ok = w.Str(g, ck->setup_keys[k].c_str(), ck->setup_values[k]);
       H5Gclose(g);
-      g                         = H5Gcreate2(f, "domain", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-      const PetscInt64 ncell[2] = {sim->particles->domain.ncell[0], sim->particles->domain.ncell[1]}, periodic[2] = {sim->particles->domain.periodic[0], sim->particles->domain.periodic[1]};
-      ok = ok && w.Data(g, "lo", H5T_NATIVE_DOUBLE, 2, 1, sim->particles->domain.lo) && w.Data(g, "hi", H5T_NATIVE_DOUBLE, 2, 1, sim->particles->domain.hi) && w.Data(g, "cell", H5T_NATIVE_DOUBLE, 2, 1, sim->particles->domain.cell) && w.Data(g, "ncell", H5T_NATIVE_INT64, 2, 1, ncell) && w.Data(g, "periodic", H5T_NATIVE_INT64, 2, 1, periodic);
+      g                            = H5Gcreate2(f, "domain", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+      const PetscInt64 ncell[2]    = {sim->particles->domain.ncell[0], sim->particles->domain.ncell[1]},
+                       periodic[2] = {sim->particles->domain.periodic[0], sim->particles->domain.periodic[1]};
+      ok                           = ok && w.Data(g, "lo", H5T_NATIVE_DOUBLE, 2, 1, sim->particles->domain.lo) &&
+        w.Data(g, "hi", H5T_NATIVE_DOUBLE, 2, 1, sim->particles->domain.hi) &&
+        w.Data(g, "cell", H5T_NATIVE_DOUBLE, 2, 1, sim->particles->domain.cell) &&
+        w.Data(g, "ncell", H5T_NATIVE_INT64, 2, 1, ncell) && w.Data(g, "periodic", H5T_NATIVE_INT64, 2, 1, periodic);
       H5Gclose(g);
       g = H5Gcreate2(f, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
       std::vector<PetscInt64> rc(counts.begin(), counts.end());
       ok = ok && w.Data(g, "rank_counts", H5T_NATIVE_INT64, size, 1, rc.data());
       for (size_t k = 0; ok && k < kNumFields; k++)
-        if (Present(sim, kFields[k])) ok = w.Data(g, kFields[k].name, H5Type(kFields[k].kind), N, kFields[k].bs, all[k].data());
+        if (Present(sim, kFields[k]))
+          ok = w.Data(g, kFields[k].name, H5Type(kFields[k].kind), N, kFields[k].bs, all[k].data());
       ok = ok && w.Data(g, "x_build", H5T_NATIVE_DOUBLE, N, 2, all[kNumFields].data());
       if (rate_valid) ok = ok && w.Data(g, "rate", H5T_NATIVE_DOUBLE, N, 1, all[kNumFields + 1].data());
       H5Gclose(g);
       g = H5Gcreate2(f, "monitors", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-      for (const auto &e : state) ok = ok && w.Data(g, e.first.c_str(), H5T_NATIVE_DOUBLE, e.second.size(), 1, e.second.data());
+      for (const auto &e : state)
+        ok = ok && w.Data(g, e.first.c_str(), H5T_NATIVE_DOUBLE, e.second.size(), 1, e.second.data());
       H5Gclose(g);
       // Last: the mark that the file is whole.
       ok = ok && w.Attr(f, "complete", H5T_NATIVE_INT64, &one);
@@ -801,13 +860,15 @@ PetscErrorCode CheckpointWrite(Sim sim, TS ts)
         const int fd = open(tmp.c_str(), O_RDONLY);
         if (fd < 0 || fsync(fd) != 0) w.Fail("cannot sync " + tmp + ": " + strerror(errno));
         if (fd >= 0) close(fd);
-        if (w.err.empty() && rename(tmp.c_str(), ck->path.c_str()) != 0) w.Fail("cannot rename " + tmp + " to " + ck->path + ": " + strerror(errno));
+        if (w.err.empty() && rename(tmp.c_str(), ck->path.c_str()) != 0)
+          w.Fail("cannot rename " + tmp + " to " + ck->path + ": " + strerror(errno));
       }
     }
     err = w.err;
   }
   PetscCall(BcastString(sim->comm, err));
-  PetscCheck(err.empty(), sim->comm, PETSC_ERR_FILE_WRITE, "Checkpoint at step %" PetscInt_FMT ": %s", step, err.c_str());
+  PetscCheck(err.empty(), sim->comm, PETSC_ERR_FILE_WRITE, "Checkpoint at step %" PetscInt_FMT ": %s", step,
+             err.c_str());
   ck->last_step = step;
   ck->written++;
   ck->t_last = now;
@@ -836,7 +897,10 @@ PetscErrorCode CheckpointFinish(Sim sim, TS ts, PetscBool *interrupted)
 
   PetscFunctionBeginUser;
   *interrupted = ck->interrupted ? PETSC_TRUE : PETSC_FALSE;
-  if (ck->written) PetscCall(PetscPrintf(sim->comm, "mcsph: %" PetscInt_FMT " checkpoint(s) written, the last at step %" PetscInt_FMT " in %s\n", ck->written, ck->last_step, ck->path.c_str()));
+  if (ck->written)
+    PetscCall(PetscPrintf(sim->comm,
+                          "mcsph: %" PetscInt_FMT " checkpoint(s) written, the last at step %" PetscInt_FMT " in %s\n",
+                          ck->written, ck->last_step, ck->path.c_str()));
   if (!ck->interrupted) PetscFunctionReturn(0);
   PetscCall(TSGetStepNumber(ts, &step));
   PetscCall(TSGetTime(ts, &t));
@@ -849,7 +913,9 @@ PetscErrorCode CheckpointFinish(Sim sim, TS ts, PetscBool *interrupted)
     cmd += (cmd.empty() ? "" : " ") + Quote(ck->argv[k]);
   }
   cmd += " -mcsph_restart " + Quote(ck->path);
-  PetscCall(PetscPrintf(sim->comm, "mcsph: interrupted by %s: stopped after step %" PetscInt_FMT " (t = %g us) and wrote the checkpoint %s\n",
+  PetscCall(PetscPrintf(sim->comm,
+                        "mcsph: interrupted by %s: stopped after step %" PetscInt_FMT
+                        " (t = %g us) and wrote the checkpoint %s\n",
                         ck->interrupted == SIGINT      ? "SIGINT"
                           : ck->interrupted == SIGTERM ? "SIGTERM"
                                                        : "a signal",

@@ -11,7 +11,8 @@
 
 namespace mcsph {
 // One swarm field (or a derived per-particle quantity) as a Vec named after it, viewed into the current group.
-static PetscErrorCode WriteArray(Sim sim, PetscViewer viewer, const char name[], PetscInt n, PetscInt bs, const PetscReal *data)
+static PetscErrorCode WriteArray(Sim sim, PetscViewer viewer, const char name[], PetscInt n, PetscInt bs,
+                                 const PetscReal *data)
 {
   Vec          vec;
   PetscScalar *a;
@@ -41,29 +42,50 @@ static PetscErrorCode WriteXdmf(Sim sim, SwarmWriter *w)
   std::string h5 = w->path;
   const auto  sl = h5.rfind('/');
   if (sl != std::string::npos) h5 = h5.substr(sl + 1);
-  fprintf(f, "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n<Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
+  fprintf(f,
+          "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n<Grid Name=\"particles\" "
+          "GridType=\"Collection\" CollectionType=\"Temporal\">\n");
   const char *scalars[] = {"rho", "e", "p", "sigma_xx", "h", "m", "body", "pid"};
   for (size_t k = 0; k < w->steps.size(); k++) {
     const PetscInt N = w->counts[k];
     char           grp[64];
     snprintf(grp, sizeof(grp), "/frames/step_%06d", (int)w->steps[k]);
-    fprintf(f, "<Grid Name=\"step_%06d\" GridType=\"Uniform\">\n<Time Value=\"%.9e\"/>\n", (int)w->steps[k], (double)w->times[k]);
+    fprintf(f, "<Grid Name=\"step_%06d\" GridType=\"Uniform\">\n<Time Value=\"%.9e\"/>\n", (int)w->steps[k],
+            (double)w->times[k]);
     fprintf(f, "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%d\" NodesPerElement=\"1\"/>\n", (int)N);
-    fprintf(f, "<Geometry GeometryType=\"XY\"><DataItem Dimensions=\"%d 2\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:%s/x</DataItem></Geometry>\n", (int)N, h5.c_str(), grp);
-    fprintf(f, "<Attribute Name=\"v\" AttributeType=\"Vector\" Center=\"Node\"><DataItem ItemType=\"Function\" Function=\"JOIN($0, $1, 0*$0)\" Dimensions=\"%d 3\">", (int)N);
+    fprintf(f,
+            "<Geometry GeometryType=\"XY\"><DataItem Dimensions=\"%d 2\" NumberType=\"Float\" Precision=\"8\" "
+            "Format=\"HDF\">%s:%s/x</DataItem></Geometry>\n",
+            (int)N, h5.c_str(), grp);
+    fprintf(f,
+            "<Attribute Name=\"v\" AttributeType=\"Vector\" Center=\"Node\"><DataItem ItemType=\"Function\" "
+            "Function=\"JOIN($0, $1, 0*$0)\" Dimensions=\"%d 3\">",
+            (int)N);
     for (int c = 0; c < 2; c++)
-      fprintf(f, "<DataItem ItemType=\"HyperSlab\" Dimensions=\"%d 1\"><DataItem Dimensions=\"3 2\" Format=\"XML\">0 %d 1 1 %d 1</DataItem><DataItem Dimensions=\"%d 2\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:%s/v</DataItem></DataItem>", (int)N, c, (int)N, (int)N, h5.c_str(), grp);
+      fprintf(f,
+              "<DataItem ItemType=\"HyperSlab\" Dimensions=\"%d 1\"><DataItem Dimensions=\"3 2\" Format=\"XML\">0 %d 1 "
+              "1 %d 1</DataItem><DataItem Dimensions=\"%d 2\" NumberType=\"Float\" Precision=\"8\" "
+              "Format=\"HDF\">%s:%s/v</DataItem></DataItem>",
+              (int)N, c, (int)N, (int)N, h5.c_str(), grp);
     fprintf(f, "</DataItem></Attribute>\n");
     for (const char *s : scalars) {
       if (!std::strcmp(s, "e") && !sim->pipeline.has_e) continue; // not a field of this pipeline
-      fprintf(f, "<Attribute Name=\"%s\" AttributeType=\"Scalar\" Center=\"Node\"><DataItem Dimensions=\"%d\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:%s/%s</DataItem></Attribute>\n", s, (int)N, h5.c_str(), grp, s);
+      fprintf(f,
+              "<Attribute Name=\"%s\" AttributeType=\"Scalar\" Center=\"Node\"><DataItem Dimensions=\"%d\" "
+              "NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:%s/%s</DataItem></Attribute>\n",
+              s, (int)N, h5.c_str(), grp, s);
     }
-    if (sim->pipeline.has_S) fprintf(f, "<Attribute Name=\"S\" AttributeType=\"Tensor6\" Center=\"Node\"><DataItem Dimensions=\"%d 4\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:%s/S</DataItem></Attribute>\n", (int)N, h5.c_str(), grp);
+    if (sim->pipeline.has_S)
+      fprintf(f,
+              "<Attribute Name=\"S\" AttributeType=\"Tensor6\" Center=\"Node\"><DataItem Dimensions=\"%d 4\" "
+              "NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:%s/S</DataItem></Attribute>\n",
+              (int)N, h5.c_str(), grp);
     fprintf(f, "</Grid>\n");
   }
   fprintf(f, "</Grid>\n</Domain>\n</Xdmf>\n");
   PetscCheck(fclose(f) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "Cannot close %s", tmp.c_str());
-  PetscCheck(rename(tmp.c_str(), w->xdmf.c_str()) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "Cannot rename %s", tmp.c_str());
+  PetscCheck(rename(tmp.c_str(), w->xdmf.c_str()) == 0, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "Cannot rename %s",
+             tmp.c_str());
   PetscFunctionReturn(0);
 }
 
@@ -153,7 +175,8 @@ PetscErrorCode SwarmWriterCreate(Sim sim, const char path[], PetscInt interval, 
     }
     PetscCallMPI(MPI_Bcast(&ok, 1, MPI_INT, 0, sim->comm));
     PetscCallMPI(MPI_Bcast(&ap, 1, MPI_INT, 0, sim->comm));
-    PetscCheck(ok, sim->comm, PETSC_ERR_FILE_OPEN, "Cannot write the -mcsph_view_swarm file %s: %s", path, strerror(err));
+    PetscCheck(ok, sim->comm, PETSC_ERR_FILE_OPEN, "Cannot write the -mcsph_view_swarm file %s: %s", path,
+               strerror(err));
     append = ap ? PETSC_TRUE : PETSC_FALSE;
   }
   if (append) {
@@ -169,7 +192,10 @@ PetscErrorCode SwarmWriterCreate(Sim sim, const char path[], PetscInt interval, 
       H5Eset_auto2(H5E_DEFAULT, func, data);
     }
     PetscCallMPI(MPI_Bcast(&ok, 1, MPI_INT, 0, sim->comm));
-    PetscCheck(ok, sim->comm, PETSC_ERR_FILE_UNEXPECTED, "Cannot continue the particle output %s (not an mcsph frame series, or damaged when the run stopped): give the restarted run another -mcsph_view_swarm file", path);
+    PetscCheck(ok, sim->comm, PETSC_ERR_FILE_UNEXPECTED,
+               "Cannot continue the particle output %s (not an mcsph frame series, or damaged when the run stopped): "
+               "give the restarted run another -mcsph_view_swarm file",
+               path);
     PetscCall(BcastFrames(sim->comm, *w));
     PetscCall(PetscViewerHDF5Open(sim->comm, path, FILE_MODE_APPEND, &(*w)->viewer));
     PetscCall(WriteXdmf(sim, *w));
@@ -230,7 +256,8 @@ PetscErrorCode SwarmWriterWrite(Sim sim, SwarmWriter *w, PetscInt step, PetscRea
   {
     hid_t fid;
     PetscCall(PetscViewerHDF5GetFileId(w->viewer, &fid));
-    PetscCheck(H5Fflush(fid, H5F_SCOPE_GLOBAL) >= 0, sim->comm, PETSC_ERR_FILE_WRITE, "H5Fflush failed on %s", w->path.c_str());
+    PetscCheck(H5Fflush(fid, H5F_SCOPE_GLOBAL) >= 0, sim->comm, PETSC_ERR_FILE_WRITE, "H5Fflush failed on %s",
+               w->path.c_str());
   }
   w->steps.push_back(step);
   w->counts.push_back(N);

@@ -11,16 +11,27 @@ PetscErrorCode MaterialFinish(const char where[], Material &m)
 {
   const eos::MieGruneisen &g = m.eos.mg;
   PetscFunctionBeginUser;
-  PetscCheck(g.rho0 > 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "%srho0 must be positive, got %g", where, (double)g.rho0);
+  PetscCheck(g.rho0 > 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "%srho0 must be positive, got %g", where,
+             (double)g.rho0);
   if (m.eos.type == eos::Type::IdealGas) {
-    PetscCheck(m.eos.gas_gamma > 1.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "%sgas_gamma of an ideal gas must exceed 1, got %g", where, (double)m.eos.gas_gamma);
+    PetscCheck(m.eos.gas_gamma > 1.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
+               "%sgas_gamma of an ideal gas must exceed 1, got %g", where, (double)m.eos.gas_gamma);
   } else {
-    PetscCheck(g.c0 > 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "%sc0 must be positive, got %g", where, (double)g.c0);
-    PetscCheck(g.gamma >= 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "%sgamma (Grueneisen) must be non-negative, got %g", where, (double)g.gamma);
-    PetscCheck(g.s >= 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "%ss must be non-negative, got %g", where, (double)g.s);
+    PetscCheck(g.c0 > 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "%sc0 must be positive, got %g", where,
+               (double)g.c0);
+    PetscCheck(g.gamma >= 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
+               "%sgamma (Grueneisen) must be non-negative, got %g", where, (double)g.gamma);
+    PetscCheck(g.s >= 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "%ss must be non-negative, got %g", where,
+               (double)g.s);
   }
-  if (m.HasStrength()) PetscCheck(m.mu > 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "%smu must be positive for strength model %s, got %g (strength none makes a fluid)", where, StrengthModelName(m.strength), (double)m.mu);
-  if (m.HasPlasticity()) PetscCheck(m.Y0 > 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "%sY0 must be positive for strength elastic_plastic, got %g (strength elastic has no yield)", where, (double)m.Y0);
+  if (m.HasStrength())
+    PetscCheck(m.mu > 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
+               "%smu must be positive for strength model %s, got %g (strength none makes a fluid)", where,
+               StrengthModelName(m.strength), (double)m.mu);
+  if (m.HasPlasticity())
+    PetscCheck(m.Y0 > 0.0, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
+               "%sY0 must be positive for strength elastic_plastic, got %g (strength elastic has no yield)", where,
+               (double)m.Y0);
   m.eos.a = eos::Coefficients(g);
   PetscFunctionReturn(0);
 }
@@ -60,7 +71,8 @@ PetscErrorCode MaterialTableLoad(MPI_Comm comm, const char path[], std::vector<M
     bool has_eos = false, has_strength = false;
     while (ss >> kv) {
       const auto eq = kv.find('=');
-      PetscCheck(eq != std::string::npos && eq > 0, comm, PETSC_ERR_FILE_UNEXPECTED, "%sexpected key=value, got '%s'", where, kv.c_str());
+      PetscCheck(eq != std::string::npos && eq > 0, comm, PETSC_ERR_FILE_UNEXPECTED, "%sexpected key=value, got '%s'",
+                 where, kv.c_str());
       const std::string key = kv.substr(0, eq), val = kv.substr(eq + 1);
       if (key == "eos") {
         PetscCall(eoss->Set(val.c_str(), where, &m.eos));
@@ -70,13 +82,16 @@ PetscErrorCode MaterialTableLoad(MPI_Comm comm, const char path[], std::vector<M
         has_strength = true;
       } else {
         const auto it = reals.find(key);
-        PetscCheck(it != reals.end(), comm, PETSC_ERR_FILE_UNEXPECTED, "%sunknown key '%s' (keys: eos rho0 c0 s Gamma gas_gamma strength mu Y0)", where, key.c_str());
+        PetscCheck(it != reals.end(), comm, PETSC_ERR_FILE_UNEXPECTED,
+                   "%sunknown key '%s' (keys: eos rho0 c0 s Gamma gas_gamma strength mu Y0)", where, key.c_str());
         char *end   = nullptr;
         *it->second = std::strtod(val.c_str(), &end);
-        PetscCheck(!val.empty() && end && *end == '\0', comm, PETSC_ERR_FILE_UNEXPECTED, "%s%s=%s is not a number", where, key.c_str(), val.c_str());
+        PetscCheck(!val.empty() && end && *end == '\0', comm, PETSC_ERR_FILE_UNEXPECTED, "%s%s=%s is not a number",
+                   where, key.c_str(), val.c_str());
       }
     }
-    PetscCheck(has_eos && has_strength, comm, PETSC_ERR_FILE_UNEXPECTED, "%severy material names its eos= and strength=", where);
+    PetscCheck(has_eos && has_strength, comm, PETSC_ERR_FILE_UNEXPECTED,
+               "%severy material names its eos= and strength=", where);
     PetscCall(MaterialFinish(where, m));
     table.push_back(m);
   }
@@ -96,7 +111,8 @@ PetscErrorCode MaterialTableFind(const std::vector<Material> &table, const char 
     }
     valid += (valid.empty() ? "" : ", ") + t.name;
   }
-  SETERRQ(PETSC_COMM_SELF, PETSC_ERR_ARG_UNKNOWN_TYPE, "Unknown material '%s'; valid materials: %s", name, valid.c_str());
+  SETERRQ(PETSC_COMM_SELF, PETSC_ERR_ARG_UNKNOWN_TYPE, "Unknown material '%s'; valid materials: %s", name,
+          valid.c_str());
 }
 
 PetscErrorCode MaterialSetFromOptions(PetscOptionItems *PetscOptionsObject, const char prefix[], Material &m)
@@ -115,9 +131,11 @@ PetscErrorCode MaterialSetFromOptions(PetscOptionItems *PetscOptionsObject, cons
     PetscFunctionReturn(0);
   };
   PetscCall(PetscSNPrintf(opt, sizeof(opt), "-%seos", prefix));
-  PetscCall(eoss->Options(PetscOptionsObject, opt, eoss->Help("Equation of state").c_str(), "MaterialSetFromOptions", &m.eos));
+  PetscCall(
+    eoss->Options(PetscOptionsObject, opt, eoss->Help("Equation of state").c_str(), "MaterialSetFromOptions", &m.eos));
   PetscCall(PetscSNPrintf(opt, sizeof(opt), "-%sstrength", prefix));
-  PetscCall(strengths->Options(PetscOptionsObject, opt, strengths->Help("Strength model").c_str(), "MaterialSetFromOptions", &m));
+  PetscCall(strengths->Options(PetscOptionsObject, opt, strengths->Help("Strength model").c_str(),
+                               "MaterialSetFromOptions", &m));
   PetscCall(real("rho0", "Reference density (kg/m^3)", &m.eos.mg.rho0));
   PetscCall(real("c0", "Bulk sound speed (m/s): Us = c0 + s up (mie_gruneisen), dp/drho (linear)", &m.eos.mg.c0));
   PetscCall(real("s", "Slope s of Us = c0 + s up (-)", &m.eos.mg.s));

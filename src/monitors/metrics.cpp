@@ -34,14 +34,17 @@ PetscErrorCode StateGet(MPI_Comm comm, const StateList &in, const char name[], P
   PetscFunctionBeginUser;
   for (const auto &e : in)
     if (e.first == name) {
-      PetscCheck(n < 0 || (PetscInt)e.second.size() == n, comm, PETSC_ERR_FILE_UNEXPECTED, "Restart: monitor state '%s' has %d values, expected %" PetscInt_FMT, name, (int)e.second.size(), n);
+      PetscCheck(n < 0 || (PetscInt)e.second.size() == n, comm, PETSC_ERR_FILE_UNEXPECTED,
+                 "Restart: monitor state '%s' has %d values, expected %" PetscInt_FMT, name, (int)e.second.size(), n);
       v = e.second;
       PetscFunctionReturn(0);
     }
-  SETERRQ(comm, PETSC_ERR_FILE_UNEXPECTED, "Restart: the checkpoint has no monitor state '%s' (written by another case or version?)", name);
+  SETERRQ(comm, PETSC_ERR_FILE_UNEXPECTED,
+          "Restart: the checkpoint has no monitor state '%s' (written by another case or version?)", name);
 }
 
-PetscErrorCode StateGetScalars(MPI_Comm comm, const StateList &in, const char name[], std::initializer_list<PetscReal *> dst)
+PetscErrorCode StateGetScalars(MPI_Comm comm, const StateList &in, const char name[],
+                               std::initializer_list<PetscReal *> dst)
 {
   std::vector<PetscReal> v;
   PetscFunctionBeginUser;

@@ -46,7 +46,8 @@ PetscErrorCode SampleAtPoint(Sim sim, Vec2 xs, PetscInt b, PointSample *out)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode SmoothOverBody(Sim sim, PetscInt b, SmoothedQuantity q, std::vector<PetscReal> &out, std::vector<PetscReal> *support)
+PetscErrorCode SmoothOverBody(Sim sim, PetscInt b, SmoothedQuantity q, std::vector<PetscReal> &out,
+                              std::vector<PetscReal> *support)
 {
   PetscInt               n;
   std::vector<PetscReal> num, den;
@@ -76,8 +77,8 @@ PetscErrorCode SmoothOverBody(Sim sim, PetscInt b, SmoothedQuantity q, std::vect
   const auto    &x  = gh.x;
   const auto    &S  = gh.S;
   const auto    &m = gh.m, &rho = gh.rho, &p = gh.p, &h = gh.h;
-  const auto    &body  = gh.body;
-  auto           value = [&](PetscInt i) { return q == SmoothedQuantity::Pressure ? p[i] : (has_S ? S[i].xx : 0.0) - p[i]; };
+  const auto    &body = gh.body;
+  auto value = [&](PetscInt i) { return q == SmoothedQuantity::Pressure ? p[i] : (has_S ? S[i].xx : 0.0) - p[i]; };
   num.assign(nx, 0.0);
   den.assign(nx, 0.0);
   for (PetscInt i = 0; i < nx; i++) {

@@ -60,7 +60,8 @@ PetscErrorCode StabilityEvaluate(Sim sim, PetscReal low_fraction, PetscInt *full
   s->max_density_ratio      = glob[1];
   Totals tot;
   PetscCall(SimComputeTotals(sim, &tot));
-  s->energy_error_rel = sim->E0 != 0.0 ? (tot.total - sim->E0) / sim->E0 : NAN; // NAN: no initial energy (as the metrics)
+  s->energy_error_rel = sim->E0 != 0.0 ? (tot.total - sim->E0) / sim->E0
+                                       : NAN; // NAN: no initial energy (as the metrics)
   s->escaped          = sim->particles->escaped;
   s->overshoot_rel    = sim->metrics ? sim->metrics->PlateauOvershoot() : NAN;
   PetscFunctionReturn(0);

@@ -35,13 +35,15 @@ PetscErrorCode CellListBuild(const Domain &dom, PetscInt n, const Vec2 *x, CellL
   PetscFunctionReturn(0);
 }
 
-static inline bool WithinCutoff(const Domain &dom, const Vec2 *x, const PetscReal *h, PetscInt i, PetscInt j, PetscReal skin)
+static inline bool WithinCutoff(const Domain &dom, const Vec2 *x, const PetscReal *h, PetscInt i, PetscInt j,
+                                PetscReal skin)
 {
   const PetscReal rc = kernel::kSupport * 0.5 * (h[i] + h[j]) + skin;
   return Norm2(dom.Separation(x[i], x[j])) < rc * rc;
 }
 
-PetscErrorCode PairListBuild(const Domain &dom, const CellList &cl, PetscInt n, const Vec2 *x, const PetscReal *h, PetscReal skin, PairList &pl)
+PetscErrorCode PairListBuild(const Domain &dom, const CellList &cl, PetscInt n, const Vec2 *x, const PetscReal *h,
+                             PetscReal skin, PairList &pl)
 {
   PetscFunctionBeginUser;
   pl.i.clear();
@@ -99,7 +101,7 @@ PetscErrorCode PairListOrder(PairList &pl, PetscInt nowned, const PetscInt64 *pi
   std::sort(by_pid.begin(), by_pid.end(), [pid](PetscInt a, PetscInt b) { return pid[a] < pid[b]; });
   for (PetscInt r = 0; r < npts; r++) rank[by_pid[r]] = r;
   auto first = [&](size_t k) { return pid[pl.i[k]] < pid[pl.j[k]] ? pl.i[k] : pl.j[k]; };
-  auto keep  = [&](size_t k) { return pl.i[k] < nowned || pl.j[k] < nowned; }; // both ghosts: their owners hold the pair
+  auto keep = [&](size_t k) { return pl.i[k] < nowned || pl.j[k] < nowned; }; // both ghosts: their owners hold the pair
   for (size_t k = 0; k < pl.i.size(); k++)
     if (keep(k)) start[rank[first(k)] + 1]++;
   for (PetscInt r = 0; r < npts; r++) start[r + 1] += start[r];
@@ -112,14 +114,17 @@ PetscErrorCode PairListOrder(PairList &pl, PetscInt nowned, const PetscInt64 *pi
     oi[slot] = a;
     oj[slot] = b;
   }
-  for (PetscInt r = 0; r < npts; r++) std::sort(oj.begin() + start[r], oj.begin() + start[r + 1], [pid](PetscInt a, PetscInt b) { return pid[a] < pid[b]; });
+  for (PetscInt r = 0; r < npts; r++)
+    std::sort(oj.begin() + start[r], oj.begin() + start[r + 1],
+              [pid](PetscInt a, PetscInt b) { return pid[a] < pid[b]; });
   pl.i.swap(oi);
   pl.j.swap(oj);
   if ((PetscInt)pl.x_build.size() > nowned) pl.x_build.resize(nowned);
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode PairListBuildBruteForce(const Domain &dom, PetscInt n, const Vec2 *x, const PetscReal *h, PetscReal skin, PairList &pl)
+PetscErrorCode PairListBuildBruteForce(const Domain &dom, PetscInt n, const Vec2 *x, const PetscReal *h, PetscReal skin,
+                                       PairList &pl)
 {
   PetscFunctionBeginUser;
   pl.i.clear();
@@ -149,7 +154,8 @@ bool PairListStale(const Domain &dom, const PairList &pl, PetscInt n, const Vec2
 // particles coincide and the gradient vanishes).
 // inv_h holds 1/h of every particle, so that pairs of equal h (all of them in a uniform body) need no division
 // for 1/h_ij.
-static inline bool PairGradient(const Domain &dom, KernelType kern, const Vec2 *x, const PetscReal *h, const PetscReal *inv_h, PetscInt i, PetscInt j, Vec2 *gradW)
+static inline bool PairGradient(const Domain &dom, KernelType kern, const Vec2 *x, const PetscReal *h,
+                                const PetscReal *inv_h, PetscInt i, PetscInt j, Vec2 *gradW)
 {
   const Vec2      d   = dom.Separation(x[i], x[j]);
   const PetscReal hij = 0.5 * (h[i] + h[j]);
@@ -165,7 +171,8 @@ static void InverseH(const PetscReal *h, size_t n, std::vector<PetscReal> &inv_h
   for (size_t p = 0; p < n; p++) inv_h[p] = 1.0 / h[p];
 }
 
-PetscErrorCode PairGeometryCompute(const Domain &dom, const PairList &pl, const Vec2 *x, const PetscReal *h, PairGeometry &g)
+PetscErrorCode PairGeometryCompute(const Domain &dom, const PairList &pl, const Vec2 *x, const PetscReal *h,
+                                   PairGeometry &g)
 {
   const size_t np = pl.i.size();
   size_t       a  = 0;
@@ -188,7 +195,8 @@ PetscErrorCode PairGeometryCompute(const Domain &dom, const PairList &pl, const 
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode PairGeometryUpdate(const Domain &dom, const PairGeometry &base, const Vec2 *x, const PetscReal *h, PairGeometry &g)
+PetscErrorCode PairGeometryUpdate(const Domain &dom, const PairGeometry &base, const Vec2 *x, const PetscReal *h,
+                                  PairGeometry &g)
 {
   const size_t np = base.i.size();
 
@@ -197,7 +205,8 @@ PetscErrorCode PairGeometryUpdate(const Domain &dom, const PairGeometry &base, c
   g.j.clear();
   g.gradW.resize(np);
   for (size_t k = 0; k < np; k++)
-    if (!PairGradient(dom, base.kernel, x, h, base.inv_h.data(), base.i[k], base.j[k], &g.gradW[k])) g.gradW[k] = {0.0, 0.0};
+    if (!PairGradient(dom, base.kernel, x, h, base.inv_h.data(), base.i[k], base.j[k], &g.gradW[k]))
+      g.gradW[k] = {0.0, 0.0};
   g.active = (PetscInt)np;
   PetscFunctionReturn(0);
 }

@@ -35,10 +35,16 @@ PetscErrorCode HaloSetUp(_p_Particles *P, PetscReal reach)
     halo.estart[d][halo.nproc[d]] = dom.ncell[d];
     for (PetscInt k = 0; k < halo.nproc[d]; k++) {
       const PetscInt cells = halo.estart[d][k + 1] - halo.estart[d][k];
-      PetscCheck(cells >= 1, P->comm, PETSC_ERR_ARG_OUTOFRANGE, "Rank region thinner than one kernel support: process %s %" PetscInt_FMT " of %" PetscInt_FMT " owns %" PetscInt_FMT " of the %" PetscInt_FMT " neighbour cells (each %g m, one kernel support plus skin) in %s; use fewer ranks in that direction (-da_processors_%s)", d ? "row" : "column", k,
-                 halo.nproc[d], cells, dom.ncell[d], (double)dom.cell[d], d ? "y" : "x", d ? "y" : "x");
+      PetscCheck(cells >= 1, P->comm, PETSC_ERR_ARG_OUTOFRANGE,
+                 "Rank region thinner than one kernel support: process %s %" PetscInt_FMT " of %" PetscInt_FMT
+                 " owns %" PetscInt_FMT " of the %" PetscInt_FMT
+                 " neighbour cells (each %g m, one kernel support plus skin) in %s; use fewer ranks in that direction "
+                 "(-da_processors_%s)",
+                 d ? "row" : "column", k, halo.nproc[d], cells, dom.ncell[d], (double)dom.cell[d], d ? "y" : "x",
+                 d ? "y" : "x");
     }
-    PetscCheck(dom.cell[d] >= reach * (1.0 - 1e-12), P->comm, PETSC_ERR_PLIB, "Neighbour cell %g m narrower than the halo reach %g m", (double)dom.cell[d], (double)reach);
+    PetscCheck(dom.cell[d] >= reach * (1.0 - 1e-12), P->comm, PETSC_ERR_PLIB,
+               "Neighbour cell %g m narrower than the halo reach %g m", (double)dom.cell[d], (double)reach);
   }
   halo.regions.resize(halo.size);
   for (PetscInt py = 0; py < halo.nproc[1]; py++)
@@ -67,7 +73,8 @@ PetscMPIInt HaloOwnerOf(const _p_Particles *P, Vec2 x)
     const PetscReal c = d ? x.y : x.x;
     PetscInt        e = (PetscInt)std::floor((c - dom.lo[d]) / dom.cell[d]);
     e                 = std::min(std::max(e, (PetscInt)0), dom.ncell[d] - 1);
-    p[d]              = (PetscInt)(std::upper_bound(halo.estart[d].begin(), halo.estart[d].end() - 1, e) - halo.estart[d].begin()) - 1;
+    p[d] = (PetscInt)(std::upper_bound(halo.estart[d].begin(), halo.estart[d].end() - 1, e) - halo.estart[d].begin()) -
+      1;
   }
   return (PetscMPIInt)(p[0] + p[1] * halo.nproc[0]);
 }
@@ -85,14 +92,14 @@ static inline PetscReal AxisGap(const Domain &dom, int d, PetscReal c, const Ran
 
 PetscErrorCode HaloBuild(_p_Particles *P, const Vec2 *xbuild)
 {
-  Halo                              &halo = P->halo;
-  const Domain                      &dom  = P->domain;
-  const PetscReal                    r2   = halo.reach * halo.reach * (1.0 + 1e-9); // slack for the region edges' round-off
-  PetscInt                           n;
+  Halo           &halo = P->halo;
+  const Domain   &dom  = P->domain;
+  const PetscReal r2   = halo.reach * halo.reach * (1.0 + 1e-9); // slack for the region edges' round-off
+  PetscInt        n;
   std::vector<std::vector<PetscInt>> sends(halo.size);
-  std::vector<PetscMPIInt>           scount(halo.size), rcount(halo.size), sdispl(halo.size + 1, 0), rdispl(halo.size + 1, 0);
-  std::vector<PetscInt>              sbuf, rbuf;
-  Field<Vec2>                        x;
+  std::vector<PetscMPIInt> scount(halo.size), rcount(halo.size), sdispl(halo.size + 1, 0), rdispl(halo.size + 1, 0);
+  std::vector<PetscInt>    sbuf, rbuf;
+  Field<Vec2>              x;
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_HaloBuild, 0, 0, 0, 0));
@@ -129,7 +136,8 @@ PetscErrorCode HaloBuild(_p_Particles *P, const Vec2 *xbuild)
   sbuf.resize(sdispl[halo.size]);
   rbuf.resize(rdispl[halo.size]);
   for (PetscMPIInt q = 0; q < halo.size; q++) std::copy(sends[q].begin(), sends[q].end(), sbuf.begin() + sdispl[q]);
-  PetscCallMPI(MPI_Alltoallv(sbuf.data(), scount.data(), sdispl.data(), MPIU_INT, rbuf.data(), rcount.data(), rdispl.data(), MPIU_INT, P->comm));
+  PetscCallMPI(MPI_Alltoallv(sbuf.data(), scount.data(), sdispl.data(), MPIU_INT, rbuf.data(), rcount.data(),
+                             rdispl.data(), MPIU_INT, P->comm));
 
   // Leaves in order of source rank, then of the source's particle index.
   const PetscInt           ng = rdispl[halo.size];
@@ -145,7 +153,10 @@ PetscErrorCode HaloBuild(_p_Particles *P, const Vec2 *xbuild)
   PetscCall(PetscSFSetUp(halo.sf));
   halo.n  = n;
   halo.ng = ng;
-  PetscCall(PetscInfo(NULL, "mcsph halo: rank %d owns %" PetscInt_FMT " particles, holds %" PetscInt_FMT " ghosts, sends %" PetscInt_FMT " ghost copies\n", (int)halo.rank, n, ng, (PetscInt)sdispl[halo.size]));
+  PetscCall(PetscInfo(NULL,
+                      "mcsph halo: rank %d owns %" PetscInt_FMT " particles, holds %" PetscInt_FMT
+                      " ghosts, sends %" PetscInt_FMT " ghost copies\n",
+                      (int)halo.rank, n, ng, (PetscInt)sdispl[halo.size]));
 
   Ghosted &g = P->ghost;
   if (xbuild) {

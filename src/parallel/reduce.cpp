@@ -17,7 +17,8 @@ PetscErrorCode ExactSum::Reduce(MPI_Comm comm, PetscReal *out) const
     plain[t.slot] += t.v;
   }
   PetscCall(MPIU_Allreduce(mx.data(), gmx.data(), nslots_, MPIU_REAL, MPI_MAX, comm));
-  for (PetscInt s = 0; s < nslots_; s++) e[s] = gmx[s] > 0.0 && std::isfinite(gmx[s]) ? std::ilogb(gmx[s]) + 1 : 0; // |term| < 2^e
+  for (PetscInt s = 0; s < nslots_; s++)
+    e[s] = gmx[s] > 0.0 && std::isfinite(gmx[s]) ? std::ilogb(gmx[s]) + 1 : 0; // |term| < 2^e
   for (const Term &t : terms_) {
     if (!std::isfinite(gmx[t.slot])) continue;
     // t = round(v 2^(kBits - e)), |t| <= 2^96, split exactly into three 32-bit limbs of the sign of t. Up to 2^31
@@ -34,15 +35,18 @@ PetscErrorCode ExactSum::Reduce(MPI_Comm comm, PetscReal *out) const
   PetscCallMPI(MPI_Allreduce(limbs.data(), glimbs.data(), 3 * (int)nslots_, MPI_INT64_T, MPI_SUM, comm));
   bool finite = true;
   for (PetscInt s = 0; s < nslots_; s++) finite = finite && std::isfinite(gmx[s]);
-  if (!finite) PetscCall(MPIU_Allreduce(plain.data(), gplain.data(), nslots_, MPIU_REAL, MPI_SUM, comm)); // gmx is global: all ranks agree
+  if (!finite)
+    PetscCall(
+      MPIU_Allreduce(plain.data(), gplain.data(), nslots_, MPIU_REAL, MPI_SUM, comm)); // gmx is global: all ranks agree
   for (PetscInt s = 0; s < nslots_; s++) {
     if (!std::isfinite(gmx[s])) {
       out[s] = gplain[s];
       continue;
     }
     const __int128 two32 = (__int128)1 << 32;
-    const __int128 total = (__int128)glimbs[3 * s + 2] * two32 * two32 + (__int128)glimbs[3 * s + 1] * two32 + (__int128)glimbs[3 * s];
-    out[s]               = std::ldexp((PetscReal)total, e[s] - kBits);
+    const __int128 total = (__int128)glimbs[3 * s + 2] * two32 * two32 + (__int128)glimbs[3 * s + 1] * two32 +
+      (__int128)glimbs[3 * s];
+    out[s] = std::ldexp((PetscReal)total, e[s] - kBits);
   }
   PetscFunctionReturn(0);
 }

@@ -24,7 +24,8 @@ PetscErrorCode SchemeRegisterAll(void)
   if (!Schemes.Empty()) PetscFunctionReturn(0);
   PetscCall(PetscRegisterFinalize(SchemeFinalizePackage)); // the list goes with PetscFinalize, as PETSc's own do
   PetscCall(SchemeRegister("mcsph", SchemeCreate_MCSPH, "the paper's three-step split, section 5"));
-  PetscCall(SchemeRegister("conventional", SchemeCreate_Conventional, "Eqs. 14-16 with artificial viscosity, midpoint predictor-corrector"));
+  PetscCall(SchemeRegister("conventional", SchemeCreate_Conventional,
+                           "Eqs. 14-16 with artificial viscosity, midpoint predictor-corrector"));
   PetscFunctionReturn(0);
 }
 

@@ -48,12 +48,15 @@ PetscErrorCode ParticlesSetUp(Particles P, const Domain &domain, PetscReal reach
   // The rank layout is the DMDA's, or -da_processors_x/y (read here: the cell DM takes no other DMDA option, as its
   // grid is the neighbour-cell grid).
   PetscOptionsBegin(P->comm, NULL, "Rank layout of the cell DM (README \"Running on several ranks\")", "mcsph");
-  PetscCall(PetscOptionsInt("-da_processors_x", "Ranks along x (default: PETSc decides)", "ParticlesSetUp", procs[0], &procs[0], NULL));
-  PetscCall(PetscOptionsInt("-da_processors_y", "Ranks along y (default: PETSc decides)", "ParticlesSetUp", procs[1], &procs[1], NULL));
+  PetscCall(PetscOptionsInt("-da_processors_x", "Ranks along x (default: PETSc decides)", "ParticlesSetUp", procs[0],
+                            &procs[0], NULL));
+  PetscCall(PetscOptionsInt("-da_processors_y", "Ranks along y (default: PETSc decides)", "ParticlesSetUp", procs[1],
+                            &procs[1], NULL));
   PetscOptionsEnd();
   // The cell DM's elements are the neighbour cells: ncell elements need ncell + 1 vertices; stencil width 1 so the
   // ghost layer of a rank is one cell, the reach of a kernel support plus skin.
-  PetscCall(DMDACreate2d(P->comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, dom.ncell[0] + 1, dom.ncell[1] + 1, procs[0], procs[1], 1, 1, NULL, NULL, &P->celldm));
+  PetscCall(DMDACreate2d(P->comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, dom.ncell[0] + 1,
+                         dom.ncell[1] + 1, procs[0], procs[1], 1, 1, NULL, NULL, &P->celldm));
   PetscCall(DMSetUp(P->celldm));
   PetscCall(DMDASetUniformCoordinates(P->celldm, dom.lo[0], dom.hi[0], dom.lo[1], dom.hi[1], 0.0, 0.0));
   PetscCall(DMDASetElementType(P->celldm, DMDA_ELEMENT_Q1));
@@ -150,7 +153,11 @@ PetscErrorCode ParticlesMigrate(Particles P, PetscBool *reordered)
       PetscCall(x.Get(P->swarm, field::x));
       PetscCall(v.Get(P->swarm, field::v));
       PetscCall(pid.Get(P->swarm, field::pid));
-      for (PetscInt q : out) PetscCall(PetscPrintf(PETSC_COMM_SELF, "mcsph: particle %" PetscInt64_FMT " left the domain at (%g, %g) m with velocity (%g, %g) m/s; removed and accounted\n", (PetscInt64)pid[q], (double)x[q].x, (double)x[q].y, (double)v[q].x, (double)v[q].y));
+      for (PetscInt q : out)
+        PetscCall(PetscPrintf(PETSC_COMM_SELF,
+                              "mcsph: particle %" PetscInt64_FMT
+                              " left the domain at (%g, %g) m with velocity (%g, %g) m/s; removed and accounted\n",
+                              (PetscInt64)pid[q], (double)x[q].x, (double)x[q].y, (double)v[q].x, (double)v[q].y));
     }
     if (P->on_escape) PetscCall((*P->on_escape)(P->escape_ctx, P->swarm, out));
     for (auto it = out.rbegin(); it != out.rend(); ++it) PetscCall(DMSwarmRemovePointAtIndex(P->swarm, *it));
@@ -191,7 +198,10 @@ PetscErrorCode ParticlesMigrate(Particles P, PetscBool *reordered)
     } else PetscCall(DMSwarmMigrate(P->swarm, PETSC_TRUE));
   }
   PetscCall(DMSwarmGetSize(P->swarm, &nglobal_after));
-  PetscCheck(nglobal_after == nglobal_before - nremoved_global, P->comm, PETSC_ERR_PLIB, "DMSwarmMigrate lost particles: %" PetscInt_FMT " before, %" PetscInt_FMT " removed outside the domain, %" PetscInt_FMT " after", nglobal_before, nremoved_global, nglobal_after);
+  PetscCheck(nglobal_after == nglobal_before - nremoved_global, P->comm, PETSC_ERR_PLIB,
+             "DMSwarmMigrate lost particles: %" PetscInt_FMT " before, %" PetscInt_FMT
+             " removed outside the domain, %" PetscInt_FMT " after",
+             nglobal_before, nremoved_global, nglobal_after);
   {
     PetscInt          nafter;
     Field<PetscInt64> pid;

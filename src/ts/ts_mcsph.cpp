@@ -23,8 +23,11 @@ static PetscErrorCode EnergyCheck(Sim sim, PetscInt step, PetscReal t)
     StabilitySample st;
     PetscInt        full = 0;
     PetscCall(StabilityEvaluate(sim, 0.25, &full, &st)); // for the message only: its pair distance and density ratio
-    PetscCall(PetscSNPrintf(sim->diverged_msg, sizeof(sim->diverged_msg), "energy error %g exceeds -mcsph_stability_max_energy_error %g at step %" PetscInt_FMT ", t = %g s (smallest pair distance %g dx, max rho/rho0 %g)", (double)err, (double)sim->check.max_energy_error, step,
-                            (double)t, (double)st.min_pair_distance_rel, (double)st.max_density_ratio));
+    PetscCall(PetscSNPrintf(sim->diverged_msg, sizeof(sim->diverged_msg),
+                            "energy error %g exceeds -mcsph_stability_max_energy_error %g at step %" PetscInt_FMT
+                            ", t = %g s (smallest pair distance %g dx, max rho/rho0 %g)",
+                            (double)err, (double)sim->check.max_energy_error, step, (double)t,
+                            (double)st.min_pair_distance_rel, (double)st.max_density_ratio));
   }
   PetscFunctionReturn(0);
 }
@@ -44,8 +47,10 @@ static PetscErrorCode TSStep_MCSPH(TS ts)
     PetscFunctionReturn(0);
   }
   if (sim->adaptive) PetscCall(SimComputeStableStep(sim, &dt));
-  if (ts->exact_final_time == TS_EXACTFINALTIME_MATCHSTEP && ts->ptime + dt > ts->max_time) dt = ts->max_time - ts->ptime;
-  PetscCheck(dt > 0.0 && std::isfinite(dt), sim->comm, PETSC_ERR_PLIB, "Non-positive step %g at t = %g", (double)dt, (double)ts->ptime);
+  if (ts->exact_final_time == TS_EXACTFINALTIME_MATCHSTEP && ts->ptime + dt > ts->max_time)
+    dt = ts->max_time - ts->ptime;
+  PetscCheck(dt > 0.0 && std::isfinite(dt), sim->comm, PETSC_ERR_PLIB, "Non-positive step %g at t = %g", (double)dt,
+             (double)ts->ptime);
   ts->time_step = dt;
   PetscCall((*sim->ops.step)(sim, ts->ptime, dt, &ok));
   if (!ok) {
@@ -79,10 +84,16 @@ static PetscErrorCode TSView_MCSPH(TS ts, PetscViewer viewer)
   PetscCall(PetscObjectTypeCompare((PetscObject)viewer, PETSCVIEWERASCII, &ascii));
   if (ascii && sim) {
     if (sim->scheme.type == SchemeType::Conventional)
-      PetscCall(PetscViewerASCIIPrintf(viewer, "  conventional SPH (paper Eqs. 14-16), midpoint predictor-corrector; artificial viscosity alpha %g beta %g, artificial stress eps %g, XSPH eps %g\n", (double)sim->scheme.av_alpha, (double)sim->scheme.av_beta,
+      PetscCall(PetscViewerASCIIPrintf(viewer,
+                                       "  conventional SPH (paper Eqs. 14-16), midpoint predictor-corrector; "
+                                       "artificial viscosity alpha %g beta %g, artificial stress eps %g, XSPH eps %g\n",
+                                       (double)sim->scheme.av_alpha, (double)sim->scheme.av_beta,
                                        (double)sim->scheme.art_stress_eps, (double)sim->scheme.xsph_eps));
-    else PetscCall(PetscViewerASCIIPrintf(viewer, "  MCSPH three-step split (paper Eqs. 22-25), no artificial viscosity\n"));
-    if (sim->adaptive) PetscCall(PetscViewerASCIIPrintf(viewer, "  step: CFL %g of min h/(c + |v|)\n", (double)sim->scheme.cfl));
+    else
+      PetscCall(
+        PetscViewerASCIIPrintf(viewer, "  MCSPH three-step split (paper Eqs. 22-25), no artificial viscosity\n"));
+    if (sim->adaptive)
+      PetscCall(PetscViewerASCIIPrintf(viewer, "  step: CFL %g of min h/(c + |v|)\n", (double)sim->scheme.cfl));
     else PetscCall(PetscViewerASCIIPrintf(viewer, "  step: fixed %g s\n", (double)sim->dt_fixed));
   }
   PetscFunctionReturn(0);
@@ -126,7 +137,8 @@ PetscErrorCode TSCreateMCSPH(Sim sim, TS *ts)
   PetscCall(TSSetFromOptions(*ts));
   PetscCall(TSGetType(*ts, &type));
   PetscCall(PetscStrcmp(type, "mcsph", &ismcsph));
-  PetscCheck(ismcsph, sim->comm, PETSC_ERR_ARG_WRONG, "mcsph integrates with its own TS type: -ts_type must be mcsph, got %s", type);
+  PetscCheck(ismcsph, sim->comm, PETSC_ERR_ARG_WRONG,
+             "mcsph integrates with its own TS type: -ts_type must be mcsph, got %s", type);
   PetscCall(TSGetMaxTime(*ts, &sim->t_stop));
   if (dtset) {
     PetscCall(TSGetTimeStep(*ts, &sim->dt_fixed));
@@ -145,7 +157,10 @@ PetscErrorCode TSSetUpMCSPH(Sim sim, TS ts)
   if (sim->adaptive) PetscCall(TSSetTimeStep(ts, dt));
   else {
     PetscCall(PetscInfo(ts, "Fixed step %g s (CFL-limited step at start %g s)\n", (double)sim->dt_fixed, (double)dt));
-    if (sim->dt_fixed > dt / sim->scheme.cfl) PetscCall(PetscPrintf(sim->comm, "mcsph: warning: -ts_dt %g exceeds the CFL-1 step %g s at start; expect instability\n", (double)sim->dt_fixed, (double)(dt / sim->scheme.cfl)));
+    if (sim->dt_fixed > dt / sim->scheme.cfl)
+      PetscCall(PetscPrintf(sim->comm,
+                            "mcsph: warning: -ts_dt %g exceeds the CFL-1 step %g s at start; expect instability\n",
+                            (double)sim->dt_fixed, (double)(dt / sim->scheme.cfl)));
   }
   PetscFunctionReturn(0);
 }

@@ -1,7 +1,9 @@
 #!/bin/bash
 # Usage: tests/harness/lint.sh [SRCDIR]
 # Checks that every *.c *.h *.cpp *.hpp under SRCDIR/{src,include,tests} is formatted
-# according to SRCDIR/.clang-format (clang-format --dry-run --Werror).
+# according to SRCDIR/.clang-format (clang-format --dry-run --Werror), and that no line is
+# longer than its ColumnLimit: clang-format breaks code there, but not comments (ReflowComments
+# is off, to keep the /*TEST ... TEST*/ blocks intact, which are exempt) or "clang-format off" tables.
 # SRCDIR defaults to the repository containing this script.  $CLANG_FORMAT selects
 # the binary.  Exit codes: 0 clean, 1 offending files (listed), 2 usage error,
 # 77 clang-format not installed (CTest: SKIP_RETURN_CODE 77).
@@ -36,11 +38,23 @@ if [ ${#dirs[@]} -gt 0 ]; then
   done < <(find "${dirs[@]}" -type f \( -name '*.c' -o -name '*.h' -o -name '*.cpp' -o -name '*.hpp' \) -print0 | sort -z)
 fi
 
+limit=$(awk '$1 == "ColumnLimit:" { print $2 }' "$srcdir/.clang-format")
+long=()
+if [ -n "$limit" ] && [ ${#dirs[@]} -gt 0 ]; then
+  while IFS= read -r line; do long+=("$line"); done < <(find "${dirs[@]}" -type f \( -name '*.c' -o -name '*.h' -o -name '*.cpp' -o -name '*.hpp' \) -print0 | sort -z |
+    xargs -0 awk -v lim="$limit" '/\/\*TEST/ { t = 1 } !t && length > lim { print FILENAME ":" FNR ": " length " columns" } /TEST\*\// { t = 0 }')
+fi
+if [ ${#long[@]} -gt 0 ]; then
+  echo "lint.sh: ${#long[@]} lines longer than the ColumnLimit of $limit:"
+  printf '  %s\n' "${long[@]#"$srcdir"/}"
+  exit 1
+fi
+
 if [ ${#bad[@]} -gt 0 ]; then
   echo "lint.sh: ${#bad[@]} of $checked files are not clang-formatted ($("$cf" --version | head -n1)):"
   printf '  %s\n' "${bad[@]}"
   echo "fix with: (cd $srcdir && $cf -i ${bad[*]})"
   exit 1
 fi
-echo "lint.sh: $checked files checked, all clang-formatted"
+echo "lint.sh: $checked files checked, all clang-formatted, no line over $limit columns"
 exit 0

@@ -88,13 +88,16 @@ int main(int argc, char **argv)
   int                     nl = (int)n;
   PetscCallMPI(MPI_Allgather(&nl, 1, MPI_INT, counts.data(), 1, MPI_INT, PETSC_COMM_WORLD));
   for (int r = 0; r < size; r++) displ[r + 1] = displ[r] + counts[r];
-  PetscCallMPI(MPI_Allgatherv(lpid.data(), nl, MPIU_INT64, apid.data(), counts.data(), displ.data(), MPIU_INT64, PETSC_COMM_WORLD));
-  PetscCallMPI(MPI_Allgatherv(lh.data(), nl, MPIU_REAL, ah.data(), counts.data(), displ.data(), MPIU_REAL, PETSC_COMM_WORLD));
+  PetscCallMPI(MPI_Allgatherv(lpid.data(), nl, MPIU_INT64, apid.data(), counts.data(), displ.data(), MPIU_INT64,
+                              PETSC_COMM_WORLD));
+  PetscCallMPI(
+    MPI_Allgatherv(lh.data(), nl, MPIU_REAL, ah.data(), counts.data(), displ.data(), MPIU_REAL, PETSC_COMM_WORLD));
   {
     std::vector<int> c2(counts), d2(displ);
     for (auto &c : c2) c *= 2;
     for (auto &d : d2) d *= 2;
-    PetscCallMPI(MPI_Allgatherv((PetscReal *)lx.data(), 2 * nl, MPIU_REAL, (PetscReal *)ax.data(), c2.data(), d2.data(), MPIU_REAL, PETSC_COMM_WORLD));
+    PetscCallMPI(MPI_Allgatherv((PetscReal *)lx.data(), 2 * nl, MPIU_REAL, (PetscReal *)ax.data(), c2.data(), d2.data(),
+                                MPIU_REAL, PETSC_COMM_WORLD));
   }
   std::vector<int> owner(N, -1);
   for (int r = 0; r < size; r++)
@@ -113,11 +116,14 @@ int main(int argc, char **argv)
       if (owner[p] != owner[q]) cross_pairs++;
     }
   const PairList &pl = sim->particles->pairs;
-  for (size_t k = 0; k < pl.i.size(); k++) held.insert({sim->particles->ghost.pid[pl.i[k]], sim->particles->ghost.pid[pl.j[k]]});
-  PetscCall(Verdict("each rank holds exactly the brute-force pairs with an end it owns", held == expect && held.size() == pl.i.size()));
+  for (size_t k = 0; k < pl.i.size(); k++)
+    held.insert({sim->particles->ghost.pid[pl.i[k]], sim->particles->ghost.pid[pl.j[k]]});
+  PetscCall(Verdict("each rank holds exactly the brute-force pairs with an end it owns",
+                    held == expect && held.size() == pl.i.size()));
   bool ordered = true;
   for (size_t k = 1; k < pl.i.size(); k++) {
-    const auto prev = std::make_pair(sim->particles->ghost.pid[pl.i[k - 1]], sim->particles->ghost.pid[pl.j[k - 1]]), cur = std::make_pair(sim->particles->ghost.pid[pl.i[k]], sim->particles->ghost.pid[pl.j[k]]);
+    const auto prev = std::make_pair(sim->particles->ghost.pid[pl.i[k - 1]], sim->particles->ghost.pid[pl.j[k - 1]]),
+               cur  = std::make_pair(sim->particles->ghost.pid[pl.i[k]], sim->particles->ghost.pid[pl.j[k]]);
     if (!(prev < cur)) ordered = false;
   }
   PetscCall(Verdict("pair list in particle-id order", ordered));
@@ -128,16 +134,20 @@ int main(int argc, char **argv)
   {
     Field<Vec2> v;
     PetscCall(v.Get(sim->particles->swarm, field::v));
-    for (PetscInt i = 0; i < n; i++) v[i] = {1.0 * (double)sim->particles->ghost.pid[i], -2.0 * (double)sim->particles->ghost.pid[i]};
+    for (PetscInt i = 0; i < n; i++)
+      v[i] = {1.0 * (double)sim->particles->ghost.pid[i], -2.0 * (double)sim->particles->ghost.pid[i]};
     PetscCall(v.Restore());
     PetscCall(HaloUpdateField(sim->particles, field::v, sim->particles->ghost.v));
     bool same = true, foreign = true;
     for (PetscInt k = n; k < n + sim->particles->halo.ng; k++) {
       const PetscInt64 p = sim->particles->ghost.pid[k];
-      if (sim->particles->ghost.v[k].x != 1.0 * (double)p || sim->particles->ghost.v[k].y != -2.0 * (double)p) same = false;
+      if (sim->particles->ghost.v[k].x != 1.0 * (double)p || sim->particles->ghost.v[k].y != -2.0 * (double)p)
+        same = false;
       if (owner[p] == rank) foreign = false;
       const PetscInt a = std::find(apid.begin(), apid.end(), p) - apid.begin();
-      if (ax[a].x != sim->particles->ghost.x[k].x || ax[a].y != sim->particles->ghost.x[k].y || ah[a] != sim->particles->ghost.h[k]) same = false;
+      if (ax[a].x != sim->particles->ghost.x[k].x || ax[a].y != sim->particles->ghost.x[k].y ||
+          ah[a] != sim->particles->ghost.h[k])
+        same = false;
     }
     PetscCall(Verdict("ghosts carry their owners' values after a halo update", same));
     PetscCall(Verdict("ghosts come from other ranks only", foreign));

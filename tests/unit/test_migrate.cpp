@@ -43,7 +43,9 @@ int main(int argc, char **argv)
     Field<Vec2>                            x;
     PetscCall(ParticlesGetLocalSize(sim->particles, &n));
     PetscCall(x.Get(sim->particles->swarm, field::x));
-    for (PetscInt i = 0; i < n; i++) x[i] = {sim->particles->domain.lo[0] + U(gen) * sim->particles->domain.Length(0), sim->particles->domain.lo[1] + U(gen) * sim->particles->domain.Length(1)};
+    for (PetscInt i = 0; i < n; i++)
+      x[i] = {sim->particles->domain.lo[0] + U(gen) * sim->particles->domain.Length(0),
+              sim->particles->domain.lo[1] + U(gen) * sim->particles->domain.Length(1)};
   }
   PetscCall(ParticlesMigrate(sim->particles, &reordered));
   {
@@ -56,7 +58,8 @@ int main(int argc, char **argv)
     PetscCall(pid.Restore());
     PetscCallMPI(MPI_Allreduce(seen.data(), all.data(), (int)N, MPI_INT, MPI_SUM, PETSC_COMM_WORLD));
     PetscCall(ParticlesGetSize(sim->particles, &ng));
-    Verdict("every particle id present exactly once after scattering and migration", ng == N && std::all_of(all.begin(), all.end(), [](int c) { return c == 1; }));
+    Verdict("every particle id present exactly once after scattering and migration",
+            ng == N && std::all_of(all.begin(), all.end(), [](int c) { return c == 1; }));
     PetscInt nlocal_ok = 1, all_ok;
     {
       Field<Vec2> x;
@@ -83,7 +86,8 @@ int main(int argc, char **argv)
     Totals t1;
     PetscCall(SimComputeTotals(sim, &t1));
     Verdict("escaped particle counted once", sim->particles->escaped == 1 && ng == N - 1);
-    Verdict("mass and momentum of the escaped particle kept in the books", std::abs(t1.mass - t0.mass) < 1e-12 * t0.mass && std::abs(t1.px - t0.px) < 1e-12 * std::abs(t0.px));
+    Verdict("mass and momentum of the escaped particle kept in the books",
+            std::abs(t1.mass - t0.mass) < 1e-12 * t0.mass && std::abs(t1.px - t0.px) < 1e-12 * std::abs(t0.px));
   }
   PetscCall(SimDestroy(&sim));
   PetscCall(PetscFinalize());

@@ -17,7 +17,8 @@ static void Verdict(const char *what, bool ok)
   PetscPrintf(PETSC_COMM_WORLD, "%s: %s\n", what, ok ? "yes" : "no");
 }
 
-static std::set<std::pair<PetscInt, PetscInt>> Active(const Domain &dom, const PairList &pl, const std::vector<Vec2> &x, const std::vector<PetscReal> &h)
+static std::set<std::pair<PetscInt, PetscInt>> Active(const Domain &dom, const PairList &pl, const std::vector<Vec2> &x,
+                                                      const std::vector<PetscReal> &h)
 {
   std::set<std::pair<PetscInt, PetscInt>> s;
   for (size_t k = 0; k < pl.i.size(); k++) {
@@ -56,12 +57,16 @@ int main(int argc, char **argv)
     PetscCall(CellListBuild(dom, n, x.data(), cl));
     PetscCall(PairListBuild(dom, cl, n, x.data(), h.data(), skin, binned));
     PetscCall(PairListBuildBruteForce(dom, n, x.data(), h.data(), skin, brute));
-    std::set<std::pair<PetscInt, PetscInt>> a(binned.i.size() ? std::set<std::pair<PetscInt, PetscInt>>() : std::set<std::pair<PetscInt, PetscInt>>());
+    std::set<std::pair<PetscInt, PetscInt>> a(binned.i.size() ? std::set<std::pair<PetscInt, PetscInt>>()
+                                                              : std::set<std::pair<PetscInt, PetscInt>>());
     for (size_t k = 0; k < binned.i.size(); k++) a.insert({binned.i[k], binned.j[k]});
     std::set<std::pair<PetscInt, PetscInt>> b;
     for (size_t k = 0; k < brute.i.size(); k++) b.insert({brute.i[k], brute.j[k]});
-    Verdict(periodic ? "periodic: binned and brute-force pair sets identical" : "open: binned and brute-force pair sets identical", a == b && a.size() == binned.i.size() && !a.empty());
-    PetscCall(PetscPrintf(PETSC_COMM_WORLD, "pairs counted once each: %s\n", a.size() == binned.i.size() ? "yes" : "no"));
+    Verdict(periodic ? "periodic: binned and brute-force pair sets identical"
+                     : "open: binned and brute-force pair sets identical",
+            a == b && a.size() == binned.i.size() && !a.empty());
+    PetscCall(
+      PetscPrintf(PETSC_COMM_WORLD, "pairs counted once each: %s\n", a.size() == binned.i.size() ? "yes" : "no"));
     // PairListOrder: with shuffled ids and the last 300 points as ghosts, the order must be the one a full sort by
     // (smaller id, larger id) gives, with the pairs of two ghosts dropped (the order N ranks reproduce).
     {
@@ -71,7 +76,8 @@ int main(int argc, char **argv)
       std::shuffle(pid.begin(), pid.end(), gen);
       std::vector<std::pair<PetscInt64, PetscInt64>> want, got;
       for (size_t k = 0; k < binned.i.size(); k++)
-        if (binned.i[k] < nowned || binned.j[k] < nowned) want.push_back({std::min(pid[binned.i[k]], pid[binned.j[k]]), std::max(pid[binned.i[k]], pid[binned.j[k]])});
+        if (binned.i[k] < nowned || binned.j[k] < nowned)
+          want.push_back({std::min(pid[binned.i[k]], pid[binned.j[k]]), std::max(pid[binned.i[k]], pid[binned.j[k]])});
       std::sort(want.begin(), want.end());
       PairList ordered = binned;
       PetscCall(PairListOrder(ordered, nowned, pid.data()));
@@ -80,7 +86,8 @@ int main(int argc, char **argv)
         got.push_back({pid[ordered.i[k]], pid[ordered.j[k]]});
         first_smaller = first_smaller && pid[ordered.i[k]] < pid[ordered.j[k]];
       }
-      Verdict("pair order by ids as a full sort gives, ghost-ghost pairs dropped", got == want && first_smaller && want.size() < binned.i.size());
+      Verdict("pair order by ids as a full sort gives, ghost-ghost pairs dropped",
+              got == want && first_smaller && want.size() < binned.i.size());
     }
     // Move every particle by less than skin/2 and compare the active pairs of the old list with a fresh search.
     std::vector<Vec2> y = x;
@@ -92,7 +99,8 @@ int main(int argc, char **argv)
     }
     PairList fresh;
     PetscCall(PairListBuildBruteForce(dom, n, y.data(), h.data(), 0.0, fresh));
-    Verdict("list with skin still complete after moves below skin/2", Active(dom, binned, y, h) == Active(dom, fresh, y, h) && !PairListStale(dom, binned, n, y.data()));
+    Verdict("list with skin still complete after moves below skin/2",
+            Active(dom, binned, y, h) == Active(dom, fresh, y, h) && !PairListStale(dom, binned, n, y.data()));
   }
   PetscCall(PetscFinalize());
   return 0;

@@ -61,7 +61,8 @@ Stress SOf(PetscInt64 p)
 
 // Gathers one value per owned particle from every rank (rank order).
 template <class T>
-PetscErrorCode Gather(const std::vector<T> &local, std::vector<T> &all, const std::vector<int> &counts, const std::vector<int> &displ)
+PetscErrorCode Gather(const std::vector<T> &local, std::vector<T> &all, const std::vector<int> &counts,
+                      const std::vector<int> &displ)
 {
   const int        w = (int)(sizeof(T) / sizeof(PetscReal));
   std::vector<int> c(counts), d(displ);
@@ -69,7 +70,8 @@ PetscErrorCode Gather(const std::vector<T> &local, std::vector<T> &all, const st
   for (auto &q : c) q *= w;
   for (auto &q : d) q *= w;
   all.resize(displ.back());
-  PetscCallMPI(MPI_Allgatherv((void *)local.data(), (int)local.size() * w, MPIU_REAL, all.data(), c.data(), d.data(), MPIU_REAL, PETSC_COMM_WORLD));
+  PetscCallMPI(MPI_Allgatherv((void *)local.data(), (int)local.size() * w, MPIU_REAL, all.data(), c.data(), d.data(),
+                              MPIU_REAL, PETSC_COMM_WORLD));
   PetscFunctionReturn(0);
 }
 
@@ -143,7 +145,8 @@ PetscErrorCode CheckLayer(Particles P, PetscInt N, const char *when)
   PetscCall(Verdict("  every particle lies in its owner's region", in_region));
 
   // The constant ghost arrays of the build, and where the ghosts come from.
-  bool build_ok = (PetscInt)g.x.size() >= nx && (PetscInt)g.h.size() >= nx && (PetscInt)g.m.size() >= nx && (PetscInt)g.body.size() >= nx && (PetscInt)g.pid.size() >= nx;
+  bool build_ok = (PetscInt)g.x.size() >= nx && (PetscInt)g.h.size() >= nx && (PetscInt)g.m.size() >= nx &&
+    (PetscInt)g.body.size() >= nx && (PetscInt)g.pid.size() >= nx;
   bool foreign = true, once = true;
   if (build_ok) {
     std::set<PetscInt64> seen;
@@ -154,7 +157,9 @@ PetscErrorCode CheckLayer(Particles P, PetscInt N, const char *when)
         break;
       }
       const PetscInt a = at[p];
-      if (ax[a].x != g.x[k].x || ax[a].y != g.x[k].y || ah[a] != g.h[k] || am[a] != g.m[k] || (PetscInt)abody[a] != g.body[k]) build_ok = false;
+      if (ax[a].x != g.x[k].x || ax[a].y != g.x[k].y || ah[a] != g.h[k] || am[a] != g.m[k] ||
+          (PetscInt)abody[a] != g.body[k])
+        build_ok = false;
       if (k < n && (owner[p] != rank || lid[k] != (PetscReal)p)) build_ok = false;
       if (k >= n && owner[p] == rank) foreign = false;
       if (!seen.insert(p).second) once = false;
@@ -193,12 +198,14 @@ PetscErrorCode CheckLayer(Particles P, PetscInt N, const char *when)
     PetscCall(HaloUpdateField(P, field::p, p));
     PetscCall(HaloUpdateField(P, field::S, S));
     PetscCall(HaloUpdateField(P, field::pid, pid));
-    single = (PetscInt)v.size() >= nx && (PetscInt)p.size() >= nx && (PetscInt)S.size() >= nx && (PetscInt)pid.size() >= nx;
+    single = (PetscInt)v.size() >= nx && (PetscInt)p.size() >= nx && (PetscInt)S.size() >= nx &&
+      (PetscInt)pid.size() >= nx;
     for (PetscInt k = 0; single && k < nx; k++) {
       const PetscInt64 q = g.pid[k];
       const Vec2       a = VOf(q);
       const Stress     b = SOf(q);
-      single             = pid[k] == q && v[k].x == a.x && v[k].y == a.y && p[k] == POf(q) && S[k].xx == b.xx && S[k].xy == b.xy && S[k].yy == b.yy && S[k].zz == b.zz;
+      single = pid[k] == q && v[k].x == a.x && v[k].y == a.y && p[k] == POf(q) && S[k].xx == b.xx && S[k].xy == b.xy &&
+        S[k].yy == b.yy && S[k].zz == b.zz;
     }
   }
   {
@@ -213,12 +220,14 @@ PetscErrorCode CheckLayer(Particles P, PetscInt N, const char *when)
                                  {field::p,      p  },
                                  {field::v_star, vs }
     }));
-    packed = (PetscInt)v.size() >= nx && (PetscInt)p.size() >= nx && (PetscInt)S.size() >= nx && (PetscInt)rho.size() >= nx && (PetscInt)vs.size() >= nx;
+    packed = (PetscInt)v.size() >= nx && (PetscInt)p.size() >= nx && (PetscInt)S.size() >= nx &&
+      (PetscInt)rho.size() >= nx && (PetscInt)vs.size() >= nx;
     for (PetscInt k = 0; packed && k < nx; k++) {
       const PetscInt64 q = g.pid[k];
       const Vec2       a = VOf(q);
       const Stress     b = SOf(q);
-      packed             = v[k].x == a.x && v[k].y == a.y && vs[k].x == -a.x && vs[k].y == 7.0 && p[k] == POf(q) && rho[k] == RhoOf(q) && S[k].xx == b.xx && S[k].xy == b.xy && S[k].yy == b.yy && S[k].zz == b.zz;
+      packed             = v[k].x == a.x && v[k].y == a.y && vs[k].x == -a.x && vs[k].y == 7.0 && p[k] == POf(q) &&
+        rho[k] == RhoOf(q) && S[k].xx == b.xx && S[k].xy == b.xy && S[k].yy == b.yy && S[k].zz == b.zz;
     }
   }
   PetscCall(Verdict("  ghosts carry their owners' values after HaloUpdateField", single));
@@ -249,13 +258,16 @@ PetscErrorCode CheckLayer(Particles P, PetscInt N, const char *when)
     held.insert({std::min(p, q), std::max(p, q)});
     if (k > 0 && !(std::make_pair(g.pid[pl.i[k - 1]], g.pid[pl.j[k - 1]]) < std::make_pair(p, q))) ordered = false;
   }
-  PetscCall(Verdict("  each rank holds exactly the brute-force pairs with an end it owns", held == expect && held.size() == pl.i.size()));
+  PetscCall(Verdict("  each rank holds exactly the brute-force pairs with an end it owns",
+                    held == expect && held.size() == pl.i.size()));
   PetscCall(Verdict("  pair list in particle-id order", ordered));
   {
     PairGeometry geom;
     PetscCall(PairGeometryCompute(dom, pl, g.x.data(), g.h.data(), geom));
-    for (size_t k = 0; k < geom.i.size(); k++) active.insert({std::min(g.pid[geom.i[k]], g.pid[geom.j[k]]), std::max(g.pid[geom.i[k]], g.pid[geom.j[k]])});
-    PetscCall(Verdict("  the pair geometry keeps exactly the brute-force pairs within 2 h_ij", active == expect_active && active.size() == geom.i.size()));
+    for (size_t k = 0; k < geom.i.size(); k++)
+      active.insert({std::min(g.pid[geom.i[k]], g.pid[geom.j[k]]), std::max(g.pid[geom.i[k]], g.pid[geom.j[k]])});
+    PetscCall(Verdict("  the pair geometry keeps exactly the brute-force pairs within 2 h_ij",
+                      active == expect_active && active.size() == geom.i.size()));
   }
   PetscCall(Verdict("  pairs across the periodic edge present", periodic > 0));
   PetscCall(Verdict("  pairs across ranks present when there are several", size == 1 || cross > 0));
@@ -367,7 +379,7 @@ int main(int argc, char **argv)
       std::mt19937                           gen(1000 + (unsigned)pid[i]); // by id: the same moves on any rank count
       std::uniform_real_distribution<double> U(-1.0, 1.0);
       const PetscReal                        s = reach / 3.0;
-      x[i].x                                   = std::min(std::max(x[i].x + s * U(gen), dom.lo[0]), dom.hi[0] - 1e-9 * reach);
+      x[i].x = std::min(std::max(x[i].x + s * U(gen), dom.lo[0]), dom.hi[0] - 1e-9 * reach);
       x[i].y += s * U(gen);
     }
   }

@@ -18,7 +18,8 @@ static void Verdict(const char *what, bool ok)
 }
 
 // An error handler that keeps the first message of an error and prints nothing.
-static PetscErrorCode KeepMessage(MPI_Comm, int, const char *, const char *, PetscErrorCode n, PetscErrorType p, const char *mess, void *ctx)
+static PetscErrorCode KeepMessage(MPI_Comm, int, const char *, const char *, PetscErrorCode n, PetscErrorType p,
+                                  const char *mess, void *ctx)
 {
   if (p == PETSC_ERROR_INITIAL) *static_cast<std::string *>(ctx) = mess ? mess : "";
   return n;
@@ -61,15 +62,18 @@ int main(int argc, char **argv)
   PetscCall(StrengthGetRegistry(&strengths));
   PetscCall(LimiterGetRegistry(&limiters));
   PetscCall(KernelGetRegistry(&kernels));
-  Verdict("EOS names: mie_gruneisen linear ideal_gas (registering twice adds nothing)", eoss->Names(" ") == "mie_gruneisen linear ideal_gas");
-  Verdict("strength model names: none elastic elastic_plastic", strengths->Names(" ") == "none elastic elastic_plastic");
+  Verdict("EOS names: mie_gruneisen linear ideal_gas (registering twice adds nothing)",
+          eoss->Names(" ") == "mie_gruneisen linear ideal_gas");
+  Verdict("strength model names: none elastic elastic_plastic",
+          strengths->Names(" ") == "none elastic elastic_plastic");
   Verdict("yield limiter names: radial_return paper_eq34", limiters->Names(" ") == "radial_return paper_eq34");
   Verdict("kernel names: cubic_spline wendland_c2", kernels->Names(" ") == "cubic_spline wendland_c2");
   {
     std::string cases;
     PetscCall(CaseListNames(&cases));
     bool ok = true;
-    for (const char *c : {"low_velocity (", "high_velocity (", "plate_impact (", "scene ("}) ok = ok && cases.find(c) != std::string::npos;
+    for (const char *c : {"low_velocity (", "high_velocity (", "plate_impact (", "scene ("})
+      ok = ok && cases.find(c) != std::string::npos;
     Verdict("case help lists low_velocity high_velocity plate_impact scene, each with its description", ok);
     // A case is one unit: its geometry, its measurement and its options file; the file must exist.
     std::vector<std::string> all;
@@ -87,8 +91,17 @@ int main(int argc, char **argv)
     PetscCall(SchemeGetRegistry(&schemes));
     Verdict("scheme names: mcsph conventional", schemes->Names(" ") == "mcsph conventional");
   }
-  Verdict("each EOS type and strength model has its registered name", std::string(EOSTypeName(eos::Type::MieGruneisen)) == "mie_gruneisen" && std::string(EOSTypeName(eos::Type::Linear)) == "linear" && std::string(EOSTypeName(eos::Type::IdealGas)) == "ideal_gas" && std::string(StrengthModelName(StrengthModel::None)) == "none" && std::string(StrengthModelName(StrengthModel::Elastic)) == "elastic" && std::string(StrengthModelName(StrengthModel::ElasticPlastic)) == "elastic_plastic" && std::string(EOSTypeNames[2]) == "ideal_gas");
-  Verdict("kernel and limiter values have their registered names", std::string(kernels->NameOf(KernelType::WendlandC2)) == "wendland_c2" && std::string(limiters->NameOf(strength::Limiter::PaperEq34)) == "paper_eq34");
+  Verdict("each EOS type and strength model has its registered name",
+          std::string(EOSTypeName(eos::Type::MieGruneisen)) == "mie_gruneisen" &&
+            std::string(EOSTypeName(eos::Type::Linear)) == "linear" &&
+            std::string(EOSTypeName(eos::Type::IdealGas)) == "ideal_gas" &&
+            std::string(StrengthModelName(StrengthModel::None)) == "none" &&
+            std::string(StrengthModelName(StrengthModel::Elastic)) == "elastic" &&
+            std::string(StrengthModelName(StrengthModel::ElasticPlastic)) == "elastic_plastic" &&
+            std::string(EOSTypeNames[2]) == "ideal_gas");
+  Verdict("kernel and limiter values have their registered names",
+          std::string(kernels->NameOf(KernelType::WendlandC2)) == "wendland_c2" &&
+            std::string(limiters->NameOf(strength::Limiter::PaperEq34)) == "paper_eq34");
 
   // A name given as an option configures the object; an absent option leaves it alone.
   {
@@ -96,7 +109,8 @@ int main(int argc, char **argv)
     m.mg = {2785.0, 5328.0, 1.338, 2.0};
     PetscCall(PetscOptionsSetValue(NULL, "-test_eos", "ideal_gas"));
     ierr = ReadOption(*eoss, "-test_eos", &m, &msg);
-    Verdict("-test_eos ideal_gas sets the type and keeps the constants", !ierr && m.type == eos::Type::IdealGas && m.mg.c0 == 5328.0);
+    Verdict("-test_eos ideal_gas sets the type and keeps the constants",
+            !ierr && m.type == eos::Type::IdealGas && m.mg.c0 == 5328.0);
     KernelType k = KernelType::CubicSpline;
     PetscCall(PetscOptionsSetValue(NULL, "-test_kernel", "wendland_c2"));
     ierr = ReadOption(*kernels, "-test_kernel", &k, &msg);
@@ -111,23 +125,30 @@ int main(int argc, char **argv)
     eos::Model m;
     PetscCall(PetscOptionsSetValue(NULL, "-test_bad_eos", "nope"));
     ierr = ReadOption(*eoss, "-test_bad_eos", &m, &msg);
-    Verdict("unknown EOS option: an error listing the names", ierr && msg == "Unknown option nope for -test_bad_eos. Available options: mie_gruneisen linear ideal_gas" && m.type == eos::Type::MieGruneisen);
+    Verdict("unknown EOS option: an error listing the names",
+            ierr && msg == "Unknown option nope for -test_bad_eos. Available options: mie_gruneisen linear ideal_gas" &&
+              m.type == eos::Type::MieGruneisen);
     Material mat;
     PetscCall(PetscOptionsSetValue(NULL, "-test_bad_strength", "plastic"));
     ierr = ReadOption(*strengths, "-test_bad_strength", &mat, &msg);
-    Verdict("unknown strength option: an error listing the names", ierr && msg == "Unknown option plastic for -test_bad_strength. Available options: none elastic elastic_plastic");
+    Verdict("unknown strength option: an error listing the names",
+            ierr &&
+              msg == "Unknown option plastic for -test_bad_strength. Available options: none elastic elastic_plastic");
     KernelType k = KernelType::CubicSpline;
     PetscCall(PetscOptionsSetValue(NULL, "-test_bad_kernel", "gaussian"));
     ierr = ReadOption(*kernels, "-test_bad_kernel", &k, &msg);
-    Verdict("unknown kernel option: an error listing the names", ierr && msg == "Unknown option gaussian for -test_bad_kernel. Available options: cubic_spline wendland_c2");
+    Verdict("unknown kernel option: an error listing the names",
+            ierr && msg == "Unknown option gaussian for -test_bad_kernel. Available options: cubic_spline wendland_c2");
     strength::Limiter l = strength::Limiter::RadialReturn;
     PetscCall(PetscOptionsSetValue(NULL, "-test_bad_limiter", "tresca"));
     ierr = ReadOption(*limiters, "-test_bad_limiter", &l, &msg);
-    Verdict("unknown limiter option: an error listing the names", ierr && msg == "Unknown option tresca for -test_bad_limiter. Available options: radial_return paper_eq34");
+    Verdict("unknown limiter option: an error listing the names",
+            ierr && msg == "Unknown option tresca for -test_bad_limiter. Available options: radial_return paper_eq34");
     PetscCall(PetscPushErrorHandler(KeepMessage, &msg));
     ierr = eoss->Set("nope", "materials.dat:3 (x): ", &m);
     PetscCall(PetscPopErrorHandler());
-    Verdict("unknown EOS in the material table: an error listing the names", ierr && msg == "materials.dat:3 (x): unknown eos 'nope'; valid: mie_gruneisen, linear, ideal_gas");
+    Verdict("unknown EOS in the material table: an error listing the names",
+            ierr && msg == "materials.dat:3 (x): unknown eos 'nope'; valid: mie_gruneisen, linear, ideal_gas");
   }
 
   // Why the registry checks the name itself: PetscOptionsFList hands back an unknown name without an error.
@@ -146,7 +167,9 @@ int main(int argc, char **argv)
 
   // Adding a choice is one registration; the first registered name of a value stays its name.
   PetscCall(EOSRegister("stiffened", EOSSet_Stiffened, "test"));
-  Verdict("a registered EOS is listed last and named by its first name", eoss->Names(" ") == "mie_gruneisen linear ideal_gas stiffened" && std::string(EOSTypeName(eos::Type::Linear)) == "linear");
+  Verdict("a registered EOS is listed last and named by its first name",
+          eoss->Names(" ") == "mie_gruneisen linear ideal_gas stiffened" &&
+            std::string(EOSTypeName(eos::Type::Linear)) == "linear");
   {
     eos::Model m;
     PetscCall(eoss->Set("stiffened", "", &m));

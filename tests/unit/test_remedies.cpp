@@ -43,18 +43,21 @@ int main(int argc, char **argv)
   {
     // sigma = S - p I with S = (2T/3, 0, -T/3), p = -T/3: sigma_xx = T, sigma_yy = 0.
     const Stress R = pair::ArtificialStressTensor({2.0 * T / 3.0, 0.0, -T / 3.0, -T / 3.0}, -T / 3.0, rho, eps);
-    Verdict("uniaxial tension: R_xx = -eps T / rho^2, R_xy = R_yy = 0", Near(R.xx, -k, k) && Near(R.xy, 0.0, k) && Near(R.yy, 0.0, k));
+    Verdict("uniaxial tension: R_xx = -eps T / rho^2, R_xy = R_yy = 0",
+            Near(R.xx, -k, k) && Near(R.xy, 0.0, k) && Near(R.yy, 0.0, k));
   }
   {
     // The same tension along the direction at 30 degrees: sigma = T n n^T, n = (c, s); expect R = -k n n^T.
     const PetscReal c = std::cos(PETSC_PI / 6), s = std::sin(PETSC_PI / 6);
     const Stress    R = pair::ArtificialStressTensor({T * c * c, T * c * s, T * s * s, 0.0}, 0.0, rho, eps);
-    Verdict("rotated tension gives the rotated R", Near(R.xx, -k * c * c, k) && Near(R.xy, -k * c * s, k) && Near(R.yy, -k * s * s, k));
+    Verdict("rotated tension gives the rotated R",
+            Near(R.xx, -k * c * c, k) && Near(R.xy, -k * c * s, k) && Near(R.yy, -k * s * s, k));
   }
   {
     // Principal stresses +T along x and -2T along y: only the tensile one counts.
     const Stress R = pair::ArtificialStressTensor({T, 0.0, -2.0 * T, 0.0}, 0.0, rho, eps);
-    Verdict("mixed state keeps only the tensile principal stress", Near(R.xx, -k, k) && Near(R.yy, 0.0, k) && Near(R.xy, 0.0, k));
+    Verdict("mixed state keeps only the tensile principal stress",
+            Near(R.xx, -k, k) && Near(R.yy, 0.0, k) && Near(R.xy, 0.0, k));
   }
   {
     // Two particles on the x axis in uniaxial x tension, i at the origin, j at +r: the pair acceleration of i,
@@ -72,18 +75,23 @@ int main(int argc, char **argv)
     }
     Verdict("particles in tension closer than dx repel", a[0] < 0.0 && a[1] < 0.0);
     Verdict("the repulsion grows as they approach", a[1] < a[0]);
-    Verdict("f^n is 1 at the initial spacing", Near(pair::ArtificialStressWeight(kernel::W(dx, h), kernel::W(dx, h), n), 1.0, 1.0));
+    Verdict("f^n is 1 at the initial spacing",
+            Near(pair::ArtificialStressWeight(kernel::W(dx, h), kernel::W(dx, h), n), 1.0, 1.0));
   }
   {
     // i at the origin, j at +r along x; v_ij = v_i - v_j, x_ij = x_i - x_j = (-r, 0).
     const PetscReal dx = 1.0e-4, h = 1.3 * dx, r = dx, c = 5000.0, m = rho * dx * dx;
     const Vec2      xij{-r, 0.0}, gradW{kernel::F(r, h) * -r, 0.0};
-    const PetscReal recede = pair::ArtificialViscosity(pair::ViscosityPhi({-100.0, 0.0}, xij, h, 0.1), c, rho, 1.0, 2.0);
-    const PetscReal slow = pair::ArtificialViscosity(pair::ViscosityPhi({100.0, 0.0}, xij, h, 0.1), c, rho, 1.0, 2.0), fast = pair::ArtificialViscosity(pair::ViscosityPhi({1000.0, 0.0}, xij, h, 0.1), c, rho, 1.0, 2.0);
+    const PetscReal recede = pair::ArtificialViscosity(pair::ViscosityPhi({-100.0, 0.0}, xij, h, 0.1), c, rho, 1.0,
+                                                       2.0);
+    const PetscReal slow   = pair::ArtificialViscosity(pair::ViscosityPhi({100.0, 0.0}, xij, h, 0.1), c, rho, 1.0, 2.0),
+                    fast = pair::ArtificialViscosity(pair::ViscosityPhi({1000.0, 0.0}, xij, h, 0.1), c, rho, 1.0, 2.0);
     Verdict("artificial viscosity: none for a receding pair", recede == 0.0);
-    Verdict("artificial viscosity: positive for an approaching pair, growing with the closing speed", slow > 0.0 && fast > slow);
+    Verdict("artificial viscosity: positive for an approaching pair, growing with the closing speed",
+            slow > 0.0 && fast > slow);
     const PetscReal mu = h * -100.0 * r / (r * r + 0.01 * h * h);
-    Verdict("artificial viscosity: Pi = (-alpha c mu + beta mu^2) / rho", Near(slow, (-c * mu + 2.0 * mu * mu) / rho, slow));
+    Verdict("artificial viscosity: Pi = (-alpha c mu + beta mu^2) / rho",
+            Near(slow, (-c * mu + 2.0 * mu * mu) / rho, slow));
     const Vec2      vij{100.0, 0.0};
     const PetscReal heat = 0.5 * m * slow * Dot(vij, gradW);
     const Vec2      ai   = -(m * slow) * gradW;

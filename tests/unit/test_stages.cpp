@@ -231,7 +231,8 @@ PetscReal MaxAbs(const std::vector<PetscReal> &a)
 // compares the field with in + dt rate: |out - expected| <= tol * max |dt rate| for every component.
 const PetscReal kTol = 1e-12;
 template <class T>
-PetscErrorCode RunAndCompare(Sim sim, const Cloud &c, StageFn stage, const Check<T> &chk, const std::function<PetscErrorCode()> &before, bool *ok, PetscReal *err_rel)
+PetscErrorCode RunAndCompare(Sim sim, const Cloud &c, StageFn stage, const Check<T> &chk,
+                             const std::function<PetscErrorCode()> &before, bool *ok, PetscReal *err_rel)
 {
   std::vector<PetscReal> fin, frate, fout;
   std::vector<T>         out;
@@ -257,7 +258,8 @@ PetscErrorCode Verdict(const std::string &what, bool ok, PetscReal err, PetscBoo
 {
   PetscFunctionBeginUser;
   PetscCall(PetscPrintf(PETSC_COMM_SELF, "%s: %s\n", what.c_str(), ok ? "yes" : "no"));
-  if (verbose) PetscCall(PetscPrintf(PETSC_COMM_SELF, "  (largest difference %.3e of the largest increment)\n", (double)err));
+  if (verbose)
+    PetscCall(PetscPrintf(PETSC_COMM_SELF, "  (largest difference %.3e of the largest increment)\n", (double)err));
   PetscFunctionReturn(0);
 }
 } // namespace
@@ -299,8 +301,9 @@ int main(int argc, char **argv)
   P->geom_n.kernel = P->geom_star.kernel = sc.kernel;
 
   // A jittered nside x nside lattice of spacing dx: no two particles closer than 0.4 dx.
-  const PetscReal dx = 1.0e-4, hmax = 1.1 * sc.hdx * dx, skin = sc.skin * hmax, reach = (kernel::kSupport + sc.skin) * hmax;
-  Domain          dom;
+  const PetscReal dx = 1.0e-4, hmax = 1.1 * sc.hdx * dx, skin = sc.skin * hmax,
+                  reach = (kernel::kSupport + sc.skin) * hmax;
+  Domain dom;
   dom.lo[0]       = -3.0 * dx;
   dom.hi[0]       = (nside + 3) * dx;
   dom.lo[1]       = 0.0;
@@ -353,7 +356,8 @@ int main(int argc, char **argv)
       e[q]    = 1.0e5 * (1.0 + 0.5 * U(gen));
       p[q]    = 1.0e9 * U(gen); // both signs: tension gives the artificial stress something to do
       h[q]    = sc.hdx * dx * (1.0 + 0.1 * U(gen));
-      S[q]    = mat.HasStrength() ? Stress{s0 * U(gen), s0 * U(gen), s0 * U(gen), s0 * U(gen)} : Stress{0.0, 0.0, 0.0, 0.0};
+      S[q]    = mat.HasStrength() ? Stress{s0 * U(gen), s0 * U(gen), s0 * U(gen), s0 * U(gen)}
+                                  : Stress{0.0, 0.0, 0.0, 0.0};
       body[q] = bd;
       pid[q]  = k;
     }
@@ -382,7 +386,8 @@ int main(int argc, char **argv)
         if (std::abs(c.x[i].y - c.x[j].y) > 0.5 * P->domain.Length(1)) periodic++;
         if (c.h[i] != c.h[j]) unequal++;
       }
-    PetscCall(PetscPrintf(PETSC_COMM_SELF, "interacting pairs across the periodic edge: %s\n", periodic > 0 ? "yes" : "no"));
+    PetscCall(
+      PetscPrintf(PETSC_COMM_SELF, "interacting pairs across the periodic edge: %s\n", periodic > 0 ? "yes" : "no"));
     PetscCall(PetscPrintf(PETSC_COMM_SELF, "interacting pairs of unequal h: %s\n", unequal > 0 ? "yes" : "no"));
   }
 
@@ -397,7 +402,8 @@ int main(int argc, char **argv)
       PairGeometry &g = P->geom_n;
       for (size_t k = 0; k < g.i.size(); k++) {
         const PetscInt i = g.i[k], j = g.j[k];
-        if (c.body[i] != 0 || c.body[j] != 0 || Dot(c.v[i] - c.v[j], P->domain.Separation(c.x[i], c.x[j])) >= 0.0) continue;
+        if (c.body[i] != 0 || c.body[j] != 0 || Dot(c.v[i] - c.v[j], P->domain.Separation(c.x[i], c.x[j])) >= 0.0)
+          continue;
         g.i.erase(g.i.begin() + k);
         g.j.erase(g.j.begin() + k);
         g.gradW.erase(g.gradW.begin() + k);
@@ -425,21 +431,27 @@ int main(int argc, char **argv)
     // Deviatoric, Eq. 23.2: v** += dt sum_j m_j (S_i/rho_i^2 + S_j/rho_j^2) . grad_i W_ij on r(t - dt).
     {
       Check<Vec2> chk{field::v_star, c.vs, std::vector<Vec2>(n, Vec2{0.0, 0.0})};
-      ref.ForPairs([&](PetscInt i, PetscInt j, Vec2, PetscReal, Vec2 gn, Vec2) { chk.rate[i] = chk.rate[i] + c.m[j] * Contract(Sum(Scaled(c.S[i], c.rho[i]), Scaled(c.S[j], c.rho[j])), gn); });
+      ref.ForPairs([&](PetscInt i, PetscInt j, Vec2, PetscReal, Vec2 gn, Vec2) {
+        chk.rate[i] = chk.rate[i] + c.m[j] * Contract(Sum(Scaled(c.S[i], c.rho[i]), Scaled(c.S[j], c.rho[j])), gn);
+      });
       PetscCall(RunAndCompare(sim, c, StageDeviatoric, chk, nullptr, &ok, &err));
       PetscCall(Verdict(tag + "deviatoric (Eq. 23.2) matches brute force", ok, err, verbose));
     }
     // Continuity, Eq. 24: rho* = rho - rho dt sum_j (m_j/rho_j) (v**_j - v**_i) . grad_i W_ij.
     {
       Check<PetscReal> chk{field::rho, c.rho, std::vector<PetscReal>(n, 0.0)};
-      ref.ForPairs([&](PetscInt i, PetscInt j, Vec2, PetscReal, Vec2, Vec2 gs) { chk.rate[i] -= c.rho[i] * (c.m[j] / c.rho[j]) * Dot(c.vs[j] - c.vs[i], gs); });
+      ref.ForPairs([&](PetscInt i, PetscInt j, Vec2, PetscReal, Vec2, Vec2 gs) {
+        chk.rate[i] -= c.rho[i] * (c.m[j] / c.rho[j]) * Dot(c.vs[j] - c.vs[i], gs);
+      });
       PetscCall(RunAndCompare(sim, c, StageContinuity, chk, nullptr, &ok, &err));
       PetscCall(Verdict(tag + "continuity (Eq. 24) matches brute force", ok, err, verbose));
     }
     // Pressure correction, Eqs. 25.1-25.2: v(t) = v** - dt sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij.
     {
       Check<Vec2> chk{field::v, c.vs, std::vector<Vec2>(n, Vec2{0.0, 0.0})};
-      ref.ForPairs([&](PetscInt i, PetscInt j, Vec2, PetscReal, Vec2, Vec2 gs) { chk.rate[i] = chk.rate[i] - (c.m[j] * (c.p[i] / (c.rho[i] * c.rho[i]) + c.p[j] / (c.rho[j] * c.rho[j]))) * gs; });
+      ref.ForPairs([&](PetscInt i, PetscInt j, Vec2, PetscReal, Vec2, Vec2 gs) {
+        chk.rate[i] = chk.rate[i] - (c.m[j] * (c.p[i] / (c.rho[i] * c.rho[i]) + c.p[j] / (c.rho[j] * c.rho[j]))) * gs;
+      });
       PetscCall(RunAndCompare(sim, c, StagePressureCorrection, chk, nullptr, &ok, &err));
       PetscCall(Verdict(tag + "pressure correction (Eqs. 25.1-25.2) matches brute force", ok, err, verbose));
     }
@@ -448,7 +460,7 @@ int main(int argc, char **argv)
     std::vector<PetscReal> c_s(n);
     for (PetscInt i = 0; i < n; i++) {
       const eos::Model &mdl = sim->bodies[c.body[i]].material.eos;
-      c_s[i]                = std::sqrt(std::max(eos::SoundSpeed2(mdl, c.rho[i], c.e[i]), 0.01 * eos::ReferenceSoundSpeed2(mdl)));
+      c_s[i] = std::sqrt(std::max(eos::SoundSpeed2(mdl, c.rho[i], c.e[i]), 0.01 * eos::ReferenceSoundSpeed2(mdl)));
     }
     auto av_pi = [&](PetscInt i, PetscInt j, Vec2 d, PetscReal hij, PetscReal *phi) {
       const PetscReal vx = Dot(c.v[i] - c.v[j], d);
@@ -483,7 +495,9 @@ int main(int argc, char **argv)
       PetscCall(RunAndCompare(sim, c, StageRemedyArtificialViscosity, chk_v, clear_remedies, &ok, &err));
       const std::vector<PetscReal> &sig = sim->scratch.step.av_signal; // signal speed of the next step's limit
       ok_s                              = (PetscInt)sig.size() == n;
-      for (PetscInt i = 0; ok_s && i < n; i++) ok_s = std::abs(sig[i] - 0.6 * (sc.av_alpha * c_s[i] + sc.av_beta * phimax[i])) <= kTol * 0.6 * sc.av_alpha * c_s[i];
+      for (PetscInt i = 0; ok_s && i < n; i++)
+        ok_s = std::abs(sig[i] - 0.6 * (sc.av_alpha * c_s[i] + sc.av_beta * phimax[i])) <=
+          kTol * 0.6 * sc.av_alpha * c_s[i];
       if (defer) { // the heating is left to the energy stage: e unchanged
         std::vector<PetscReal> e_out;
         PetscCall(ReadField(sim, field::e, n, e_out));
@@ -491,7 +505,10 @@ int main(int argc, char **argv)
         err_e = 0.0;
       } else PetscCall(RunAndCompare(sim, c, StageRemedyArtificialViscosity, chk_e, clear_remedies, &ok_e, &err_e));
       PetscCall(Verdict(tag + "artificial viscosity remedy: acceleration matches brute force", ok, err, verbose));
-      PetscCall(Verdict(tag + (defer ? "artificial viscosity remedy: heating left to the energy stage" : "artificial viscosity remedy: heating matches brute force"), ok_e, err_e, verbose));
+      PetscCall(Verdict(tag +
+                          (defer ? "artificial viscosity remedy: heating left to the energy stage"
+                                 : "artificial viscosity remedy: heating matches brute force"),
+                        ok_e, err_e, verbose));
       PetscCall(Verdict(tag + "artificial viscosity remedy: signal speed matches brute force", ok_s, 0.0, PETSC_FALSE));
     }
     {
@@ -512,7 +529,10 @@ int main(int argc, char **argv)
         err_e = 0.0;
       } else PetscCall(RunAndCompare(sim, c, StageRemedyArtificialStress, chk_e, clear_remedies, &ok_e, &err_e));
       PetscCall(Verdict(tag + "artificial stress remedy: acceleration matches brute force", ok, err, verbose));
-      PetscCall(Verdict(tag + (defer ? "artificial stress remedy: work left to the energy stage" : "artificial stress remedy: work matches brute force"), ok_e, err_e, verbose));
+      PetscCall(Verdict(tag +
+                          (defer ? "artificial stress remedy: work left to the energy stage"
+                                 : "artificial stress remedy: work matches brute force"),
+                        ok_e, err_e, verbose));
     }
     // Energy, Eqs. 19, 26 in the form of Eq. 16: de_i/dt = sum_j m_j (1/2) (u_j - u_i) . b_ij with the brackets of the
     // deviatoric step (on r(t - dt)), of the pressure correction (on the continuity step's geometry) and, when
@@ -521,7 +541,8 @@ int main(int argc, char **argv)
       Check<PetscReal> chk{field::e, c.e, std::vector<PetscReal>(n, 0.0)};
       ref.ForPairs([&](PetscInt i, PetscInt j, Vec2 d, PetscReal hij, Vec2 gn, Vec2 gs) {
         const Vec2 ui = defer ? 0.5 * (c.v[i] + c.vp[i]) : c.v[i], uj = defer ? 0.5 * (c.v[j] + c.vp[j]) : c.v[j];
-        Vec2       b = Contract(Sum(Scaled(c.S[i], c.rho[i]), Scaled(c.S[j], c.rho[j])), gn) - (c.p[i] / (c.rho[i] * c.rho[i]) + c.p[j] / (c.rho[j] * c.rho[j])) * gs;
+        Vec2       b = Contract(Sum(Scaled(c.S[i], c.rho[i]), Scaled(c.S[j], c.rho[j])), gn) -
+          (c.p[i] / (c.rho[i] * c.rho[i]) + c.p[j] / (c.rho[j] * c.rho[j])) * gs;
         if (defer) {
           PetscReal phi;
           b = b - av_pi(i, j, d, hij, &phi) * gn + as_bracket(i, j, d, hij, gn);
@@ -543,7 +564,10 @@ int main(int argc, char **argv)
         PetscFunctionReturn(0);
       };
       PetscCall(RunAndCompare(sim, c, StageEnergy, chk, products, &ok, &err));
-      PetscCall(Verdict(tag + (defer ? "energy (Eqs. 19, 26) with the remedies' work matches brute force" : "energy (Eqs. 19, 26) matches brute force"), ok, err, verbose));
+      PetscCall(Verdict(tag +
+                          (defer ? "energy (Eqs. 19, 26) with the remedies' work matches brute force"
+                                 : "energy (Eqs. 19, 26) matches brute force"),
+                        ok, err, verbose));
     }
     // Jaumann, Eqs. 27-29: S += dt rate(S, L) with L_i^ab = sum_j (m_j/rho_j) (u_j - u_i)^a (grad_i W_ij)^b, u = v**
     // (or v(t)); the fluid body keeps S.
@@ -570,7 +594,9 @@ int main(int argc, char **argv)
     // w = (v(t) + v(t - dt))/2, from rho_n (the start of the step), not rho*.
     {
       Check<PetscReal> chk{field::rho, c.rho, std::vector<PetscReal>(n, 0.0)};
-      ref.ForPairs([&](PetscInt i, PetscInt j, Vec2, PetscReal, Vec2, Vec2 gs) { chk.rate[i] -= c.rho_n[i] * (c.m[j] / c.rho[j]) * Dot(0.5 * (c.v[j] + c.vp[j]) - 0.5 * (c.v[i] + c.vp[i]), gs); });
+      ref.ForPairs([&](PetscInt i, PetscInt j, Vec2, PetscReal, Vec2, Vec2 gs) {
+        chk.rate[i] -= c.rho_n[i] * (c.m[j] / c.rho[j]) * Dot(0.5 * (c.v[j] + c.vp[j]) - 0.5 * (c.v[i] + c.vp[i]), gs);
+      });
       // out = rho_n + dt rate: compare the increment over rho_n, as the stage starts from rho_n.
       Check<PetscReal> chk_n{field::rho, c.rho_n, chk.rate};
       PetscCall(RunAndCompare(sim, c, StageDensity, chk_n, nullptr, &ok, &err));

@@ -41,12 +41,16 @@ int main(int argc, char **argv)
     const Stress R  = strength::Scale(S, strength::YieldFactor(S, Y0, Limiter::RadialReturn));
     Verdict("radial return lands on sqrt(3 J2) = Y0", std::abs(std::sqrt(3 * strength::J2(R)) - Y0) < 1e-9 * Y0);
     const Stress P = strength::Scale(S, strength::YieldFactor(S, Y0, Limiter::PaperEq34));
-    Verdict("paper Eq. 34 lands at sqrt(3 J2) = Y0^2 / sqrt(3 J2_trial)", std::abs(std::sqrt(3 * strength::J2(P)) - Y0 * Y0 / s3) < 1e-9 * Y0);
+    Verdict("paper Eq. 34 lands at sqrt(3 J2) = Y0^2 / sqrt(3 J2_trial)",
+            std::abs(std::sqrt(3 * strength::J2(P)) - Y0 * Y0 / s3) < 1e-9 * Y0);
     const Stress S1 = strength::Scale(S, 1.001 * Y0 / s3); // 0.1% overshoot
     const Stress P1 = strength::Scale(S1, strength::YieldFactor(S1, Y0, Limiter::PaperEq34));
-    Verdict("paper Eq. 34 lands on the surface to first order for a small overshoot", std::abs(std::sqrt(3 * strength::J2(P1)) - Y0) < 2e-3 * Y0);
+    Verdict("paper Eq. 34 lands on the surface to first order for a small overshoot",
+            std::abs(std::sqrt(3 * strength::J2(P1)) - Y0) < 2e-3 * Y0);
     const Stress E = strength::Scale(S, 0.5 * Y0 / s3);
-    Verdict("both leave an elastic state unchanged", strength::YieldFactor(E, Y0, Limiter::RadialReturn) == 1.0 && strength::YieldFactor(E, Y0, Limiter::PaperEq34) == 1.0);
+    Verdict("both leave an elastic state unchanged",
+            strength::YieldFactor(E, Y0, Limiter::RadialReturn) == 1.0 &&
+              strength::YieldFactor(E, Y0, Limiter::PaperEq34) == 1.0);
   }
   {
     // Rigid rotation v = w (-y, x): L = [[0, -w], [w, 0]]. Integrate half a turn with small steps (explicit Euler
@@ -63,7 +67,8 @@ int main(int argc, char **argv)
     }
     const double j0 = strength::J2(S0), j1 = strength::J2(S);
     Verdict("rigid rotation keeps J2 (1e-3 relative)", std::abs(j1 - j0) < 1e-3 * j0);
-    Verdict("rigid rotation keeps tr S = 0 and S_zz", std::abs(S.xx + S.yy + S.zz) < 1e-6 * Y0 && std::abs(S.zz - S0.zz) < 1e-6 * Y0);
+    Verdict("rigid rotation keeps tr S = 0 and S_zz",
+            std::abs(S.xx + S.yy + S.zz) < 1e-6 * Y0 && std::abs(S.zz - S0.zz) < 1e-6 * Y0);
     // After half a turn R = -I, so R S R^T = S: the stress must come back (a wrong spin sign would too; check the
     // quarter turn below for the direction).
     Verdict("half turn returns S", std::abs(S.xx - S0.xx) < 1e-3 * Y0 && std::abs(S.xy - S0.xy) < 1e-3 * Y0);
@@ -73,7 +78,9 @@ int main(int argc, char **argv)
       Q              = {Q.xx + dt * r.xx, Q.xy + dt * r.xy, Q.yy + dt * r.yy, Q.zz + dt * r.zz};
     }
     // Quarter turn counter-clockwise: R = [[0,-1],[1,0]], R S R^T = [[Syy, -Sxy], [-Sxy, Sxx]].
-    Verdict("quarter turn gives R S R^T", std::abs(Q.xx - S0.yy) < 1e-3 * Y0 && std::abs(Q.yy - S0.xx) < 1e-3 * Y0 && std::abs(Q.xy + S0.xy) < 1e-3 * Y0);
+    Verdict("quarter turn gives R S R^T",
+            std::abs(Q.xx - S0.yy) < 1e-3 * Y0 && std::abs(Q.yy - S0.xx) < 1e-3 * Y0 &&
+              std::abs(Q.xy + S0.xy) < 1e-3 * Y0);
   }
   {
     const double with = HEL(true), without = HEL(false);

@@ -20,14 +20,16 @@ namespace mcsph::pair {
 // Monaghan's artificial viscosity, Eq. 20 in the standard two-term form (the paper prints only the beta term):
 // Pi_ij = (-alpha c_ij phi_ij + beta phi_ij^2) / rho_ij with c_ij, rho_ij the pair means; zero when phi_ij = 0
 // (receding pairs). It enters the bracket of Eqs. 15-16 as -Pi_ij I.
-[[nodiscard]] inline PetscReal ArtificialViscosity(PetscReal phi, PetscReal cij, PetscReal rhoij, PetscReal alpha, PetscReal beta) noexcept
+[[nodiscard]] inline PetscReal ArtificialViscosity(PetscReal phi, PetscReal cij, PetscReal rhoij, PetscReal alpha,
+                                                   PetscReal beta) noexcept
 {
   return (-alpha * cij * phi + beta * phi * phi) / rhoij;
 }
 
 // The artificial viscosity's signal speed for the step limit (Monaghan 1992): c + 0.6 (alpha c + beta max_j |phi_ij|),
 // added to the sound speed of the CFL condition.
-[[nodiscard]] inline PetscReal ViscositySignalSpeed(PetscReal c, PetscReal phimax, PetscReal alpha, PetscReal beta) noexcept
+[[nodiscard]] inline PetscReal ViscositySignalSpeed(PetscReal c, PetscReal phimax, PetscReal alpha,
+                                                    PetscReal beta) noexcept
 {
   return 0.6 * (alpha * c + beta * phimax);
 }

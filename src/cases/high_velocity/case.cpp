@@ -13,9 +13,12 @@ PetscErrorCode CaseCreate_HighVelocity(Sim sim, Scene *sc)
   PetscCall(ImpactSetFromOptions(sim, "high_velocity", &imp));
   const PetscReal dx = imp.dx, gap = imp.gap;
   PetscOptionsBegin(sim->comm, NULL, "High-velocity impact (paper section 7.2)", "mcsph");
-  PetscCall(PetscOptionsReal("-mcsph_high_velocity_diameter", "Projectile diameter (m)", "CaseCreate_HighVelocity", D, &D, NULL));
-  PetscCall(PetscOptionsReal("-mcsph_high_velocity_thickness", "Plate thickness along x (m)", "CaseCreate_HighVelocity", T, &T, NULL));
-  PetscCall(PetscOptionsReal("-mcsph_high_velocity_height", "Plate height along y (m)", "CaseCreate_HighVelocity", H, &H, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_high_velocity_diameter", "Projectile diameter (m)", "CaseCreate_HighVelocity", D,
+                             &D, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_high_velocity_thickness", "Plate thickness along x (m)", "CaseCreate_HighVelocity",
+                             T, &T, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_high_velocity_height", "Plate height along y (m)", "CaseCreate_HighVelocity", H,
+                             &H, NULL));
   PetscOptionsEnd();
   PetscCheck(D > 0 && T > 0 && H > 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "Body dimensions must be positive");
 
@@ -24,7 +27,7 @@ PetscErrorCode CaseCreate_HighVelocity(Sim sim, Scene *sc)
   const Vec2 c{-gap - 0.5 * D, 0.0};
   FillDisc(sc->particles[0], c, 0.5 * D, dx, {-gap, 0.0});
   FillRectangle(sc->particles[1], 0.0, T, -0.5 * H, 0.5 * H, dx);
-  sc->t_end               = 8.0e-6;
+  sc->t_end = 8.0e-6;
   const HighVelocityGeometry geo{c, D, T, 0.0};
   sc->measure = [geo](Sim s, const Scene &scene, Metrics **m) { return HighVelocityMetricsCreate(s, scene, geo, m); };
   PetscFunctionReturn(0);

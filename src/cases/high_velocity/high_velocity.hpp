@@ -4,7 +4,7 @@
 
 namespace mcsph {
 struct HighVelocityGeometry {
-  Vec2      centre{0, 0}; // the projectile's centre at the start
+  Vec2      centre{0, 0};            // the projectile's centre at the start
   PetscReal D = 0, T = 0, front = 0; // projectile diameter, plate thickness, the plate's front face x
 };
 PetscErrorCode HighVelocityMetricsCreate(Sim sim, const Scene &sc, const HighVelocityGeometry &geo, Metrics **m);

@@ -84,8 +84,20 @@ struct HighVelocityMetrics final : Metrics {
     // Sums: [0] projectile mass, [1] its mass-weighted x, [2] bulk mass, [3] bulk mass-weighted x.
     // Maxima: [4] -min x, [5] max x over all projectile particles, [6] -min x, [7] max x over bulk particles on the
     // axis band, [8] -min x, [9] max x over all particles on the axis band. Minima: [10] hole top, [11] -hole bottom.
-    PetscReal              loc[12] = {0, 0, 0, 0, PETSC_MIN_REAL, PETSC_MIN_REAL, PETSC_MIN_REAL, PETSC_MIN_REAL, PETSC_MIN_REAL, PETSC_MIN_REAL, PETSC_MAX_REAL, PETSC_MAX_REAL}, glob[12];
-    ExactSum               sum(4); // the sums [0-3], the same on any number of ranks
+    PetscReal              loc[12] = {0,
+                                      0,
+                                      0,
+                                      0,
+                                      PETSC_MIN_REAL,
+                                      PETSC_MIN_REAL,
+                                      PETSC_MIN_REAL,
+                                      PETSC_MIN_REAL,
+                                      PETSC_MIN_REAL,
+                                      PETSC_MIN_REAL,
+                                      PETSC_MAX_REAL,
+                                      PETSC_MAX_REAL},
+              glob[12];
+    ExactSum sum(4); // the sums [0-3], the same on any number of ranks
     PetscFunctionBeginUser;
     // The projectile's body is its particles with at least half a kernel neighbourhood of projectile material; a
     // free-flying fragment (support below 1/2) is debris, not the projectile (the same rule as for P2).
@@ -155,13 +167,13 @@ struct HighVelocityMetrics final : Metrics {
 PetscErrorCode HighVelocityMetricsCreate(Sim sim, const Scene &sc, const HighVelocityGeometry &geo, Metrics **m)
 {
   PetscFunctionBeginUser;
-  const PetscInt N = sim->N0;
-  auto *hv  = new HighVelocityMetrics;
-  hv->v0    = std::sqrt(Norm2(sc.bodies[kProjectile].v0));
-  hv->dx    = sc.bodies[kProjectile].dx;
-  hv->T     = geo.T;
-  hv->front = geo.front;
-  hv->D     = geo.D;
+  const PetscInt N  = sim->N0;
+  auto          *hv = new HighVelocityMetrics;
+  hv->v0            = std::sqrt(Norm2(sc.bodies[kProjectile].v0));
+  hv->dx            = sc.bodies[kProjectile].dx;
+  hv->T             = geo.T;
+  hv->front         = geo.front;
+  hv->D             = geo.D;
   hv->centre.assign(N, 0);
   PetscReal mass = 0, mx = 0;
   for (size_t k = 0; k < sc.particles[kProjectile].x.size(); k++) {

@@ -18,15 +18,24 @@ PetscErrorCode CaseCreate_LowVelocity(Sim sim, Scene *sc)
   PetscCall(ImpactSetFromOptions(sim, "low_velocity", &imp));
   const PetscReal dx = imp.dx, gap = imp.gap;
   PetscOptionsBegin(sim->comm, NULL, "Low-velocity impact (paper section 7.1)", "mcsph");
-  PetscCall(PetscOptionsReal("-mcsph_low_velocity_projectile_length", "Projectile length along x (m)", "CaseCreate_LowVelocity", Lp, &Lp, NULL));
-  PetscCall(PetscOptionsReal("-mcsph_low_velocity_projectile_height", "Projectile height along y (m)", "CaseCreate_LowVelocity", Hp, &Hp, NULL));
-  PetscCall(PetscOptionsReal("-mcsph_low_velocity_target_length", "Target length along x (m)", "CaseCreate_LowVelocity", Lt, &Lt, NULL));
-  PetscCall(PetscOptionsReal("-mcsph_low_velocity_target_height", "Target height along y (m)", "CaseCreate_LowVelocity", Ht, &Ht, NULL));
-  PetscCall(PetscOptionsBool("-mcsph_low_velocity_graded", "Graded target: spacing dx near the interface, 2 dx elsewhere", "CaseCreate_LowVelocity", graded, &graded, NULL));
-  PetscCall(PetscOptionsReal("-mcsph_low_velocity_fine_depth", "Depth of the fine zone of a graded target (m)", "CaseCreate_LowVelocity", fine_depth, &fine_depth, NULL));
-  PetscCall(PetscOptionsReal("-mcsph_low_velocity_fine_height", "Height of the fine zone of a graded target (m)", "CaseCreate_LowVelocity", fine_height, &fine_height, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_low_velocity_projectile_length", "Projectile length along x (m)",
+                             "CaseCreate_LowVelocity", Lp, &Lp, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_low_velocity_projectile_height", "Projectile height along y (m)",
+                             "CaseCreate_LowVelocity", Hp, &Hp, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_low_velocity_target_length", "Target length along x (m)", "CaseCreate_LowVelocity",
+                             Lt, &Lt, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_low_velocity_target_height", "Target height along y (m)", "CaseCreate_LowVelocity",
+                             Ht, &Ht, NULL));
+  PetscCall(PetscOptionsBool("-mcsph_low_velocity_graded",
+                             "Graded target: spacing dx near the interface, 2 dx elsewhere", "CaseCreate_LowVelocity",
+                             graded, &graded, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_low_velocity_fine_depth", "Depth of the fine zone of a graded target (m)",
+                             "CaseCreate_LowVelocity", fine_depth, &fine_depth, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_low_velocity_fine_height", "Height of the fine zone of a graded target (m)",
+                             "CaseCreate_LowVelocity", fine_height, &fine_height, NULL));
   PetscOptionsEnd();
-  PetscCheck(Lp > 0 && Hp > 0 && Lt > 0 && Ht > 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "Body dimensions must be positive");
+  PetscCheck(Lp > 0 && Hp > 0 && Lt > 0 && Ht > 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "Body dimensions must be positive");
 
   PetscCall(ImpactCreateBodies(sim, imp, sc));
 
@@ -36,7 +45,8 @@ PetscErrorCode CaseCreate_LowVelocity(Sim sim, Scene *sc)
     // Coarse cells of 2 dx aligned with the fine lattice; the fine zone is a whole number of coarse cells.
     const PetscReal D  = 2.0 * dx;
     const PetscReal fd = D * std::llround(fine_depth / D), fh = D * std::llround(0.5 * fine_height / D);
-    PetscCheck(fd > 0 && fh > 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "The fine zone must be at least 2 dx deep and high");
+    PetscCheck(fd > 0 && fh > 0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "The fine zone must be at least 2 dx deep and high");
     BodyParticles coarse;
     FillRectangle(sc->particles[1], 0.0, fd, -fh, fh, dx);
     FillRectangle(coarse, 0.0, Lt, -0.5 * Ht, 0.5 * Ht, D);
@@ -47,7 +57,7 @@ PetscErrorCode CaseCreate_LowVelocity(Sim sim, Scene *sc)
       sc->particles[1].dx.push_back(D);
     }
   }
-  sc->t_end        = 3.0e-6;
+  sc->t_end   = 3.0e-6;
   sc->measure = LowVelocityMetricsCreate;
   for (PetscInt g = 0; g < 5; g++) {
     sc->gauge_depth.push_back(gauge0 + g * gauge_step);

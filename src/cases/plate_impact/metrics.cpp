@@ -140,7 +140,10 @@ struct PlateImpactMetrics final : Metrics {
   }
 
   // Reported once the plateau has formed: from 0.4 t_end, the window of the speed fit.
-  [[nodiscard]] PetscReal PlateauOvershoot() const override { return sig.empty() || t_last < 0.4 * t_end ? NAN : Measure().overshoot; }
+  [[nodiscard]] PetscReal PlateauOvershoot() const override
+  {
+    return sig.empty() || t_last < 0.4 * t_end ? NAN : Measure().overshoot;
+  }
 
   PetscErrorCode Report(Sim sim, PetscReal, MetricList &out) override
   {
@@ -177,7 +180,9 @@ struct PlateImpactMetrics final : Metrics {
     PetscCall(StateGet(comm, in, "plate_impact_xe", (PetscInt)t_s.size(), xe_s));
     PetscCall(StateGet(comm, in, "plate_impact_xp", (PetscInt)t_s.size(), xp_s));
     PetscCall(StateGet(comm, in, "plate_impact_sig", -1, sig));
-    PetscCheck(sig.empty() || (PetscInt)sig.size() == ncol, comm, PETSC_ERR_FILE_UNEXPECTED, "Restart: the checkpoint's plate_impact profile has %d columns, this setup %" PetscInt_FMT, (int)sig.size(), ncol);
+    PetscCheck(sig.empty() || (PetscInt)sig.size() == ncol, comm, PETSC_ERR_FILE_UNEXPECTED,
+               "Restart: the checkpoint's plate_impact profile has %d columns, this setup %" PetscInt_FMT,
+               (int)sig.size(), ncol);
     PetscCall(StateGet(comm, in, "plate_impact_xc", (PetscInt)sig.size(), xc));
     PetscCall(StateGet(comm, in, "plate_impact_rho", (PetscInt)sig.size(), rho));
     PetscCall(StateGet(comm, in, "plate_impact_u", (PetscInt)sig.size(), u));
@@ -191,7 +196,7 @@ struct PlateImpactMetrics final : Metrics {
 PetscErrorCode PlateImpactMetricsCreate(Sim sim, const Scene &sc, PetscReal contact_face, Metrics **m)
 {
   PetscFunctionBeginUser;
-  const PetscInt N = sim->N0;
+  const PetscInt  N  = sim->N0;
   auto           *pm = new PlateImpactMetrics;
   const Material &mt = sc.bodies[kTarget].material;
   const PetscReal K  = mt.rho0() * mt.eos.mg.c0 * mt.eos.mg.c0;

@@ -23,10 +23,10 @@ static const struct {
   MeasureCreateFn create;
   const char     *description;
 } SceneMeasures[] = {
-  {"none",              nullptr,                        "no measurement"                                            },
-  {"oscillating_plate", MeasureCreate_OscillatingPlate, "the period of body 0, a cantilever, against the thin plate" },
-  {"rubber_rings",      MeasureCreate_RubberRings,      "fragments, rebound and separation of two rings"           },
-  {"sod",               MeasureCreate_Sod,              "the star state of bodies 0 and 1, ideal gas, against exact"},
+  {"none",              nullptr,                        "no measurement"                                              },
+  {"oscillating_plate", MeasureCreate_OscillatingPlate, "the period of body 0, a cantilever, against the thin plate"  },
+  {"rubber_rings",      MeasureCreate_RubberRings,      "fragments, rebound and separation of two rings"              },
+  {"sod",               MeasureCreate_Sod,              "the star state of bodies 0 and 1, ideal gas, against exact"  },
   {"resting_block",     MeasureCreate_RestingBlock,     "sigma_yy of body 0 resting under gravity against rho g depth"},
 };
 
@@ -51,7 +51,8 @@ static PetscErrorCode SceneMeasureRegisterAll()
 static std::string SceneMeasureHelp()
 {
   std::string s = "Scene measurement";
-  for (const auto &sm : SceneMeasures) s += std::string(&sm == SceneMeasures ? ": " : ", ") + sm.name + " (" + sm.description + ")";
+  for (const auto &sm : SceneMeasures)
+    s += std::string(&sm == SceneMeasures ? ": " : ", ") + sm.name + " (" + sm.description + ")";
   return s;
 }
 
@@ -78,7 +79,8 @@ static const char *const ProfileNames[] = {"uniform", "cantilever", "VelocityPro
 static PetscReal CantileverVelocity(PetscReal x, PetscReal L, PetscReal Vf, PetscReal c0)
 {
   const PetscReal kL = 1.875, k = kL / L;
-  const PetscReal M = std::sin(kL) + std::sinh(kL), N = std::cos(kL) + std::cosh(kL), Q = 2.0 * (std::cos(kL) * std::sinh(kL) - std::sin(kL) * std::cosh(kL));
+  const PetscReal M = std::sin(kL) + std::sinh(kL), N = std::cos(kL) + std::cosh(kL),
+                  Q = 2.0 * (std::cos(kL) * std::sinh(kL) - std::sin(kL) * std::cosh(kL));
   return Vf * c0 * (M * (std::cos(k * x) - std::cosh(k * x)) - N * (std::sin(k * x) - std::sinh(k * x))) / Q;
 }
 
@@ -97,22 +99,32 @@ PetscErrorCode CaseCreate_Scene(Sim sim, Scene *sc)
 
   PetscFunctionBeginUser;
   PetscOptionsBegin(sim->comm, NULL, "Scene from options (README \"Scenes\")", "mcsph");
-  PetscCall(PetscOptionsStringArray("-mcsph_scene_bodies", "Comma-separated body names; each body reads -mcsph_<name>_shape, _dx, _velocity, _material ...", "CaseCreate_Scene", names, &nb, &set));
-  PetscCheck(set && nb > 0, sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_case scene needs -mcsph_scene_bodies name1,name2,... (see options/scenes/)");
-  PetscCall(PetscOptionsReal("-mcsph_scene_end_time", "End time of the scene (s)", "CaseCreate_Scene", t_end, &t_end, NULL));
-  PetscCall(PetscOptionsRealArray("-mcsph_scene_periodic_x", "Periodic in x over [lo, hi) (m)", "CaseCreate_Scene", per[0], &np, &has_per[0]));
+  PetscCall(PetscOptionsStringArray("-mcsph_scene_bodies",
+                                    "Comma-separated body names; each body reads -mcsph_<name>_shape, _dx, _velocity, "
+                                    "_material ...",
+                                    "CaseCreate_Scene", names, &nb, &set));
+  PetscCheck(set && nb > 0, sim->comm, PETSC_ERR_ARG_WRONG,
+             "-mcsph_case scene needs -mcsph_scene_bodies name1,name2,... (see options/scenes/)");
+  PetscCall(
+    PetscOptionsReal("-mcsph_scene_end_time", "End time of the scene (s)", "CaseCreate_Scene", t_end, &t_end, NULL));
+  PetscCall(PetscOptionsRealArray("-mcsph_scene_periodic_x", "Periodic in x over [lo, hi) (m)", "CaseCreate_Scene",
+                                  per[0], &np, &has_per[0]));
   PetscCheck(!has_per[0] || np == 2, sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_scene_periodic_x takes lo,hi");
   np = 2;
-  PetscCall(PetscOptionsRealArray("-mcsph_scene_periodic_y", "Periodic in y over [lo, hi) (m)", "CaseCreate_Scene", per[1], &np, &has_per[1]));
+  PetscCall(PetscOptionsRealArray("-mcsph_scene_periodic_y", "Periodic in y over [lo, hi) (m)", "CaseCreate_Scene",
+                                  per[1], &np, &has_per[1]));
   PetscCheck(!has_per[1] || np == 2, sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_scene_periodic_y takes lo,hi");
   PetscCall(SceneMeasureRegisterAll());
-  PetscCall(PetscOptionsFList("-mcsph_scene_measure", SceneMeasureHelp().c_str(), "CaseCreate_Scene", SceneMeasureList, measure, measure, sizeof(measure), NULL));
+  PetscCall(PetscOptionsFList("-mcsph_scene_measure", SceneMeasureHelp().c_str(), "CaseCreate_Scene", SceneMeasureList,
+                              measure, measure, sizeof(measure), NULL));
   PetscOptionsEnd();
-  PetscCheck(t_end > 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_scene_end_time must be given and positive, got %g", (double)t_end);
+  PetscCheck(t_end > 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "-mcsph_scene_end_time must be given and positive, got %g", (double)t_end);
   for (int d = 0; d < 2; d++) {
     sc->periodic[d] = has_per[d];
     if (has_per[d]) {
-      PetscCheck(per[d][1] > per[d][0], sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_scene_periodic_%c needs hi > lo", "xy"[d]);
+      PetscCheck(per[d][1] > per[d][0], sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_scene_periodic_%c needs hi > lo",
+                 "xy"[d]);
       sc->period_lo[d] = per[d][0];
       sc->period_hi[d] = per[d][1];
     }
@@ -133,29 +145,45 @@ PetscErrorCode CaseCreate_Scene(Sim sim, Scene *sc)
     std::string    err;
 
     body.name = names[b];
-    for (char c : body.name) PetscCheck(std::isalnum((unsigned char)c) || c == '_', sim->comm, PETSC_ERR_ARG_WRONG, "Body name '%s' in -mcsph_scene_bodies: use letters, digits and _", names[b]);
+    for (char c : body.name)
+      PetscCheck(std::isalnum((unsigned char)c) || c == '_', sim->comm, PETSC_ERR_ARG_WRONG,
+                 "Body name '%s' in -mcsph_scene_bodies: use letters, digits and _", names[b]);
     PetscCall(PetscFree(names[b]));
     PetscCall(PetscSNPrintf(title, sizeof(title), "Scene body %s", body.name.c_str()));
     PetscOptionsBegin(sim->comm, NULL, title, "mcsph");
     PetscCall(PetscSNPrintf(opt, sizeof(opt), "-mcsph_%s_shape", body.name.c_str()));
-    PetscCall(PetscOptionsString(opt, "Region: rectangle x0 x1 y0 y1 | disc cx cy r, combined left to right with + and -", "CaseCreate_Scene", shape, shape, sizeof(shape), &has_shape));
+    PetscCall(PetscOptionsString(opt,
+                                 "Region: rectangle x0 x1 y0 y1 | disc cx cy r, combined left to right with + and -",
+                                 "CaseCreate_Scene", shape, shape, sizeof(shape), &has_shape));
     PetscCall(PetscSNPrintf(opt, sizeof(opt), "-mcsph_%s_dx", body.name.c_str()));
     PetscCall(PetscOptionsReal(opt, "Particle spacing (m)", "CaseCreate_Scene", dx, &dx, NULL));
     PetscCall(PetscSNPrintf(opt, sizeof(opt), "-mcsph_%s_velocity", body.name.c_str()));
     PetscCall(PetscOptionsRealArray(opt, "Initial velocity vx,vy (m/s)", "CaseCreate_Scene", v, &nv, &has_v));
     PetscCall(PetscSNPrintf(opt, sizeof(opt), "-mcsph_%s_origin", body.name.c_str()));
-    PetscCall(PetscOptionsRealArray(opt, "Lattice origin ox,oy (default: the lower-left corner of the region's bounding box)", "CaseCreate_Scene", o, &no, &has_o));
+    PetscCall(
+      PetscOptionsRealArray(opt, "Lattice origin ox,oy (default: the lower-left corner of the region's bounding box)",
+                            "CaseCreate_Scene", o, &no, &has_o));
     PetscCall(PetscSNPrintf(opt, sizeof(opt), "-mcsph_%s_velocity_profile", body.name.c_str()));
-    PetscCall(PetscOptionsEList(opt, "Initial velocity: uniform (-mcsph_<body>_velocity) or cantilever (first bending mode, REFERENCE.md 4.1)", "CaseCreate_Scene", ProfileNames, 2, ProfileNames[0], &profile, NULL));
+    PetscCall(PetscOptionsEList(opt,
+                                "Initial velocity: uniform (-mcsph_<body>_velocity) or cantilever (first bending mode, "
+                                "REFERENCE.md 4.1)",
+                                "CaseCreate_Scene", ProfileNames, 2, ProfileNames[0], &profile, NULL));
     PetscCall(PetscSNPrintf(opt, sizeof(opt), "-mcsph_%s_cantilever", body.name.c_str()));
-    PetscCall(PetscOptionsRealArray(opt, "Cantilever mode: Vf,x_root,L (amplitude over c0, clamp position, free length)", "CaseCreate_Scene", cant, &nc, &has_c));
+    PetscCall(PetscOptionsRealArray(opt,
+                                    "Cantilever mode: Vf,x_root,L (amplitude over c0, clamp position, free length)",
+                                    "CaseCreate_Scene", cant, &nc, &has_c));
     PetscCall(PetscSNPrintf(opt, sizeof(opt), "-mcsph_%s_material", body.name.c_str()));
-    PetscCall(PetscOptionsString(opt, "Material (share/materials.dat)", "CaseCreate_Scene", material, material, sizeof(material), NULL));
+    PetscCall(PetscOptionsString(opt, "Material (share/materials.dat)", "CaseCreate_Scene", material, material,
+                                 sizeof(material), NULL));
     PetscOptionsEnd();
-    PetscCheck(has_shape, sim->comm, PETSC_ERR_ARG_WRONG, "Scene body %s needs -mcsph_%s_shape", body.name.c_str(), body.name.c_str());
-    PetscCheck(RegionParse(shape, &regions[b], &err), sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_%s_shape '%s': %s", body.name.c_str(), shape, err.c_str());
-    PetscCheck(dx > 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_%s_dx must be given and positive, got %g", body.name.c_str(), (double)dx);
-    PetscCheck((!has_v || nv == 2) && (!has_o || no == 2), sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_%s_velocity and -mcsph_%s_origin take two numbers", body.name.c_str(), body.name.c_str());
+    PetscCheck(has_shape, sim->comm, PETSC_ERR_ARG_WRONG, "Scene body %s needs -mcsph_%s_shape", body.name.c_str(),
+               body.name.c_str());
+    PetscCheck(RegionParse(shape, &regions[b], &err), sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_%s_shape '%s': %s",
+               body.name.c_str(), shape, err.c_str());
+    PetscCheck(dx > 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_%s_dx must be given and positive, got %g",
+               body.name.c_str(), (double)dx);
+    PetscCheck((!has_v || nv == 2) && (!has_o || no == 2), sim->comm, PETSC_ERR_ARG_WRONG,
+               "-mcsph_%s_velocity and -mcsph_%s_origin take two numbers", body.name.c_str(), body.name.c_str());
     PetscCall(BodySetFromOptions(sim, body, material));
     body.v0 = {v[0], v[1]};
     body.dx = dx;
@@ -166,12 +194,17 @@ PetscErrorCode CaseCreate_Scene(Sim sim, Scene *sc)
       o[1] = lo[1];
     }
     RegionFill(regions[b], dx, {o[0], o[1]}, &bp.x);
-    PetscCheck(!bp.x.empty(), sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "Scene body %s has no particles: its region is smaller than -mcsph_%s_dx", body.name.c_str(), body.name.c_str());
+    PetscCheck(!bp.x.empty(), sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "Scene body %s has no particles: its region is smaller than -mcsph_%s_dx", body.name.c_str(),
+               body.name.c_str());
     bp.dx.assign(bp.x.size(), dx);
     if (profile == 1) {
-      PetscCheck(has_c && nc == 3 && cant[2] > 0.0, sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_%s_velocity_profile cantilever needs -mcsph_%s_cantilever Vf,x_root,L with L > 0", body.name.c_str(), body.name.c_str());
+      PetscCheck(has_c && nc == 3 && cant[2] > 0.0, sim->comm, PETSC_ERR_ARG_WRONG,
+                 "-mcsph_%s_velocity_profile cantilever needs -mcsph_%s_cantilever Vf,x_root,L with L > 0",
+                 body.name.c_str(), body.name.c_str());
       const PetscReal c0 = body.material.eos.mg.c0;
-      for (const Vec2 &p : bp.x) bp.v.push_back({v[0], v[1] + (p.x > cant[1] ? CantileverVelocity(p.x - cant[1], cant[2], cant[0], c0) : 0.0)});
+      for (const Vec2 &p : bp.x)
+        bp.v.push_back({v[0], v[1] + (p.x > cant[1] ? CantileverVelocity(p.x - cant[1], cant[2], cant[0], c0) : 0.0)});
       bp.cantilever_root   = cant[1];
       bp.cantilever_length = cant[2];
     }
@@ -181,7 +214,9 @@ PetscErrorCode CaseCreate_Scene(Sim sim, Scene *sc)
     for (PetscInt a = 0; a < nb; a++) {
       if (a == b) continue;
       for (const Vec2 &p : sc->particles[b].x)
-        PetscCheck(!regions[a].Contains(p), sim->comm, PETSC_ERR_ARG_INCOMP, "Scene bodies %s and %s overlap (a particle of %s at (%g, %g) lies inside %s)", sc->bodies[b].name.c_str(), sc->bodies[a].name.c_str(), sc->bodies[b].name.c_str(), (double)p.x,
+        PetscCheck(!regions[a].Contains(p), sim->comm, PETSC_ERR_ARG_INCOMP,
+                   "Scene bodies %s and %s overlap (a particle of %s at (%g, %g) lies inside %s)",
+                   sc->bodies[b].name.c_str(), sc->bodies[a].name.c_str(), sc->bodies[b].name.c_str(), (double)p.x,
                    (double)p.y, sc->bodies[a].name.c_str());
     }
   PetscFunctionReturn(0);

@@ -1,4 +1,6 @@
-// -mcsph_scene_measure oscillating_plate: The oscillating plate's period against the thin-plate value (REFERENCE.md 4.1). A reduction over all ranks.
+// -mcsph_scene_measure oscillating_plate: the oscillating plate's period against the thin-plate value
+// (REFERENCE.md 4.1).
+// A reduction over all ranks.
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -44,7 +46,8 @@ struct OscillatingPlateMetrics final : Metrics {
     PetscFunctionBeginUser;
     PetscCall(TipY(sim, &y));
     const PetscReal d = y - y0;
-    if (t_prev > 0.0 && ((d_prev > 0.0 && d <= 0.0) || (d_prev < 0.0 && d >= 0.0))) crossings.push_back(t_prev + (t - t_prev) * d_prev / (d_prev - d));
+    if (t_prev > 0.0 && ((d_prev > 0.0 && d <= 0.0) || (d_prev < 0.0 && d >= 0.0)))
+      crossings.push_back(t_prev + (t - t_prev) * d_prev / (d_prev - d));
     amp    = std::max(amp, std::abs(d));
     d_prev = d;
     t_prev = t;
@@ -83,7 +86,7 @@ struct OscillatingPlateMetrics final : Metrics {
 PetscErrorCode MeasureCreate_OscillatingPlate(Sim sim, const Scene &sc, Metrics **m)
 {
   PetscFunctionBeginUser;
-  const PetscInt N = sim->N0;
+  const PetscInt       N    = sim->N0;
   auto                *om   = new OscillatingPlateMetrics;
   const BodyParticles &bp   = sc.particles[0];
   const Material      &mt   = sc.bodies[0].material;
@@ -105,7 +108,8 @@ PetscErrorCode MeasureCreate_OscillatingPlate(Sim sim, const Scene &sc, Metrics 
   const PetscReal E = 9.0 * K * mu / (3.0 * K + mu), nu = (3.0 * K - 2.0 * mu) / (2.0 * (3.0 * K + mu));
   const PetscReal Hp = ymax - ymin + sc.bodies[0].dx, k = 1.875 / sc.particles[0].cantilever_length;
   const PetscReal omega = std::sqrt(E * Hp * Hp * k * k * k * k / (12.0 * mt.rho0() * (1.0 - nu * nu)));
-  PetscCheck(sc.particles[0].cantilever_length > 0, sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_scene_measure oscillating_plate needs body 0 with -mcsph_<body>_velocity_profile cantilever");
+  PetscCheck(sc.particles[0].cantilever_length > 0, sim->comm, PETSC_ERR_ARG_WRONG,
+             "-mcsph_scene_measure oscillating_plate needs body 0 with -mcsph_<body>_velocity_profile cantilever");
   om->T_ref = 2.0 * PETSC_PI / omega;
   *m        = om;
   PetscFunctionReturn(0);

@@ -83,7 +83,8 @@ struct RestingBlockMetrics final : Metrics {
 PetscErrorCode MeasureCreate_RestingBlock(Sim sim, const Scene &sc, Metrics **m)
 {
   PetscFunctionBeginUser;
-  PetscCheck(sim->scheme.g.y < 0.0 && sim->scheme.g.x == 0.0, sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_scene_measure resting_block needs gravity along -y (-mcsph_gravity 0,-g)");
+  PetscCheck(sim->scheme.g.y < 0.0 && sim->scheme.g.x == 0.0, sim->comm, PETSC_ERR_ARG_WRONG,
+             "-mcsph_scene_measure resting_block needs gravity along -y (-mcsph_gravity 0,-g)");
   auto     *bm   = new RestingBlockMetrics;
   PetscReal ymin = PETSC_MAX_REAL, ymax = PETSC_MIN_REAL;
   for (const Vec2 &p : sc.particles[0].x) {

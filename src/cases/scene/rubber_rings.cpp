@@ -1,4 +1,5 @@
-// -mcsph_scene_measure rubber_rings: The rubber rings' state after rebound (REFERENCE.md 4.2). A reduction over all ranks.
+// -mcsph_scene_measure rubber_rings: the rubber rings' state after rebound (REFERENCE.md 4.2).
+// A reduction over all ranks.
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -70,8 +71,10 @@ struct RubberRingsMetrics final : Metrics {
       n = dsp[size];
       grec.resize(4 * n);
       gbody.resize(n);
-      PetscCallMPI(MPI_Allgatherv(lrec.data(), 4 * c, MPIU_REAL, grec.data(), cnt4.data(), dsp4.data(), MPIU_REAL, sim->comm));
-      PetscCallMPI(MPI_Allgatherv(lbody.data(), c, MPIU_INT, gbody.data(), cnt.data(), dsp.data(), MPIU_INT, sim->comm));
+      PetscCallMPI(
+        MPI_Allgatherv(lrec.data(), 4 * c, MPIU_REAL, grec.data(), cnt4.data(), dsp4.data(), MPIU_REAL, sim->comm));
+      PetscCallMPI(
+        MPI_Allgatherv(lbody.data(), c, MPIU_INT, gbody.data(), cnt.data(), dsp.data(), MPIU_INT, sim->comm));
     }
     // In id order, so that the pair list and the union-find do not depend on the layout.
     std::vector<PetscInt> order(n);
@@ -121,7 +124,8 @@ struct RubberRingsMetrics final : Metrics {
     out.push_back({"rings_fragments", (PetscReal)fragments});
     out.push_back({"rings_intact", fragments == nb ? 1.0 : 0.0});
     out.push_back({"rings_largest_fragment_rel", share});
-    for (PetscInt b = 0; b < nb && b < 2; b++) out.push_back({b ? "rings_com_vx_rel_1" : "rings_com_vx_rel_0", mom[2 * b] / mom[2 * b + 1] / vx0[b]});
+    for (PetscInt b = 0; b < nb && b < 2; b++)
+      out.push_back({b ? "rings_com_vx_rel_1" : "rings_com_vx_rel_0", mom[2 * b] / mom[2 * b + 1] / vx0[b]});
     out.push_back({"rings_min_gap_rel", dmin == PETSC_MAX_REAL ? 99.0 : dmin}); // 99: no pair across bodies at all
     PetscFunctionReturn(0);
   }

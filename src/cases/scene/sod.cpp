@@ -1,4 +1,5 @@
-// -mcsph_scene_measure sod: The Sod tube's star state against the exact Riemann solution (REFERENCE.md 4.3). A reduction over all ranks.
+// -mcsph_scene_measure sod: the Sod tube's star state against the exact Riemann solution (REFERENCE.md 4.3).
+// A reduction over all ranks.
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -53,8 +54,9 @@ struct SodMetrics final : Metrics {
     PetscReal ps, us;
     PetscFunctionBeginUser;
     ExactStar(Ls, Rs, g, &ps, &us);
-    const PetscReal        cl = std::sqrt(g * Ls.p / Ls.rho), csl = cl * std::pow(ps / Ls.p, (g - 1.0) / (2.0 * g));
-    const PetscReal        cr = std::sqrt(g * Rs.p / Rs.rho), S = Rs.u + cr * std::sqrt((g + 1.0) / (2.0 * g) * ps / Rs.p + (g - 1.0) / (2.0 * g));
+    const PetscReal cl = std::sqrt(g * Ls.p / Ls.rho), csl = cl * std::pow(ps / Ls.p, (g - 1.0) / (2.0 * g));
+    const PetscReal cr       = std::sqrt(g * Rs.p / Rs.rho),
+                    S        = Rs.u + cr * std::sqrt((g + 1.0) / (2.0 * g) * ps / Rs.p + (g - 1.0) / (2.0 * g));
     const PetscReal        a = x0 + (us - csl) * t + 3.0 * h, b = x0 + S * t - 3.0 * h, xc = x0 + us * t;
     const PetscReal        w    = 2.0 * dx;
     const PetscInt         nbin = std::max((PetscInt)1, (PetscInt)std::ceil((b - a) / w));
@@ -101,7 +103,10 @@ struct SodMetrics final : Metrics {
 PetscErrorCode MeasureCreate_Sod(Sim sim, const Scene &sc, Metrics **m)
 {
   PetscFunctionBeginUser;
-  PetscCheck(sc.bodies.size() >= 2 && sc.bodies[0].material.eos.type == eos::Type::IdealGas && sc.bodies[1].material.eos.type == eos::Type::IdealGas, sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_scene_measure sod needs bodies 0 (left) and 1 (right) of ideal gas");
+  PetscCheck(sc.bodies.size() >= 2 && sc.bodies[0].material.eos.type == eos::Type::IdealGas &&
+               sc.bodies[1].material.eos.type == eos::Type::IdealGas,
+             sim->comm, PETSC_ERR_ARG_WRONG,
+             "-mcsph_scene_measure sod needs bodies 0 (left) and 1 (right) of ideal gas");
   auto           *sm = new SodMetrics;
   const Material &ml = sc.bodies[0].material, &mr = sc.bodies[1].material;
   sm->g        = ml.eos.gas_gamma;

@@ -25,23 +25,64 @@ bool XSPHOn(const _p_Sim *sim)
 using namespace field;
 const int kCore = -1;
 
-// name, equations, event, effect, reads, writes, ghost reads (none: one rank), consumes, produces, own scratch, apply
+// Each record: name, equations; log event, effect; swarm fields read and written, ghosts read (none: the scheme runs
+// on one rank); step products consumed and produced, own scratch; apply function and its condition (pipeline.hpp).
+// clang-format off
 const Stage ConvStages[] = {
-  {"Geometry", "kernel gradients on the pass's positions (r(t), then r(t + dt/2))", &MCSPH_Geometry, kCore, {x, h}, {}, {}, {}, {}, "conv", StageConvGeometry},
-  {"EOS", "p = p(rho, e) (Eqs. 30-32 or the material's EOS)", &MCSPH_EOS, kCore, {rho, body}, {p}, {}, {}, {}, nullptr, StageEOS},
-  {"ConvContinuity", "Eq. 14: drho/dt = -rho tr L, L by Eqs. 7-8", &MCSPH_ConvContinuity, kCore, {m, rho, v}, {}, {}, {}, {}, "conv", StageConvContinuity},
-  {"ConvMomentum", "Eqs. 15-16: dv/dt and de/dt with sigma = S - p I (Eq. 26)", &MCSPH_ConvMomentum, kCore, {m, p, rho, v}, {}, {}, {}, {}, "conv", StageConvMomentum},
-  {"ArtViscosity", "Eqs. 20-21: Monaghan's Pi_ij in Eqs. 15-16", &MCSPH_ArtificialViscosity, kCore, {x, v, m, h, rho, body}, {}, {}, {}, {}, "conv", StageArtificialViscosity, ViscosityOn},
-  {"ArtStress", "Monaghan 2000, Gray et al. 2001: artificial stress in Eqs. 15-16", &MCSPH_ArtificialStress, kCore, {x, v, m, h, rho, p}, {}, {}, {}, {}, "conv", StageArtificialStress, ArtStressOn},
-  {"XSPH", "Monaghan 1989: the velocity that moves the particles", &MCSPH_XSPH, kCore, {x, v, m, h, rho}, {}, {}, {}, {}, "conv", StageXSPH, XSPHOn},
-  {"ConvUpdate", "q = q(t) + tau f (midpoint predictor-corrector), Jaumann rate Eqs. 27-29, body force", &MCSPH_ConvUpdate, kCore, {x, v, rho, body}, {x, v, rho}, {}, {}, {}, "conv", StageConvUpdate},
-  {"Plasticity", "Eqs. 33-35: von Mises limit S -> f S", &MCSPH_Plasticity, (int)Effect::Plasticity, {S, body}, {S}, {}, {}, {}, nullptr, StagePlasticity},
+  {"Geometry", "kernel gradients on the pass's positions (r(t), then r(t + dt/2))",
+   &MCSPH_Geometry, kCore,
+   /* reads */ {x, h}, /* writes */ {}, /* ghost reads */ {},
+   /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
+   StageConvGeometry},
+  {"EOS", "p = p(rho, e) (Eqs. 30-32 or the material's EOS)",
+   &MCSPH_EOS, kCore,
+   /* reads */ {rho, body}, /* writes */ {p}, /* ghost reads */ {},
+   /* consumes */ {}, /* produces */ {}, /* own scratch */ nullptr,
+   StageEOS},
+  {"ConvContinuity", "Eq. 14: drho/dt = -rho tr L, L by Eqs. 7-8",
+   &MCSPH_ConvContinuity, kCore,
+   /* reads */ {m, rho, v}, /* writes */ {}, /* ghost reads */ {},
+   /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
+   StageConvContinuity},
+  {"ConvMomentum", "Eqs. 15-16: dv/dt and de/dt with sigma = S - p I (Eq. 26)",
+   &MCSPH_ConvMomentum, kCore,
+   /* reads */ {m, p, rho, v}, /* writes */ {}, /* ghost reads */ {},
+   /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
+   StageConvMomentum},
+  {"ArtViscosity", "Eqs. 20-21: Monaghan's Pi_ij in Eqs. 15-16",
+   &MCSPH_ArtificialViscosity, kCore,
+   /* reads */ {x, v, m, h, rho, body}, /* writes */ {}, /* ghost reads */ {},
+   /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
+   StageArtificialViscosity, ViscosityOn},
+  {"ArtStress", "Monaghan 2000, Gray et al. 2001: artificial stress in Eqs. 15-16",
+   &MCSPH_ArtificialStress, kCore,
+   /* reads */ {x, v, m, h, rho, p}, /* writes */ {}, /* ghost reads */ {},
+   /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
+   StageArtificialStress, ArtStressOn},
+  {"XSPH", "Monaghan 1989: the velocity that moves the particles",
+   &MCSPH_XSPH, kCore,
+   /* reads */ {x, v, m, h, rho}, /* writes */ {}, /* ghost reads */ {},
+   /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
+   StageXSPH, XSPHOn},
+  {"ConvUpdate", "q = q(t) + tau f (midpoint predictor-corrector), Jaumann rate Eqs. 27-29, body force",
+   &MCSPH_ConvUpdate, kCore,
+   /* reads */ {x, v, rho, body}, /* writes */ {x, v, rho}, /* ghost reads */ {},
+   /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
+   StageConvUpdate},
+  {"Plasticity", "Eqs. 33-35: von Mises limit S -> f S",
+   &MCSPH_Plasticity, (int)Effect::Plasticity,
+   /* reads */ {S, body}, /* writes */ {S}, /* ghost reads */ {},
+   /* consumes */ {}, /* produces */ {}, /* own scratch */ nullptr,
+   StagePlasticity},
 };
+// clang-format on
 
 PetscErrorCode ConventionalStageList(Sim sim, std::vector<Stage> &stages)
 {
   PetscFunctionBeginUser;
-  PetscCheck(!sim->pipeline.on[(int)Effect::Hold], sim->comm, PETSC_ERR_SUP, "-mcsph_scheme conventional does not support held bodies (the Hold effect) yet; release them with -mcsph_<body>_hold 0 or use -mcsph_scheme mcsph");
+  PetscCheck(!sim->pipeline.on[(int)Effect::Hold], sim->comm, PETSC_ERR_SUP,
+             "-mcsph_scheme conventional does not support held bodies (the Hold effect) yet; release them with "
+             "-mcsph_<body>_hold 0 or use -mcsph_scheme mcsph");
   stages.clear();
   for (const Stage &s : ConvStages) {
     if (s.effect >= 0 && !sim->pipeline.on[s.effect]) continue;
@@ -60,8 +101,11 @@ PetscErrorCode ConventionalStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *o
 
   PetscFunctionBeginUser;
   PetscCallMPI(MPI_Comm_size(sim->comm, &size));
-  PetscCheck(size == 1, sim->comm, PETSC_ERR_SUP, "-mcsph_scheme conventional runs on one rank: its stages do not read the particle halo yet (got %d ranks)", (int)size);
-  PetscCall(ParticlesUpdateNeighbours(sim->particles)); // migration and rebuild when the list is stale: indices may change here
+  PetscCheck(size == 1, sim->comm, PETSC_ERR_SUP,
+             "-mcsph_scheme conventional runs on one rank: its stages do not read the particle halo yet (got %d ranks)",
+             (int)size);
+  PetscCall(
+    ParticlesUpdateNeighbours(sim->particles)); // migration and rebuild when the list is stale: indices may change here
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   s.acc.resize(n);
   s.dedt.resize(n);
@@ -114,7 +158,7 @@ PetscErrorCode ConventionalStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *o
     PetscCall(h.Get(sim->particles->swarm, field::h));
     for (PetscInt i = 0; i < n; i++) {
       const PetscReal divv = s.L[i].xx + s.L[i].yy;
-      st.rate[i]            = std::max(std::sqrt(Norm2(s.acc[i])) / h[i], divv * divv);
+      st.rate[i]           = std::max(std::sqrt(Norm2(s.acc[i])) / h[i], divv * divv);
     }
   }
   sim->counters.pair_evaluations += (PetscLogDouble)(sim->particles->geom_n.active + sim->particles->geom_star.active);
@@ -134,8 +178,8 @@ PetscErrorCode SchemeCreate_Conventional(SchemeOps *ops)
   ops->passes      = 2;
   ops->passes_view = "predictor dt/2, corrector dt";
   ops->viscous_step_limit = true; // its artificial viscosity is always on (Monaghan 1992: the signal speed)
-  ops->stages      = ConventionalStageList;
-  ops->step        = ConventionalStep;
+  ops->stages             = ConventionalStageList;
+  ops->step               = ConventionalStep;
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

@@ -118,13 +118,16 @@ PetscErrorCode StageArtificialViscosity(Sim sim, PetscReal)
   std::fill(phimax.begin(), phimax.begin() + n, 0.0);
   for (PetscInt i = 0; i < n; i++) {
     const Material &mat = sim->bodies[body[i]].material;
-    cs[i]               = std::sqrt(std::max(eos::SoundSpeed2(mat.eos, rho[i], e.Value(i)), 0.01 * eos::ReferenceSoundSpeed2(mat.eos)));
+    cs[i]               = std::sqrt(
+                    std::max(eos::SoundSpeed2(mat.eos, rho[i], e.Value(i)), 0.01 * eos::ReferenceSoundSpeed2(mat.eos)));
   }
   for (size_t k = 0; k < g.i.size(); k++) {
     const PetscInt  i = g.i[k], j = g.j[k];
-    const PetscReal phi = pair::ViscosityPhi(v[i] - v[j], sim->particles->domain.Separation(x[i], x[j]), 0.5 * (h[i] + h[j]), sc.av_eta);
+    const PetscReal phi = pair::ViscosityPhi(v[i] - v[j], sim->particles->domain.Separation(x[i], x[j]),
+                                             0.5 * (h[i] + h[j]), sc.av_eta);
     if (phi == 0.0) continue;
-    const PetscReal Pi = pair::ArtificialViscosity(phi, 0.5 * (cs[i] + cs[j]), 0.5 * (rho[i] + rho[j]), sc.av_alpha, sc.av_beta);
+    const PetscReal Pi = pair::ArtificialViscosity(phi, 0.5 * (cs[i] + cs[j]), 0.5 * (rho[i] + rho[j]), sc.av_alpha,
+                                                   sc.av_beta);
     phimax[i]          = std::max(phimax[i], -phi);
     phimax[j]          = std::max(phimax[j], -phi);
     const Vec2      b  = -Pi * g.gradW[k]; // the -Pi_ij I of Eqs. 15-16
@@ -169,11 +172,12 @@ PetscErrorCode StageArtificialStress(Sim sim, PetscReal)
     const PetscReal hij = 0.5 * (h[i] + h[j]);
     const PetscReal r   = std::sqrt(Norm2(sim->particles->domain.Separation(x[i], x[j])));
     // dp: the initial spacing of the pair, h_ij / hdx.
-    const PetscReal f   = pair::ArtificialStressWeight(KernelW(sc.kernel, r, hij), KernelW(sc.kernel, hij / sc.hdx, hij), sc.art_stress_n);
-    const Vec2      b   = f * pair::StressBracket(R[i], R[j], g.gradW[k]);
-    const PetscReal w   = pair::EnergyTerm(v[i], v[j], b);
-    acc[i]              = acc[i] + m[j] * b;
-    acc[j]              = acc[j] - m[i] * b;
+    const PetscReal f = pair::ArtificialStressWeight(KernelW(sc.kernel, r, hij), KernelW(sc.kernel, hij / sc.hdx, hij),
+                                                     sc.art_stress_n);
+    const Vec2      b = f * pair::StressBracket(R[i], R[j], g.gradW[k]);
+    const PetscReal w = pair::EnergyTerm(v[i], v[j], b);
+    acc[i]            = acc[i] + m[j] * b;
+    acc[j]            = acc[j] - m[i] * b;
     dedt[i] += m[j] * w;
     dedt[j] += m[i] * w;
   }
@@ -218,7 +222,7 @@ PetscErrorCode StageConvUpdate(Sim sim, PetscReal tau)
   Field<PetscInt>  body;
   const auto      &s    = sim->scratch.conv;
   const bool       xsph = sim->scheme.xsph_eps > 0.0;
-  const Vec2       g    = sim->pipeline.on[(int)Effect::BodyForce] ? sim->scheme.g : Vec2{0.0, 0.0}; // Eq. 22's body force
+  const Vec2       g = sim->pipeline.on[(int)Effect::BodyForce] ? sim->scheme.g : Vec2{0.0, 0.0}; // Eq. 22's body force
 
   PetscFunctionBeginUser;
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
@@ -237,7 +241,7 @@ PetscErrorCode StageConvUpdate(Sim sim, PetscReal tau)
     if (S.Present() && mat.HasStrength()) {
       // Jaumann rate (Eqs. 27-29) at the state where the velocity gradient was taken; a fluid body keeps S = 0.
       const Stress r = strength::JaumannRate(S[i], s.L[i], mat.mu, sim->scheme.keep_szz);
-      S[i]           = {s.S_n[i].xx + tau * r.xx, s.S_n[i].xy + tau * r.xy, s.S_n[i].yy + tau * r.yy, s.S_n[i].zz + tau * r.zz};
+      S[i] = {s.S_n[i].xx + tau * r.xx, s.S_n[i].xy + tau * r.xy, s.S_n[i].yy + tau * r.yy, s.S_n[i].zz + tau * r.zz};
     }
   }
   PetscFunctionReturn(0);

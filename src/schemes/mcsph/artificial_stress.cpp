@@ -24,9 +24,9 @@ PetscErrorCode StageRemedyArtificialStress(Sim sim, PetscReal dt)
   PetscInt                n;
   Field<Vec2>             vs;
   Field<PetscReal>        e;
-  const Ghosted          &gh        = sim->particles->ghost; // x, m, h, rho, p, v*, S of owned and ghost particles (halo.hpp)
-  std::vector<Vec2>      &acc       = sim->scratch.art_stress.acc;
-  std::vector<Stress>    &R         = sim->scratch.art_stress.R;
+  const Ghosted          &gh  = sim->particles->ghost; // x, m, h, rho, p, v*, S of owned and ghost particles (halo.hpp)
+  std::vector<Vec2>      &acc = sim->scratch.art_stress.acc;
+  std::vector<Stress>    &R   = sim->scratch.art_stress.R;
   std::vector<PetscReal> &dedt      = sim->scratch.art_stress.dedt;
   const PairGeometry     &g         = sim->particles->geom_n;
   const Scheme           &sc        = sim->scheme;
@@ -42,18 +42,24 @@ PetscErrorCode StageRemedyArtificialStress(Sim sim, PetscReal dt)
   sim->scratch.art_stress.dedt.resize(nx);
   PetscCall(vs.Get(sim->particles->swarm, field::v_star));
   PetscCall(e.Get(sim->particles->swarm, field::e));
-  for (PetscInt i = 0; i < nx; i++) R[i] = pair::ArtificialStressTensor(hasS ? gh.S[i] : Stress{0.0, 0.0, 0.0, 0.0}, gh.p[i], gh.rho[i], sc.art_stress_eps);
+  for (PetscInt i = 0; i < nx; i++)
+    R[i] = pair::ArtificialStressTensor(hasS ? gh.S[i] : Stress{0.0, 0.0, 0.0, 0.0}, gh.p[i], gh.rho[i],
+                                        sc.art_stress_eps);
   std::fill(acc.begin(), acc.begin() + nx, Vec2{0.0, 0.0});
   std::fill(dedt.begin(), dedt.begin() + nx, 0.0);
   for (size_t k = 0; k < g.i.size(); k++) {
     const PetscInt i = g.i[k], j = g.j[k];
     const Stress  &Ri = R[i], &Rj = R[j];
     if (Ri.xx == 0.0 && Ri.xy == 0.0 && Ri.yy == 0.0 && Rj.xx == 0.0 && Rj.xy == 0.0 && Rj.yy == 0.0) continue;
-    const PetscReal hij = 0.5 * (gh.h[i] + gh.h[j]), r = std::sqrt(Norm2(sim->particles->domain.Separation(gh.x[i], gh.x[j])));
-    const PetscReal f = pair::ArtificialStressWeight(KernelW(sc.kernel, r, hij), KernelW(sc.kernel, hij / sc.hdx, hij), sc.art_stress_n);
-    const Vec2      b = f * (corrected ? pair::StressDot(Ri, g.gradW[k]) + pair::StressDot(Rj, g.gradWj[k]) : pair::StressBracket(Ri, Rj, g.gradW[k]));
-    acc[i]            = acc[i] + gh.m[j] * b;
-    acc[j]            = acc[j] - gh.m[i] * b;
+    const PetscReal hij = 0.5 * (gh.h[i] + gh.h[j]),
+                    r   = std::sqrt(Norm2(sim->particles->domain.Separation(gh.x[i], gh.x[j])));
+    const PetscReal f = pair::ArtificialStressWeight(KernelW(sc.kernel, r, hij), KernelW(sc.kernel, hij / sc.hdx, hij),
+                                                     sc.art_stress_n);
+    const Vec2      b = f *
+      (corrected ? pair::StressDot(Ri, g.gradW[k]) + pair::StressDot(Rj, g.gradWj[k])
+                 : pair::StressBracket(Ri, Rj, g.gradW[k]));
+    acc[i] = acc[i] + gh.m[j] * b;
+    acc[j] = acc[j] - gh.m[i] * b;
     if (defer) {
       RemedyBracketAdd(sim, k, b);
       continue;

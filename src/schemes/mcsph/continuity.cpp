@@ -6,7 +6,8 @@
 #include "mcsph/stages/pair_terms.hpp"
 
 namespace mcsph {
-void PairDivergence(const PairGeometry &pairs, const PairGeometry &g, const std::vector<PetscReal> &V, const std::vector<Vec2> &v, PetscInt nx, std::vector<PetscReal> &divv)
+void PairDivergence(const PairGeometry &pairs, const PairGeometry &g, const std::vector<PetscReal> &V,
+                    const std::vector<Vec2> &v, PetscInt nx, std::vector<PetscReal> &divv)
 {
   std::fill(divv.begin(), divv.begin() + nx, 0.0);
   for (size_t k = 0; k < pairs.i.size(); k++) {
@@ -21,8 +22,8 @@ PetscErrorCode StageContinuity(Sim sim, PetscReal dt)
 {
   PetscInt                n;
   Field<PetscReal>        rho;
-  const Ghosted          &gh    = sim->particles->ghost; // v**, m and rho(t - dt) of owned and ghost particles (halo.hpp)
-  const auto             &vs    = gh.v_star;
+  const Ghosted          &gh = sim->particles->ghost; // v**, m and rho(t - dt) of owned and ghost particles (halo.hpp)
+  const auto             &vs = gh.v_star;
   std::vector<PetscReal> &divv  = sim->scratch.step.divv;
   const PairGeometry     &g     = sim->scheme.predicted_geometry ? sim->particles->geom_star : sim->particles->geom_n;
   const PairGeometry     &pairs = sim->particles->geom_n; // the interacting pairs (both geometries share them)

@@ -13,12 +13,13 @@
 namespace mcsph {
 PetscErrorCode StageDensity(Sim sim, PetscReal dt)
 {
-  PetscInt               n;
-  Field<PetscReal>       rho;
-  const Ghosted         &gh    = sim->particles->ghost; // m, rho*, v(t), v(t - dt) of owned and ghost particles (halo.hpp)
-  const PairGeometry    &g     = sim->scheme.predicted_geometry ? sim->particles->geom_star : sim->particles->geom_n;
-  const PairGeometry    &pairs = sim->particles->geom_n; // the interacting pairs (both geometries share them)
-  std::vector<PetscReal> &divv = sim->scratch.density.divv; // div of the motion (the step limit keeps div v** of Eq. 24)
+  PetscInt            n;
+  Field<PetscReal>    rho;
+  const Ghosted      &gh    = sim->particles->ghost; // m, rho*, v(t), v(t - dt) of owned and ghost particles (halo.hpp)
+  const PairGeometry &g     = sim->scheme.predicted_geometry ? sim->particles->geom_star : sim->particles->geom_n;
+  const PairGeometry &pairs = sim->particles->geom_n; // the interacting pairs (both geometries share them)
+  std::vector<PetscReal> &divv = sim->scratch.density
+                                   .divv; // div of the motion (the step limit keeps div v** of Eq. 24)
 
   PetscFunctionBeginUser;
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));

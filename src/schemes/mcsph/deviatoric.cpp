@@ -29,7 +29,8 @@ PetscErrorCode StageDeviatoric(Sim sim, PetscReal dt)
   for (PetscInt i = 0; i < nx; i++) A[i] = pair::ScaledStress(S[i], rho[i]);
   for (size_t k = 0; k < pairs.i.size(); k++) {
     const PetscInt i = pairs.i[k], j = pairs.j[k];
-    const Vec2     b = corrected ? pair::StressDot(A[i], g.gradW[k]) + pair::StressDot(A[j], g.gradWj[k]) : pair::StressBracket(A[i], A[j], g.gradW[k]);
+    const Vec2     b = corrected ? pair::StressDot(A[i], g.gradW[k]) + pair::StressDot(A[j], g.gradWj[k])
+                                 : pair::StressBracket(A[i], A[j], g.gradW[k]);
     acc[i]           = acc[i] + m[j] * b;
     acc[j]           = acc[j] - m[i] * b;
   }

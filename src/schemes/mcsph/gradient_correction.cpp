@@ -13,10 +13,11 @@
 namespace mcsph {
 PetscErrorCode PairGeometryCorrect(Sim sim, const Vec2 *x, PairGeometry &g)
 {
-  const Ghosted      &gh      = sim->particles->ghost;  // m and rho at the start of the step of owned and ghost particles (halo.hpp)
-  const PairGeometry &pairs   = sim->particles->geom_n; // the interacting pairs (both geometries share them)
-  std::vector<Grad2> &Binv    = sim->scratch.step.Binv;
-  const PetscReal     det_min = 0.1; // InverseOrIdentity: B keeps at least about a third of the bulk's in each direction
+  const Ghosted &gh = sim->particles
+                        ->ghost; // m and rho at the start of the step of owned and ghost particles (halo.hpp)
+  const PairGeometry &pairs = sim->particles->geom_n; // the interacting pairs (both geometries share them)
+  std::vector<Grad2> &Binv  = sim->scratch.step.Binv;
+  const PetscReal det_min   = 0.1; // InverseOrIdentity: B keeps at least about a third of the bulk's in each direction
 
   PetscFunctionBeginUser;
   PetscCall(PetscLogEventBegin(MCSPH_GradientCorrection, 0, 0, 0, 0));

@@ -1,6 +1,6 @@
 // Deviatoric stress update, paper Eqs. 27-29: S(t) = S + dt [2 mu (eps' - tr eps'/3) + S Omega^T + Omega S] from the
-// velocity gradient (Eqs. 7-8) of v** (default: the velocity of the continuity step, -mcsph_jaumann_velocity star) or of
-// v(t) (the paper's order, -mcsph_jaumann_velocity new); plane strain: S_zz evolves with eps_zz = 0.
+// velocity gradient (Eqs. 7-8) of v** (default: the velocity of the continuity step, -mcsph_jaumann_velocity star)
+// or of v(t) (the paper's order, -mcsph_jaumann_velocity new); plane strain: S_zz evolves with eps_zz = 0.
 #include "mcsph/stages.hpp"
 #include "mcsph/swarm.hpp"
 #include "mcsph/log.hpp"

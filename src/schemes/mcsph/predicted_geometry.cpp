@@ -21,9 +21,11 @@ PetscErrorCode StagePredictedGeometry(Sim sim, PetscReal dt)
   for (PetscInt i = 0; i < n; i++) xs[i] = gh.x_star[i];
   // r* is one step's motion from r(t - dt): the pairs interacting there are those of r(t - dt) up to pairs entering
   // the support within the step, whose kernel gradient is negligible (PairGeometryUpdate).
-  PetscCall(PairGeometryUpdate(sim->particles->domain, sim->particles->geom_n, gh.x_star.data(), gh.h.data(), sim->particles->geom_star));
+  PetscCall(PairGeometryUpdate(sim->particles->domain, sim->particles->geom_n, gh.x_star.data(), gh.h.data(),
+                               sim->particles->geom_star));
   PetscCall(xs.Restore());
-  if (sim->scheme.gradient_correction == GradientCorrection::Linear) PetscCall(PairGeometryCorrect(sim, gh.x_star.data(), sim->particles->geom_star));
+  if (sim->scheme.gradient_correction == GradientCorrection::Linear)
+    PetscCall(PairGeometryCorrect(sim, gh.x_star.data(), sim->particles->geom_star));
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

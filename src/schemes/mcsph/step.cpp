@@ -43,9 +43,11 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
   if (sim->pipeline.has_S) PetscCall(PipelineBeginStep(sim, {Ghost::x, Ghost::v_prev, Ghost::rho, Ghost::S}));
   else PetscCall(PipelineBeginStep(sim, {Ghost::x, Ghost::v_prev, Ghost::rho}));
   PetscCall(PetscLogEventBegin(MCSPH_Geometry, 0, 0, 0, 0));
-  PetscCall(PairGeometryCompute(sim->particles->domain, sim->particles->pairs, g.x.data(), g.h.data(), sim->particles->geom_n));
+  PetscCall(
+    PairGeometryCompute(sim->particles->domain, sim->particles->pairs, g.x.data(), g.h.data(), sim->particles->geom_n));
   PetscCall(PetscLogEventEnd(MCSPH_Geometry, 0, 0, 0, 0));
-  if (sim->scheme.gradient_correction == GradientCorrection::Linear) PetscCall(PairGeometryCorrect(sim, g.x.data(), sim->particles->geom_n));
+  if (sim->scheme.gradient_correction == GradientCorrection::Linear)
+    PetscCall(PairGeometryCorrect(sim, g.x.data(), sim->particles->geom_n));
   PetscCall(PipelineApply(sim, dt));
   {
     // Rates of the step just taken for the next step's size: |a| / h and (div v)^2, both 1/time^2.
@@ -55,7 +57,8 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
     PetscCall(v.Get(sim->particles->swarm, field::v));
     PetscCall(vp.Get(sim->particles->swarm, field::v_prev));
     PetscCall(h.Get(sim->particles->swarm, field::h));
-    for (PetscInt i = 0; i < n; i++) st.rate[i] = std::max(std::sqrt(Norm2(v[i] - vp[i])) / (dt * h[i]), st.divv[i] * st.divv[i]);
+    for (PetscInt i = 0; i < n; i++)
+      st.rate[i] = std::max(std::sqrt(Norm2(v[i] - vp[i])) / (dt * h[i]), st.divv[i] * st.divv[i]);
     if ((PetscInt)st.av_signal.size() == n) { // the MCSPH artificial viscosity ran: h / (c + its signal speed + |v|)
       Field<PetscReal> rho, e;
       Field<PetscInt>  body;
@@ -63,8 +66,10 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
       PetscCall(e.GetOptional(sim->particles->swarm, field::e, sim->pipeline.has_e));
       PetscCall(body.Get(sim->particles->swarm, field::body));
       for (PetscInt i = 0; i < n; i++) {
-        const PetscReal w = (SimWaveSpeed(sim, sim->bodies[body[i]].material, rho[i], e.Value(i)) + st.av_signal[i] + std::sqrt(Norm2(v[i]))) / h[i];
-        st.rate[i]         = std::max(st.rate[i], w * w);
+        const PetscReal w = (SimWaveSpeed(sim, sim->bodies[body[i]].material, rho[i], e.Value(i)) + st.av_signal[i] +
+                             std::sqrt(Norm2(v[i]))) /
+          h[i];
+        st.rate[i] = std::max(st.rate[i], w * w);
       }
       st.av_signal.clear();
     }
@@ -72,7 +77,8 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
   {
     // Pair evaluations as one rank counts them: a pair with a ghost end is held by both ranks, half each.
     PetscInt cross = 0;
-    for (size_t k = 0; k < sim->particles->geom_n.j.size(); k++) cross += sim->particles->geom_n.j[k] >= n || sim->particles->geom_n.i[k] >= n;
+    for (size_t k = 0; k < sim->particles->geom_n.j.size(); k++)
+      cross += sim->particles->geom_n.j[k] >= n || sim->particles->geom_n.i[k] >= n;
     const PetscLogDouble per_pass = (PetscLogDouble)sim->particles->geom_n.active - 0.5 * (PetscLogDouble)cross;
     sim->counters.pair_evaluations += per_pass * (sim->scheme.predicted_geometry ? 2.0 : 1.0);
   }
