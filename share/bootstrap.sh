@@ -23,7 +23,8 @@ install_missing() {
 }
 
 build_mcsph() {
-  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release > "$build.configure.log" 2>&1 || { cat "$build.configure.log"; exit 1; }
+  mkdir -p "$build"
+  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
   cmake --build "$build" -j "$(nproc)"
 }
 
@@ -34,7 +35,8 @@ build_mcsph() {
 # by -malloc_dump instead. UBSan halts on the first report, so any report fails the test.
 sanitize_suite() {
   local sb="$build-sanitize"
-  cmake -S "$here" -B "$sb" -DCMAKE_BUILD_TYPE=Release -DMCSPH_SANITIZE=ON > "$sb.configure.log" 2>&1 || { cat "$sb.configure.log"; exit 1; }
+  mkdir -p "$sb"
+  cmake -S "$here" -B "$sb" -DCMAKE_BUILD_TYPE=Release -DMCSPH_SANITIZE=ON > "$sb/configure.log" 2>&1 || { cat "$sb/configure.log"; exit 1; }
   cmake --build "$sb" -j "$(nproc)" --target mcsph_sanitize_targets
   (cd "$sb" && ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ctest --output-on-failure -j "$(nproc)" -L sanitize)
 }
