@@ -12,6 +12,8 @@ static const char
 
 using namespace mcsph;
 
+static const int kExitInterrupted = 4;
+
 // Options nobody read are an error under -mcsph_strict (optimised PETSc ignores misspelled options silently).
 static PetscErrorCode CheckUnusedOptions(Sim sim)
 {
@@ -69,7 +71,7 @@ int main(int argc, char **argv)
   PetscCall(ParticlesGetSize(sim->particles, &N));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD,
                         "mcsph: case %s, %" PetscInt_FMT " particles, end time %g us after first contact\n",
-                        sim->case_name.c_str(), N, (double)(sim->t_end * 1e6)));
+                        sim->case_name.c_str(), N, (double)(sim->t_stop * 1e6)));
   PetscCall(PetscTime(&t0));
   c0 = CPUSeconds();
   PetscCall(TSSolve(ts, NULL));
@@ -89,6 +91,9 @@ int main(int argc, char **argv)
   // monitor and output time is taken out of it in MetricsFinish. A restarted run adds the solve time of the runs it
   // continues (the checkpoint's wall_before); its CPU time and set-up are this run's.
   PetscCall(CheckpointFinish(sim, ts, &interrupted));
+  // Exit status: 0 the run reached its end, 3 it diverged, 4 a signal stopped it after its checkpoint was written
+  // (a job script can tell it from a finished run and resubmit); PETSc errors exit with their code (55 and up).
+  if (interrupted) status = kExitInterrupted;
   if (!interrupted)
     PetscCall(MetricsFinish(sim, ts, (PetscReal)(t0 - ts0), (PetscReal)(t1 - t0 + sim->checkpoint->wall_before),
                             (PetscReal)(c1 - c0)));

@@ -63,6 +63,8 @@ void           StabilityAccumulate(StabilitySample &worst, const StabilitySample
 }
 
 PetscErrorCode MonitorsSetFromOptions(Sim sim, TS ts);
+// -mcsph_monitor_progress: a line on rank 0 every few seconds of wall time (src/monitors/progress.cpp).
+PetscErrorCode ProgressMonitorSetFromOptions(Sim sim, TS ts);
 // setup: seconds from start-up to the solve; solve, solve_cpu: wall and CPU seconds in TSSolve, of which the monitors
 // and output (timed in the monitor) are reported apart, so that wall_s and cpu_s are the time stepping alone.
 PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal setup, PetscReal solve, PetscReal solve_cpu);

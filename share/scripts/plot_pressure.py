@@ -38,8 +38,10 @@ frame nearest the given time (us after first contact, may be negative),
 --all and no --vmin/--vmax one colour range is used for all frames.
 
 colour range: --vmin/--vmax are in plotting units: GPa for p and sigma_xx,
-kg/m^3 for rho, m/s for vx.  Default range: 0.1 and 99.9 percentiles of the
-data (arrows on the colour bar show values outside).
+kg/m^3 for rho, m/s for vx.  Default range: the 2nd and 98th percentiles of
+the data, so that the bulk sets the colours and a few extreme particles (the
+jet, the contact spike) do not flatten them; arrows on the colour bar show
+values outside.
 
 output: PREFIX_pressure_t{time:.2f}us.png for --field p, otherwise
 PREFIX_{field}_t{time:.2f}us.png; PREFIX defaults to the input file name
@@ -123,7 +125,7 @@ def robust_range(values):
     v = v[np.isfinite(v)]
     if v.size == 0:
         return 0.0, 1.0
-    lo, hi = np.percentile(v, [0.1, 99.9])
+    lo, hi = np.percentile(v, [2.0, 98.0])
     if hi <= lo:
         lo, hi = v.min(), v.max()
     if hi <= lo:          # constant field (e.g. before contact)

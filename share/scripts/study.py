@@ -254,7 +254,8 @@ def run_one(exe, options, rundir, tag, resume, niceness):
         for p in (metrics + ".tmp", logview + ".tmp"):
             if os.path.exists(p):
                 os.remove(p)
-        return ("diverged" if rc == 3 else f"failed (exit {rc})"), {}, {}, elapsed
+        status = {3: "diverged", 4: "interrupted"}.get(rc, f"failed (exit {rc})")  # mcsph's exit codes (src/main.cpp)
+        return status, {}, {}, elapsed
     os.replace(logview + ".tmp", logview)
     os.replace(metrics + ".tmp", metrics)
     return "done", read_metrics(metrics), read_log_view(logview), elapsed

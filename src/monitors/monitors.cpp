@@ -170,6 +170,7 @@ PetscErrorCode MonitorsSetFromOptions(Sim sim, TS ts)
     PetscCall(SwarmWriterCreate(sim, file, view_interval, restart_step, &mon->writer));
   }
   PetscCall(TSMonitorSet(ts, MonitorDriver, sim, NULL));
+  PetscCall(ProgressMonitorSetFromOptions(sim, ts));
   PetscFunctionReturn(0);
 }
 

@@ -7,7 +7,8 @@ identical: N steps in one go and k steps + restart + N - k steps give bit-identi
   across 1 us (P1 is interpolated across it) and the Sod scene (a fluid: no S field). Guards every piece of state the step and the monitors carry (a pair
   list rebuilt from the current positions instead of the stored build positions changes v, e, p and S here). Also:
   the wall-clock checkpoint interval.
-signal: SIGTERM while the run steps writes a checkpoint at the end of the step, the run exits 0 with
+signal: SIGTERM while the run steps writes a checkpoint at the end of the step, the run exits 4 (interrupted, the
+  checkpoint whole: a job script can tell it from a finished run) with
   CONVERGED_USER and prints the command that resumes it; that command completes the run with the same frames,
   tables and metrics as an uninterrupted run. SIGINT does the same.
 killed: SIGKILL mid-run (no chance to clean up) leaves no output under its final name that looks complete (no
@@ -150,7 +151,7 @@ def same_outputs(tag):
 def interrupted():
     reference()
     rc, out = start_and_stop(["-mcsph_checkpoint", "ck.h5"], signal.SIGTERM, 20)
-    check("SIGTERM: the run exits 0 with TS converged reason CONVERGED_USER", rc == 0 and "TS converged (CONVERGED_USER)" in out)
+    check("SIGTERM: the run exits 4 (interrupted) with TS converged reason CONVERGED_USER", rc == 4 and "TS converged (CONVERGED_USER)" in out)
     check("SIGTERM: the message names the signal and the checkpoint", "interrupted by SIGTERM" in out and "wrote the checkpoint ck.h5" in out)
     check("SIGTERM: no metrics file for the interrupted run", not os.path.exists("m.txt") and not os.path.exists("m.txt.tmp"))
     check("SIGTERM: the frame file says it is incomplete", "complete" not in h5py.File("run.h5", "r").attrs)
@@ -162,7 +163,7 @@ def interrupted():
         check("SIGTERM: the resume command completes the run", r.returncode == 0 and "TS converged (CONVERGED_TIME)" in r.stdout)
         same_outputs("SIGTERM + resume")
     rc, out = start_and_stop(["-mcsph_checkpoint", "ck_int.h5"], signal.SIGINT, 10)
-    check("SIGINT: the run exits 0, says so and gives the resume command", rc == 0 and "interrupted by SIGINT" in out and "-mcsph_restart ck_int.h5" in out)
+    check("SIGINT: the run exits 4, says so and gives the resume command", rc == 4 and "interrupted by SIGINT" in out and "-mcsph_restart ck_int.h5" in out)
     with h5py.File("ck_int.h5", "r") as f:
         check("SIGINT: its checkpoint is complete", int(f.attrs["complete"]) == 1 and int(f.attrs["step"]) >= 10)
 
