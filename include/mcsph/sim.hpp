@@ -47,6 +47,9 @@ enum class EnergyVelocity {
   Centred = 1
 };
 
+// Memory a particle takes beyond the fixed cost (swarm fields, ghosts, pair lists, scratch), for the set-up's limit.
+constexpr PetscReal kBytesPerParticle = 2100.0;
+
 struct Body {
   std::string name; // option prefix: -mcsph_<name>_...
   Material    material;
@@ -180,6 +183,7 @@ struct _p_Sim {
     PetscInt  interval         = 10;  // -mcsph_stability_interval (also the stability monitor's)
     PetscReal max_energy_error = 0.5; // -mcsph_stability_max_energy_error
   } check;
+  PetscReal memory_limit       = 0.0; // bytes a scene may need (-mcsph_memory_limit GB; the machine's by default)
   PetscBool strict             = PETSC_FALSE;
   PetscBool view_pipeline_only = PETSC_FALSE; // -mcsph_view_pipeline: set up, print, stop
   char      diverged_msg[1024] = {0};         // why the run diverged (the step's checks write it)

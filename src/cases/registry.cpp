@@ -102,6 +102,30 @@ PetscErrorCode CaseCreate(Sim sim, const char name[], Scene *scene)
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode CaseReserve(Sim sim, Scene *sc, PetscReal bound, const char what[])
+{
+  PetscMPIInt size;
+
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_size(sim->comm, &size));
+  sc->particle_bound += bound;
+  const PetscReal n     = sc->particle_bound;
+  // Measured: about 2.1 KB a particle for the swarm, halo, pair lists and scratch, plus 128 MB a rank (README
+  // "Speed"); every rank also holds the scene's positions and spacings while it sets up (about 48 bytes a particle).
+  const PetscReal bytes = n * (kBytesPerParticle + 48.0 * size) + 128.0e6 * size;
+  PetscCheck(n <= (PetscReal)PETSC_MAX_INT, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "The scene needs up to %.3g particles with %s, more than PETSc's %d-bit index holds (%.3g); coarsen its "
+             "spacing (-mcsph_dx or -mcsph_<body>_dx) or shrink it",
+             (double)n, what, (int)(8 * sizeof(PetscInt)), (double)PETSC_MAX_INT);
+  PetscCheck(bytes <= sim->memory_limit, sim->comm, PETSC_ERR_MEM,
+             "The scene needs up to %.3g particles with %s, about %.3g GB on %d rank(s) (%.1f KB a particle), more "
+             "than the %.3g GB allowed; coarsen its spacing or shrink it, or raise the limit with -mcsph_memory_limit "
+             "GB",
+             (double)n, what, (double)(bytes * 1e-9), (int)size, (double)(kBytesPerParticle * 1e-3),
+             (double)(sim->memory_limit * 1e-9));
+  PetscFunctionReturn(0);
+}
+
 void FillRectangle(BodyParticles &bp, PetscReal x0, PetscReal x1, PetscReal y0, PetscReal y1, PetscReal dx)
 {
   const PetscInt nx = (PetscInt)std::llround((x1 - x0) / dx), ny = (PetscInt)std::llround((y1 - y0) / dx);

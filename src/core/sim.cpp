@@ -1,6 +1,7 @@
 // Sim lifecycle: create, options (scheme, case, materials), set-up (cell DM over the scene, swarm, particles).
 #include <algorithm>
 #include <cmath>
+#include <unistd.h>
 #include "mcsph/case.hpp"
 #include "mcsph/checkpoint.hpp"
 #include "mcsph/log.hpp"
@@ -144,6 +145,17 @@ PetscErrorCode SimSetFromOptions(Sim sim)
     PetscOptionsReal("-mcsph_stability_max_energy_error",
                      "End the run (diverged) when |energy error| exceeds this at a stability evaluation (0: never)",
                      "SimSetFromOptions", sim->check.max_energy_error, &sim->check.max_energy_error, NULL));
+  {
+    const double machine = (double)sysconf(_SC_PHYS_PAGES) * (double)sysconf(_SC_PAGE_SIZE);
+    PetscReal    gb      = machine * 1e-9;
+    PetscCall(PetscOptionsReal("-mcsph_memory_limit",
+                               "Memory in GB a scene may need (estimated before anything is allocated); default: the "
+                               "machine's",
+                               "SimSetFromOptions", gb, &gb, NULL));
+    PetscCheck(gb > 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_memory_limit must be positive (GB), got %g",
+               (double)gb);
+    sim->memory_limit = gb * 1e9;
+  }
   PetscCall(PetscOptionsBool("-mcsph_strict", "Error on any option nobody used (tests pass it)", "SimSetFromOptions",
                              sim->strict, &sim->strict, NULL));
   PetscOptionsEnd();

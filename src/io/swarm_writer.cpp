@@ -233,9 +233,10 @@ PetscErrorCode SwarmWriterWrite(Sim sim, SwarmWriter *w, PetscInt step, PetscRea
     PetscCall(S.GetOptional(sim->particles->swarm, field::S, sim->pipeline.has_S));
     PetscCall(body.Get(sim->particles->swarm, field::body));
     PetscCall(pid.Get(sim->particles->swarm, field::pid));
-    PetscCall(WriteArray(sim, w->viewer, "x", n, 2, &x.data[0].x));
-    PetscCall(WriteArray(sim, w->viewer, "v", n, 2, &v.data[0].x));
-    PetscCall(WriteArray(sim, w->viewer, "v_prev", n, 2, &vp.data[0].x)); // v(t - dt) of the trapezoidal Eq. 25.3
+    PetscCall(WriteArray(sim, w->viewer, "x", n, 2, reinterpret_cast<const PetscReal *>(x.data)));
+    PetscCall(WriteArray(sim, w->viewer, "v", n, 2, reinterpret_cast<const PetscReal *>(v.data)));
+    PetscCall(WriteArray(sim, w->viewer, "v_prev", n, 2,
+                         reinterpret_cast<const PetscReal *>(vp.data))); // v(t - dt) of the trapezoidal Eq. 25.3
     PetscCall(WriteArray(sim, w->viewer, "rho", n, 1, rho.data));
     if (e.Present()) PetscCall(WriteArray(sim, w->viewer, "e", n, 1, e.data)); // fields the pipeline registered
     PetscCall(WriteArray(sim, w->viewer, "p", n, 1, p.data));

@@ -8,6 +8,7 @@
 #include "mcsph/swarm.hpp"
 
 namespace mcsph {
+static_assert(sizeof(Vec2) == 2 * sizeof(PetscReal) && sizeof(Stress) == 4 * sizeof(PetscReal), "packed as reals");
 PetscErrorCode HaloSetUp(_p_Particles *P, PetscReal reach)
 {
   Halo           &halo = P->halo;
@@ -245,10 +246,10 @@ PetscErrorCode HaloUpdateFields(_p_Particles *P, const HaloItem *items, size_t n
       e = it.ext_real->data();
     } else if (it.ext_vec2) {
       it.ext_vec2->resize(nx);
-      e = &(*it.ext_vec2)[0].x;
+      e = reinterpret_cast<PetscReal *>(it.ext_vec2->data()); // Vec2 is two contiguous reals
     } else {
       it.ext_stress->resize(nx);
-      e = &(*it.ext_stress)[0].xx;
+      e = reinterpret_cast<PetscReal *>(it.ext_stress->data()); // Stress is four
     }
     for (PetscInt i = 0; i < nx; i++)
       for (PetscInt c = 0; c < it.bs; c++) e[i * it.bs + c] = halo.buf[(size_t)i * w + off + c];

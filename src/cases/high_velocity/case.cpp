@@ -25,6 +25,8 @@ PetscErrorCode CaseCreate_HighVelocity(Sim sim, Scene *sc)
   PetscCall(ImpactCreateBodies(sim, imp, sc));
   // The disc's lattice is aligned so that its front row sits half a spacing behind the surface x = -gap.
   const Vec2 c{-gap - 0.5 * D, 0.0};
+  PetscCall(CaseReserve(sim, sc, LatticeBound(D, D, dx), "the projectile"));
+  PetscCall(CaseReserve(sim, sc, LatticeBound(T, H, dx), "the target"));
   FillDisc(sc->particles[0], c, 0.5 * D, dx, {-gap, 0.0});
   FillRectangle(sc->particles[1], 0.0, T, -0.5 * H, 0.5 * H, dx);
   sc->t_end = 8.0e-6;

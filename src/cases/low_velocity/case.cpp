@@ -39,6 +39,8 @@ PetscErrorCode CaseCreate_LowVelocity(Sim sim, Scene *sc)
 
   PetscCall(ImpactCreateBodies(sim, imp, sc));
 
+  PetscCall(CaseReserve(sim, sc, LatticeBound(Lp, Hp, dx), "the projectile"));
+  PetscCall(CaseReserve(sim, sc, LatticeBound(Lt, Ht, dx), "the target")); // the graded target holds fewer
   FillRectangle(sc->particles[0], -gap - Lp, -gap, -0.5 * Hp, 0.5 * Hp, dx);
   if (!graded) FillRectangle(sc->particles[1], 0.0, Lt, -0.5 * Ht, 0.5 * Ht, dx);
   else {

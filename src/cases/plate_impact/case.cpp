@@ -31,6 +31,8 @@ PetscErrorCode CaseCreate_PlateImpact(Sim sim, Scene *sc)
 
   PetscCall(ImpactCreateBodies(sim, imp, sc));
   const PetscReal W = ny * dx;
+  PetscCall(CaseReserve(sim, sc, LatticeBound(Lf, W, dx), "the flyer"));
+  PetscCall(CaseReserve(sim, sc, LatticeBound(Lt, W, dx), "the target"));
   FillRectangle(sc->particles[0], -gap - Lf, -gap, 0.0, W, dx);
   FillRectangle(sc->particles[1], 0.0, Lt, 0.0, W, dx);
   sc->periodic[1]  = PETSC_TRUE;

@@ -193,6 +193,13 @@ PetscErrorCode CaseCreate_Scene(Sim sim, Scene *sc)
       o[0] = lo[0];
       o[1] = lo[1];
     }
+    {
+      PetscReal lo[2], hi[2];
+      char      what[128];
+      regions[b].Bounds(lo, hi);
+      PetscCall(PetscSNPrintf(what, sizeof(what), "body %s", body.name.c_str()));
+      PetscCall(CaseReserve(sim, sc, LatticeBound(hi[0] - lo[0], hi[1] - lo[1], dx), what));
+    }
     RegionFill(regions[b], dx, {o[0], o[1]}, &bp.x);
     PetscCheck(!bp.x.empty(), sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
                "Scene body %s has no particles: its region is smaller than -mcsph_%s_dx", body.name.c_str(),
