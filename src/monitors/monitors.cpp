@@ -231,11 +231,20 @@ PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal setup, PetscReal solve, P
   PetscLogDouble pairs; // counted as on one rank (SimStep), summed over the ranks
   PetscCallMPI(MPI_Allreduce(&sim->counters.pair_evaluations, &pairs, 1, MPI_DOUBLE, MPI_SUM, sim->comm));
   ml.push_back({"pair_evaluations_per_s", wall > 0 ? pairs / wall : 0.0});
-  ml.push_back(
-    {"momentum_error_rel",
-     std::sqrt((tot.px - sim->P0x) * (tot.px - sim->P0x) + (tot.py - sim->P0y) * (tot.py - sim->P0y)) / sim->Pscale});
-  ml.push_back({"energy_error_rel",
-                sim->E0 != 0.0 ? (tot.total - sim->E0) / sim->E0 : NAN}); // NAN: no initial energy to compare with
+  // A metric that does not apply to the run says so, with why, instead of a number (its metrics-file line reads
+  // "name n/a", which the scripts skip).
+  std::vector<std::pair<std::string, std::string>> na;
+  std::string                                      held;
+  for (const Body &b : sim->bodies)
+    if (b.hold) held += (held.empty() ? "" : ", ") + b.name;
+  if (!held.empty())
+    na.push_back({"momentum_error_rel", "not conserved by design: what holds " + held + " pushes on the bodies"});
+  else
+    ml.push_back(
+      {"momentum_error_rel",
+       std::sqrt((tot.px - sim->P0x) * (tot.px - sim->P0x) + (tot.py - sim->P0y) * (tot.py - sim->P0y)) / sim->Pscale});
+  if (sim->E0 != 0.0) ml.push_back({"energy_error_rel", (tot.total - sim->E0) / sim->E0});
+  else na.push_back({"energy_error_rel", "no initial energy to compare with"});
   ml.push_back({"escaped_particles", (PetscReal)sim->particles->escaped});
   {
     // The extremes over the run, the final state included (README "Numerical stability").
@@ -251,9 +260,11 @@ PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal setup, PetscReal solve, P
   PetscCall(sim->metrics->Report(sim, t, ml));
   PetscCall(PetscPrintf(sim->comm, "mcsph metrics (%s):\n", sim->case_name.c_str()));
   for (const auto &m : ml) PetscCall(PetscPrintf(sim->comm, "  %-26s %.6g\n", m.first.c_str(), (double)m.second));
+  for (const auto &m : na) PetscCall(PetscPrintf(sim->comm, "  %-26s n/a: %s\n", m.first.c_str(), m.second.c_str()));
   if (mon->metrics.viewer) {
     for (const auto &m : ml)
       PetscCall(PetscViewerASCIIPrintf(mon->metrics.viewer, "%s %.10g\n", m.first.c_str(), (double)m.second));
+    for (const auto &m : na) PetscCall(PetscViewerASCIIPrintf(mon->metrics.viewer, "%s n/a\n", m.first.c_str()));
     PetscCall(AsciiOutputClose(sim->comm, &mon->metrics, PETSC_TRUE)); // whole: under its name now
   }
   PetscCall(PetscOptionsGetString(NULL, NULL, "-mcsph_metrics_expect", expect, sizeof(expect), &set));
