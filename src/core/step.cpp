@@ -98,24 +98,42 @@ PetscErrorCode SimComputeStableStep(Sim sim, PetscReal *dt)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode SimComputeTotals(Sim sim, Totals *tot)
-{
-  PetscInt         n;
-  PetscReal        glob[9];
+// The fields a particle's mass, momentum and energy are read from, and its specific internal energy: e, or without
+// the energy equation the elastic energy stored in the particle (material.hpp).
+struct EnergyFields {
   Field<Vec2>      v;
   Field<PetscReal> m, e, rho;
   Field<Stress>    S;
   Field<PetscInt>  body;
-  ExactSum         sum(9); // the same totals on any number of ranks (reduce.hpp)
+
+  PetscErrorCode Get(Sim sim)
+  {
+    DM swarm = sim->particles->swarm;
+    PetscFunctionBeginUser;
+    PetscCall(v.Get(swarm, field::v));
+    PetscCall(m.Get(swarm, field::m));
+    PetscCall(e.GetOptional(swarm, field::e, sim->pipeline.has_e));
+    PetscCall(rho.Get(swarm, field::rho));
+    PetscCall(S.GetOptional(swarm, field::S, sim->pipeline.has_S));
+    PetscCall(body.Get(swarm, field::body));
+    PetscFunctionReturn(0);
+  }
+  [[nodiscard]] PetscReal Internal(const Sim sim, PetscInt i) const noexcept
+  {
+    return e.Present() ? e[i] : StoredElasticEnergy(sim->bodies[body[i]].material, rho[i], S.Value(i));
+  }
+};
+
+PetscErrorCode SimComputeTotals(Sim sim, Totals *tot)
+{
+  PetscInt     n;
+  PetscReal    glob[9];
+  EnergyFields f;
+  ExactSum     sum(9); // the same totals on any number of ranks (reduce.hpp)
 
   PetscFunctionBeginUser;
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
-  PetscCall(v.Get(sim->particles->swarm, field::v));
-  PetscCall(m.Get(sim->particles->swarm, field::m));
-  PetscCall(e.GetOptional(sim->particles->swarm, field::e, sim->pipeline.has_e));
-  PetscCall(rho.Get(sim->particles->swarm, field::rho));
-  PetscCall(S.GetOptional(sim->particles->swarm, field::S, sim->pipeline.has_S));
-  PetscCall(body.Get(sim->particles->swarm, field::body));
+  PetscCall(f.Get(sim));
   if (sim->counters.escaped_mass != 0.0) {
     sum.Add(0, sim->counters.escaped_mass);
     sum.Add(1, sim->counters.escaped_px);
@@ -123,12 +141,11 @@ PetscErrorCode SimComputeTotals(Sim sim, Totals *tot)
     sum.Add(8, sim->counters.escaped_energy);
   }
   for (PetscInt i = 0; i < n; i++) {
-    sum.Add(3, m[i]);
-    sum.Add(4, m[i] * v[i].x);
-    sum.Add(5, m[i] * v[i].y);
-    sum.Add(6, 0.5 * m[i] * Norm2(v[i]));
-    // Without the energy equation the internal energy is the elastic energy stored in the particle (material.hpp).
-    sum.Add(7, m[i] * (e.Present() ? e[i] : StoredElasticEnergy(sim->bodies[body[i]].material, rho[i], S.Value(i))));
+    sum.Add(3, f.m[i]);
+    sum.Add(4, f.m[i] * f.v[i].x);
+    sum.Add(5, f.m[i] * f.v[i].y);
+    sum.Add(6, 0.5 * f.m[i] * Norm2(f.v[i]));
+    sum.Add(7, f.m[i] * f.Internal(sim, i));
   }
   PetscCall(sum.Reduce(sim->comm, glob));
   // Particles removed outside the domain (each rank books its own) keep their share in the totals.
@@ -144,25 +161,14 @@ PetscErrorCode SimComputeTotals(Sim sim, Totals *tot)
 
 PetscErrorCode SimComputeEnergy(Sim sim, PetscReal *E)
 {
-  PetscInt         n;
-  PetscReal        local = 0.0;
-  Field<Vec2>      v;
-  Field<PetscReal> m, e, rho;
-  Field<Stress>    S;
-  Field<PetscInt>  body;
+  PetscInt     n;
+  PetscReal    local = 0.0;
+  EnergyFields f;
 
   PetscFunctionBeginUser;
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
-  PetscCall(v.Get(sim->particles->swarm, field::v));
-  PetscCall(m.Get(sim->particles->swarm, field::m));
-  PetscCall(e.GetOptional(sim->particles->swarm, field::e, sim->pipeline.has_e));
-  PetscCall(rho.Get(sim->particles->swarm, field::rho));
-  PetscCall(S.GetOptional(sim->particles->swarm, field::S, sim->pipeline.has_S));
-  PetscCall(body.Get(sim->particles->swarm, field::body));
-  for (PetscInt i = 0; i < n; i++)
-    local += m[i] *
-      (0.5 * Norm2(v[i]) +
-       (e.Present() ? e[i] : StoredElasticEnergy(sim->bodies[body[i]].material, rho[i], S.Value(i))));
+  PetscCall(f.Get(sim));
+  for (PetscInt i = 0; i < n; i++) local += f.m[i] * (0.5 * Norm2(f.v[i]) + f.Internal(sim, i));
   local += sim->counters.escaped_energy;
   PetscCall(MPIU_Allreduce(&local, E, 1, MPIU_REAL, MPIU_SUM, sim->comm));
   PetscFunctionReturn(0);
