@@ -106,14 +106,20 @@ struct Reference {
   }
 };
 
-Vec2 Contract(const Stress &A, Vec2 g) { return {A.xx * g.x + A.xy * g.y, A.xy * g.x + A.yy * g.y}; }
+Vec2 Contract(const Stress &A, Vec2 g)
+{
+  return {A.xx * g.x + A.xy * g.y, A.xy * g.x + A.yy * g.y};
+}
 
 void Flat(const std::vector<Vec2> &a, std::vector<PetscReal> &f)
 {
   f.clear();
   for (const Vec2 &q : a) f.insert(f.end(), {q.x, q.y});
 }
-void Flat(const std::vector<PetscReal> &a, std::vector<PetscReal> &f) { f = a; }
+void Flat(const std::vector<PetscReal> &a, std::vector<PetscReal> &f)
+{
+  f = a;
+}
 void Flat(const std::vector<Grad2> &a, std::vector<PetscReal> &f)
 {
   f.clear();
@@ -146,7 +152,9 @@ PetscErrorCode Verdict(const std::string &what, bool ok, PetscReal err, PetscBoo
 {
   PetscFunctionBeginUser;
   PetscCall(PetscPrintf(PETSC_COMM_SELF, "%s: %s\n", what.c_str(), ok ? "yes" : "no"));
-  if (verbose) PetscCall(PetscPrintf(PETSC_COMM_SELF, "  (largest difference %.3e of the largest value)\n", (double)err));
+  if (verbose) {
+    PetscCall(PetscPrintf(PETSC_COMM_SELF, "  (largest difference %.3e of the largest value)\n", (double)err));
+  }
   PetscFunctionReturn(0);
 }
 } // namespace
@@ -353,8 +361,8 @@ int main(int argc, char **argv)
       const PetscReal ri = c.rho[i] * c.rho[i], rj = c.rho[j] * c.rho[j];
       const Stress    B{(c.S[i].xx - c.p[i]) / ri + (c.S[j].xx - c.p[j]) / rj, c.S[i].xy / ri + c.S[j].xy / rj,
                      (c.S[i].yy - c.p[i]) / ri + (c.S[j].yy - c.p[j]) / rj, 0.0};
-      const Vec2 b = Contract(B, g);
-      acc[i]       = acc[i] + c.m[j] * b;
+      const Vec2      b = Contract(B, g);
+      acc[i]            = acc[i] + c.m[j] * b;
       dedt[i] += 0.5 * c.m[j] * Dot(c.v[j] - c.v[i], b);
     });
     PetscCall(StageConvMomentum(sim, 0.0));
@@ -370,10 +378,10 @@ int main(int argc, char **argv)
     ref.ForPairs([&](PetscInt i, PetscInt j, Vec2 d, PetscReal hij, PetscReal, PetscReal, Vec2 g) {
       const PetscReal phi = pair::ViscosityPhi(c.v[i] - c.v[j], d, hij, sc.av_eta);
       if (phi == 0.0) return;
-      const PetscReal Pi =
-        pair::ArtificialViscosity(phi, 0.5 * (cs[i] + cs[j]), 0.5 * (c.rho[i] + c.rho[j]), sc.av_alpha, sc.av_beta);
-      phimax[i] = std::max(phimax[i], std::abs(phi));
-      acc[i]    = acc[i] - (c.m[j] * Pi) * g;
+      const PetscReal Pi = pair::ArtificialViscosity(phi, 0.5 * (cs[i] + cs[j]), 0.5 * (c.rho[i] + c.rho[j]),
+                                                     sc.av_alpha, sc.av_beta);
+      phimax[i]          = std::max(phimax[i], std::abs(phi));
+      acc[i]             = acc[i] - (c.m[j] * Pi) * g;
       dedt[i] += 0.5 * c.m[j] * Pi * Dot(c.v[i] - c.v[j], g);
     });
     std::fill(s.acc.begin(), s.acc.end(), Vec2{0.0, 0.0});
