@@ -81,7 +81,7 @@ PetscErrorCode PipelineApply(_p_Sim *sim, PetscReal dt);
 // those listed, in one exchange.
 PetscErrorCode PipelineBeginStep(_p_Sim *sim, std::initializer_list<Ghost> refresh);
 // Collective. Refreshes the listed ghost copies that are stale, in one exchange.
-PetscErrorCode PipelineRefreshGhosts(_p_Sim *sim, const std::vector<Ghost> &ghosts);
+PetscErrorCode PipelineRefreshGhosts(_p_Sim *sim, const Ghost *ghosts, size_t nghosts);
 // Prints the pipeline: effects (on/off and why), stages in order, fields registered, effects per body.
 PetscErrorCode PipelineView(_p_Sim *sim, PetscViewer viewer);
 } // namespace mcsph

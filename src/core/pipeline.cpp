@@ -131,14 +131,15 @@ static Ghost GhostOfField(const char *f, bool *found)
   return Ghost::Count;
 }
 
-PetscErrorCode PipelineRefreshGhosts(Sim sim, const std::vector<Ghost> &ghosts)
+PetscErrorCode PipelineRefreshGhosts(Sim sim, const Ghost *ghosts, size_t nghosts)
 {
   Pipeline &pl = sim->pipeline;
   HaloItem  items[(int)Ghost::Count];
   size_t    nitems = 0;
 
   PetscFunctionBeginUser;
-  for (Ghost gf : ghosts) {
+  for (size_t k = 0; k < nghosts; k++) {
+    const Ghost gf = ghosts[k];
     if (pl.fresh[(int)gf]) continue;
     items[nitems++]   = GhostItem(sim, gf);
     pl.fresh[(int)gf] = true;
@@ -151,7 +152,7 @@ PetscErrorCode PipelineBeginStep(Sim sim, std::initializer_list<Ghost> refresh)
 {
   PetscFunctionBeginUser;
   for (bool &f : sim->pipeline.fresh) f = false;
-  PetscCall(PipelineRefreshGhosts(sim, std::vector<Ghost>(refresh)));
+  PetscCall(PipelineRefreshGhosts(sim, refresh.begin(), refresh.size()));
   PetscFunctionReturn(0);
 }
 
@@ -163,7 +164,7 @@ PetscErrorCode PipelineApply(Sim sim, PetscReal dt)
 
   PetscFunctionBeginUser;
   for (const Stage &s : pl.stages) {
-    PetscCall(PipelineRefreshGhosts(sim, s.ghost_reads));
+    PetscCall(PipelineRefreshGhosts(sim, s.ghost_reads.data(), s.ghost_reads.size()));
     PetscCall(PetscLogEventBegin(*s.event, 0, 0, 0, 0));
     PetscCall((*s.apply)(sim, dt));
     PetscCall(PetscLogEventEnd(*s.event, 0, 0, 0, 0));
