@@ -212,6 +212,32 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok);
 PetscReal      SimWaveSpeed(Sim sim, const Material &mat, PetscReal rho, PetscReal e);
 // CFL-limited step from the EOS sound speed and the shear modulus.
 PetscErrorCode SimComputeStableStep(Sim sim, PetscReal *dt);
+// The fields a particle's mass, momentum and energy are read from, and its specific internal energy: e, or without
+// the energy equation the elastic energy stored in the particle (material.hpp).
+struct EnergyFields {
+  Field<Vec2>      v;
+  Field<PetscReal> m, e, rho;
+  Field<Stress>    S;
+  Field<PetscInt>  body;
+
+  PetscErrorCode Get(_p_Sim *sim)
+  {
+    DM swarm = sim->particles->swarm;
+    PetscFunctionBeginUser;
+    PetscCall(v.Get(swarm, field::v));
+    PetscCall(m.Get(swarm, field::m));
+    PetscCall(e.GetOptional(swarm, field::e, sim->pipeline.has_e));
+    PetscCall(rho.Get(swarm, field::rho));
+    PetscCall(S.GetOptional(swarm, field::S, sim->pipeline.has_S));
+    PetscCall(body.Get(swarm, field::body));
+    PetscFunctionReturn(0);
+  }
+  [[nodiscard]] PetscReal Internal(const _p_Sim *sim, PetscInt i) const noexcept
+  {
+    return e.Present() ? e[i] : StoredElasticEnergy(sim->bodies[body[i]].material, rho[i], S.Value(i));
+  }
+};
+
 // Global sums for the conservation monitor.
 struct Totals {
   PetscReal mass, px, py, kinetic, internal, total;

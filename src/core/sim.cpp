@@ -216,28 +216,18 @@ PetscErrorCode SimSetFromOptions(Sim sim)
 
 // Books the mass, momentum and energy of the particles that leave the domain (ParticlesMigrate removes them), so
 // the conservation monitor stays honest.
-static PetscErrorCode BookEscapes(void *ctx, DM swarm, const std::vector<PetscInt> &out)
+static PetscErrorCode BookEscapes(void *ctx, DM, const std::vector<PetscInt> &out)
 {
-  Sim              sim = (Sim)ctx;
-  Field<Vec2>      v;
-  Field<PetscReal> m, e, rho;
-  Field<Stress>    S;
-  Field<PetscInt>  body;
+  Sim          sim = (Sim)ctx;
+  EnergyFields f;
 
   PetscFunctionBeginUser;
-  PetscCall(v.Get(swarm, field::v));
-  PetscCall(m.Get(swarm, field::m));
-  PetscCall(e.GetOptional(swarm, field::e, sim->pipeline.has_e));
-  PetscCall(rho.Get(swarm, field::rho));
-  PetscCall(S.GetOptional(swarm, field::S, sim->pipeline.has_S));
-  PetscCall(body.Get(swarm, field::body));
+  PetscCall(f.Get(sim));
   for (PetscInt q : out) {
-    sim->counters.escaped_mass += m[q];
-    sim->counters.escaped_px += m[q] * v[q].x;
-    sim->counters.escaped_py += m[q] * v[q].y;
-    sim->counters.escaped_energy += m[q] *
-      (0.5 * Norm2(v[q]) +
-       (e.Present() ? e[q] : StoredElasticEnergy(sim->bodies[body[q]].material, rho[q], S.Value(q))));
+    sim->counters.escaped_mass += f.m[q];
+    sim->counters.escaped_px += f.m[q] * f.v[q].x;
+    sim->counters.escaped_py += f.m[q] * f.v[q].y;
+    sim->counters.escaped_energy += f.m[q] * (0.5 * Norm2(f.v[q]) + f.Internal(sim, q));
   }
   PetscFunctionReturn(0);
 }

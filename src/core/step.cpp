@@ -98,32 +98,6 @@ PetscErrorCode SimComputeStableStep(Sim sim, PetscReal *dt)
   PetscFunctionReturn(0);
 }
 
-// The fields a particle's mass, momentum and energy are read from, and its specific internal energy: e, or without
-// the energy equation the elastic energy stored in the particle (material.hpp).
-struct EnergyFields {
-  Field<Vec2>      v;
-  Field<PetscReal> m, e, rho;
-  Field<Stress>    S;
-  Field<PetscInt>  body;
-
-  PetscErrorCode Get(Sim sim)
-  {
-    DM swarm = sim->particles->swarm;
-    PetscFunctionBeginUser;
-    PetscCall(v.Get(swarm, field::v));
-    PetscCall(m.Get(swarm, field::m));
-    PetscCall(e.GetOptional(swarm, field::e, sim->pipeline.has_e));
-    PetscCall(rho.Get(swarm, field::rho));
-    PetscCall(S.GetOptional(swarm, field::S, sim->pipeline.has_S));
-    PetscCall(body.Get(swarm, field::body));
-    PetscFunctionReturn(0);
-  }
-  [[nodiscard]] PetscReal Internal(const Sim sim, PetscInt i) const noexcept
-  {
-    return e.Present() ? e[i] : StoredElasticEnergy(sim->bodies[body[i]].material, rho[i], S.Value(i));
-  }
-};
-
 PetscErrorCode SimComputeTotals(Sim sim, Totals *tot)
 {
   PetscInt     n;
