@@ -46,27 +46,36 @@ enum class Ghost {
   Count  = 8
 };
 
+// What a stage also reads and writes when an effect is on: the field of that effect (S of Strength, e of Energy) in
+// a stage that runs either way. PipelineSetUp adds the uses of the effects that are on to the record's lists.
+struct EffectUse {
+  Effect                    effect;
+  std::vector<const char *> reads, writes;
+  std::vector<Ghost>        ghost_reads;
+};
+
 // A stage: a declared swarm field operation. The pipeline brackets it with its log event, refreshes before it the
 // ghosts it reads that some stage wrote since their last refresh, and registers the fields the stages of the run
-// name. Its apply function touches only what the record declares: the swarm fields it reads and writes, the ghosts it
-// reads, the step products it consumes and produces (Scratch::StepData, passed from one stage to another), and its
-// own scratch (Scratch::<its name>).
+// name (S and e exist only when a stage of the run names them). Its apply function touches only what the record
+// declares: the swarm fields it reads and writes, the ghosts it reads, the step products it consumes and produces
+// (Scratch::StepData, passed from one stage to another), and its own scratch (Scratch::<its name>).
 struct Stage {
   const char               *name;      // the stage; its log event is *event (MCSPH<name> in -log_view)
   const char               *equations; // what it implements (paper equations)
   PetscLogEvent            *event;
   int                       effect; // the Effect it belongs to, or -1 for the core of the scheme (always present)
-  std::vector<const char *> reads, writes;      // swarm fields (field::); S and e only where the effect has them
+  std::vector<const char *> reads, writes;      // swarm fields (field::) it always uses
   std::vector<Ghost>        ghost_reads;        // read at a neighbour
   std::vector<const char *> consumes, produces; // step products (Scratch::StepData members)
   const char               *scratch;            // its own scratch, or null
   StageFn                   apply;
   bool (*when)(const _p_Sim *) = nullptr; // also needs this (an option of the scheme); null: always
+  std::vector<EffectUse> uses  = {};      // what it also uses when an effect is on
 };
 
 struct Pipeline {
   bool                     on[(int)Effect::Count] = {false, false, false, false, false};
-  bool                     has_S = false, has_e = false;  // registered swarm fields
+  bool                     has_S = false, has_e = false;  // registered swarm fields: named by a stage of the run
   std::vector<Stage>       stages;                        // in the order they run
   std::vector<std::string> why;                           // per effect: what in the scene called for it
   bool                     fresh[(int)Ghost::Count] = {}; // ghost copies equal to their owners' values

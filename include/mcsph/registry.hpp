@@ -67,6 +67,14 @@ public:
     return s;
   }
 
+  // The registered names in registration order.
+  [[nodiscard]] std::vector<std::string> List() const
+  {
+    std::vector<std::string> names;
+    for (const auto &e : entries_) names.push_back(e.first);
+    return names;
+  }
+
   // "title: name (description), name (description) ...": the -help text of the option.
   [[nodiscard]] std::string Help(const char title[]) const
   {

@@ -5,36 +5,47 @@
 #include <string>
 #include <vector>
 #include <petscsys.h>
+#include <petscviewer.h>
 #include "mcsph/pipeline.hpp"
 #include "mcsph/registry.hpp"
 
 namespace mcsph {
-// -mcsph_scheme: the paper's three-step split (MCSPH, section 5) or the conventional SPH baseline it is compared
-// with (Eqs. 14-16 with Monaghan artificial viscosity, Eqs. 20-21; src/schemes/conventional/).
-enum class SchemeType {
-  MCSPH        = 0,
-  Conventional = 1
+// An option that only one scheme reads: given with another scheme it is an error naming the scheme it belongs to.
+struct SchemeOption {
+  const char *name; // e.g. -mcsph_xsph
+  const char *what; // what it sets in its scheme
 };
 
+// A scheme as its setter configures it. The run holds a copy (sim->ops); nothing outside the scheme's folder asks
+// which scheme runs: what differs between schemes is here.
 struct SchemeOps {
-  SchemeType  type               = SchemeType::MCSPH;
-  const char *description        = "";
-  PetscReal   default_cfl        = 0.05;  // the CFL number unless -mcsph_cfl is given
+  PetscErrorCode (*create)(SchemeOps *) = nullptr; // the setter that made it (its registry key)
+  const char *description               = "";
+  PetscReal   default_cfl               = 0.05;              // the CFL number unless -mcsph_cfl is given
+  PetscReal   default_av_alpha = 0.0, default_av_beta = 0.0; // artificial viscosity unless -mcsph_av_alpha/_beta
   PetscInt    passes             = 1;     // times the stage list runs per step (PipelineView says so)
   const char *passes_view        = "";    // what the passes are
   bool        viscous_step_limit = false; // the step limit adds the viscosity's signal speed from the last step
+  std::vector<SchemeOption> own_options;  // options no other scheme reads
+  const char *no_restart = nullptr;       // why -mcsph_restart cannot continue this scheme's run exactly, or null
   // The stages of a run in the order they run, from the effects the scene calls for and the scheme's options.
   PetscErrorCode (*stages)(_p_Sim *, std::vector<Stage> &)                   = nullptr;
   // One step of size dt from t (collective): neighbours, the stages, the finiteness check. *ok false on a
   // non-finite value, with the run's diverged message naming the field, particle, position and time.
   PetscErrorCode (*step)(_p_Sim *, PetscReal t, PetscReal dt, PetscBool *ok) = nullptr;
+  // The scheme's lines of -ts_view (ASCII).
+  PetscErrorCode (*view)(_p_Sim *, PetscViewer)                              = nullptr;
 };
-using SchemeRegistry = Registry<SchemeOps, SchemeType>;
+using SchemeRegistry = Registry<SchemeOps, PetscErrorCode (*)(SchemeOps *)>;
 
 // Idempotent: registers every scheme of src/schemes/ (emptied by PetscFinalize).
 PetscErrorCode SchemeRegisterAll(void);
 PetscErrorCode SchemeRegister(const char name[], SchemeRegistry::SetFn create, const char description[]);
 PetscErrorCode SchemeGetRegistry(const SchemeRegistry **reg); // registers all first
+// The registered name of ops ("?" if none).
+const char    *SchemeName(const SchemeOps &ops);
+// An error if an option of another scheme is given (SchemeOps::own_options): after the run's scheme is chosen.
+PetscErrorCode SchemeCheckOptions(MPI_Comm comm, const SchemeOps &ops);
 
 // Each scheme's setter (its folder's scheme.cpp).
 PetscErrorCode SchemeCreate_MCSPH(SchemeOps *ops);

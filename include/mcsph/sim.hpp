@@ -60,7 +60,6 @@ struct Body {
 };
 
 struct Scheme {
-  SchemeType         type                = SchemeType::MCSPH;
   PetscReal          hdx                 = 1.3;  // h = hdx * spacing (README "Choice of h")
   PetscReal          cfl                 = 0.05; // dt = cfl * min h / (c + |v|) (README "Energy and the time step")
   PetscReal          skin                = 0.2;  // pair-list skin, in units of the largest h

@@ -1,4 +1,5 @@
 // The physics pipeline: which effects the scene calls for, the stages they contribute, and its view.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include "mcsph/pipeline.hpp"
@@ -6,15 +7,6 @@
 #include "mcsph/stages.hpp"
 
 namespace mcsph {
-// The registered name of the run's scheme.
-static const char *SchemeName(const SchemeOps &ops)
-{
-  const SchemeRegistry *reg = nullptr;
-  if (SchemeGetRegistry(&reg) || !reg) return "?";
-  const char *name = reg->NameOf(ops);
-  return name ? name : "?";
-}
-
 const char *const        EffectNames[]     = {"body_force", "strength", "plasticity", "energy", "hold", NULL};
 static const char *const EffectModeNames[] = {"auto", "on", "off", "EffectMode", "MCSPH_EFFECT_", NULL};
 
@@ -31,18 +23,27 @@ PetscErrorCode PipelineSetUp(Sim sim)
     who[(int)e] += (who[(int)e].empty() ? "" : ", ") + name;
   };
   if (sim->scheme.g.x != 0.0 || sim->scheme.g.y != 0.0) add(Effect::BodyForce, "g is non-zero");
-  // The MCSPH remedies put their work into e (Monaghan 2000 Eq. 4.12, Monaghan 1992 Eq. 4.4): they need the energy.
-  const bool mcsph      = sim->scheme.type == SchemeType::MCSPH;
-  const bool art_stress = mcsph && sim->scheme.art_stress_eps > 0.0,
-             art_visc   = mcsph && (sim->scheme.av_alpha > 0.0 || sim->scheme.av_beta > 0.0);
   for (const Body &b : sim->bodies) {
     if (b.material.HasStrength()) add(Effect::Strength, b.name);
     if (b.material.HasPlasticity()) add(Effect::Plasticity, b.name);
     if (eos::DependsOnEnergy(b.material.eos)) add(Effect::Energy, b.name);
     if (b.hold) add(Effect::Hold, b.name);
   }
-  if (art_stress) add(Effect::Energy, "-mcsph_artificial_stress (its work)");
-  if (art_visc) add(Effect::Energy, "-mcsph_av_alpha/-mcsph_av_beta (viscous heating)");
+  // A stage of the scheme's core that always names e (a remedy that puts its work into e: Monaghan 2000 Eq. 4.12,
+  // Monaghan 1992 Eq. 4.4) needs the energy equation whatever the bodies' EOS.
+  std::string heating;
+  {
+    std::vector<Stage> core;
+    PetscCall((*sim->ops.stages)(sim, core)); // no effect is on yet: the core stages the options call for
+    for (const Stage &s : core)
+      for (const auto *list : {&s.reads, &s.writes})
+        if (s.effect < 0 &&
+            std::find_if(list->begin(), list->end(), [](const char *f) { return !strcmp(f, field::e); }) !=
+              list->end() &&
+            heating.find(s.name) == std::string::npos)
+          heating += (heating.empty() ? "" : ", ") + std::string(s.name);
+    if (!heating.empty()) needs[(int)Effect::Energy] = true;
+  }
   static const char *const hint[] =
     {"set -mcsph_gravity 0,0", "make those bodies fluids with -mcsph_<body>_strength none",
      "make those bodies elastic with -mcsph_<body>_strength elastic",
@@ -64,30 +65,47 @@ PetscErrorCode PipelineSetUp(Sim sim)
   PetscOptionsEnd();
   pl.why.assign((int)Effect::Count, "");
   for (int e = 0; e < (int)Effect::Count; e++) {
+    // What calls for the effect: g, the bodies, the stages that heat.
+    std::string need = e == (int)Effect::BodyForce || who[e].empty() ? who[e] : "bodies " + who[e];
+    if (e == (int)Effect::Energy && !heating.empty())
+      need += (need.empty() ? "stages " : "; stages ") + heating + " (their work goes into e)";
     PetscCheck(!(needs[e] && mode[e] == (PetscInt)EffectMode::Off), sim->comm, PETSC_ERR_ARG_INCOMP,
-               "-mcsph_effect_%s off: the scene needs it (%s%s); %s", EffectNames[e],
-               e == (int)Effect::BodyForce ? "" : "bodies: ", who[e].c_str(), hint[e]);
+               "-mcsph_effect_%s off: the scene needs it (%s); %s", EffectNames[e], need.c_str(), hint[e]);
     pl.on[e]  = mode[e] == (PetscInt)EffectMode::On || (mode[e] == (PetscInt)EffectMode::Auto && needs[e]);
-    pl.why[e] = needs[e] ? (e == (int)Effect::BodyForce ? who[e] : "bodies " + who[e])
-                         : (pl.on[e] ? "forced on" : "not called for");
+    pl.why[e] = needs[e] ? need : (pl.on[e] ? "forced on" : "not called for");
     if (needs[e] && mode[e] == (PetscInt)EffectMode::On) pl.why[e] += " (also forced on)";
   }
   PetscCheck(!pl.on[(int)Effect::Plasticity] || pl.on[(int)Effect::Strength], sim->comm, PETSC_ERR_ARG_INCOMP,
              "-mcsph_effect_plasticity on needs the strength effect (plasticity limits the deviatoric stress)");
-  pl.has_S = pl.on[(int)Effect::Strength];
-  pl.has_e = pl.on[(int)Effect::Energy];
-  // The fields: DMSwarm's and the core ones always, S and e when their effect is on (the fields of the Strength and
-  // Energy effects). Every field a stage names must be among them.
-  pl.has_S = pl.on[(int)Effect::Strength];
-  pl.has_e = pl.on[(int)Effect::Energy];
+  // The stages of the run, each with the uses of the effects that are on; the fields are DMSwarm's, the core ones,
+  // and S and e when a stage names them.
   PetscCall((*sim->ops.stages)(sim, pl.stages));
-  for (const Stage &s : pl.stages)
+  for (Stage &s : pl.stages) {
+    for (const EffectUse &u : s.uses) {
+      if (!pl.on[(int)u.effect]) continue;
+      s.reads.insert(s.reads.end(), u.reads.begin(), u.reads.end());
+      s.writes.insert(s.writes.end(), u.writes.begin(), u.writes.end());
+      s.ghost_reads.insert(s.ghost_reads.end(), u.ghost_reads.begin(), u.ghost_reads.end());
+    }
+    s.uses.clear();
+  }
+  pl.has_S = pl.has_e = false;
+  for (const Stage &s : pl.stages) {
     for (const auto *list : {&s.reads, &s.writes})
       for (const char *f : *list) {
-        const bool optional = !strcmp(f, field::S) || !strcmp(f, field::e);
-        PetscCheck(!optional || (!strcmp(f, field::S) ? pl.has_S : pl.has_e), sim->comm, PETSC_ERR_PLIB,
-                   "Stage %s names field %s, which the pipeline does not register (its effect is off)", s.name, f);
+        pl.has_S = pl.has_S || !strcmp(f, field::S);
+        pl.has_e = pl.has_e || !strcmp(f, field::e);
       }
+    for (Ghost g : s.ghost_reads) {
+      pl.has_S = pl.has_S || g == Ghost::S;
+      pl.has_e = pl.has_e || g == Ghost::e;
+    }
+  }
+  // An effect that is on has a stage that keeps its field: forcing an effect on must not leave it without one.
+  PetscCheck(!pl.on[(int)Effect::Strength] || pl.has_S, sim->comm, PETSC_ERR_PLIB,
+             "The strength effect is on but no stage of scheme %s names S", SchemeName(sim->ops));
+  PetscCheck(!pl.on[(int)Effect::Energy] || pl.has_e, sim->comm, PETSC_ERR_PLIB,
+             "The energy effect is on but no stage of scheme %s names e", SchemeName(sim->ops));
   PetscFunctionReturn(0);
 }
 

@@ -51,7 +51,6 @@ PetscErrorCode SimSetFromOptions(Sim sim)
            du = (PetscInt)sim->scheme.density_update, gc = (PetscInt)sim->scheme.gradient_correction, ng = 2;
   const SchemeRegistry *schemes;
   PetscReal             g[2] = {0.0, 0.0};
-  PetscBool             evset, duset, gcset, avset[5];
 
   const LimiterRegistry *limiters;
   const KernelRegistry  *kernels;
@@ -72,8 +71,9 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   PetscCall(schemes->Set("mcsph", "", &sim->ops));
   PetscCall(schemes->Options(PetscOptionsObject, "-mcsph_scheme", schemes->Help("Scheme").c_str(), "SimSetFromOptions",
                              &sim->ops));
-  sim->scheme.type = sim->ops.type;
-  sim->scheme.cfl  = sim->ops.default_cfl;
+  sim->scheme.cfl      = sim->ops.default_cfl;
+  sim->scheme.av_alpha = sim->ops.default_av_alpha;
+  sim->scheme.av_beta  = sim->ops.default_av_beta;
   PetscCall(PetscOptionsReal("-mcsph_cfl",
                              "CFL number of the adaptive step dt = cfl min h/(c + |v|) (default 0.05 for mcsph, 0.2 "
                              "for conventional)",
@@ -81,23 +81,23 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   PetscCall(PetscOptionsReal("-mcsph_av_alpha",
                              "alpha of Monaghan's artificial viscosity (Eq. 20; Monaghan 1992 Eq. 4.1): conventional "
                              "scheme default 1; MCSPH: a remedy, off (0) unless set, 1 typical for impacts",
-                             "SimSetFromOptions", sim->scheme.av_alpha, &sim->scheme.av_alpha, &avset[0]));
+                             "SimSetFromOptions", sim->scheme.av_alpha, &sim->scheme.av_alpha, NULL));
   PetscCall(PetscOptionsReal("-mcsph_av_beta",
                              "beta (quadratic term) of Monaghan's artificial viscosity (Eq. 20): conventional scheme "
                              "default 1; MCSPH: off (0) unless set",
-                             "SimSetFromOptions", sim->scheme.av_beta, &sim->scheme.av_beta, &avset[1]));
+                             "SimSetFromOptions", sim->scheme.av_beta, &sim->scheme.av_beta, NULL));
   PetscCall(PetscOptionsReal("-mcsph_av_eta",
                              "Artificial viscosity: eta/h of Eq. 21 (eta^2 = (av_eta h)^2 keeps phi finite)",
-                             "SimSetFromOptions", sim->scheme.av_eta, &sim->scheme.av_eta, &avset[2]));
+                             "SimSetFromOptions", sim->scheme.av_eta, &sim->scheme.av_eta, NULL));
   PetscCall(PetscOptionsReal("-mcsph_artificial_stress",
                              "epsilon of the artificial stress against the tensile instability (Monaghan 2000, Gray et "
                              "al. 2001; either scheme, for MCSPH a remedy outside the method): 0 off, 0.3 usual",
-                             "SimSetFromOptions", sim->scheme.art_stress_eps, &sim->scheme.art_stress_eps, &avset[3]));
+                             "SimSetFromOptions", sim->scheme.art_stress_eps, &sim->scheme.art_stress_eps, NULL));
   PetscCall(PetscOptionsReal("-mcsph_artificial_stress_n",
                              "Artificial stress: exponent n of the artificial-stress weight (W/W(dp))^n",
                              "SimSetFromOptions", sim->scheme.art_stress_n, &sim->scheme.art_stress_n, NULL));
   PetscCall(PetscOptionsReal("-mcsph_xsph", "Conventional scheme: XSPH epsilon (0 off; 0.5 usual)", "SimSetFromOptions",
-                             sim->scheme.xsph_eps, &sim->scheme.xsph_eps, &avset[4]));
+                             sim->scheme.xsph_eps, &sim->scheme.xsph_eps, NULL));
   PetscCall(PetscOptionsReal("-mcsph_skin", "Pair-list skin in units of the largest h", "SimSetFromOptions",
                              sim->scheme.skin, &sim->scheme.skin, NULL));
   PetscCall(limiters->Options(PetscOptionsObject, "-mcsph_yield_limiter", limiters->Help("von Mises limiter").c_str(),
@@ -110,7 +110,7 @@ PetscErrorCode SimSetFromOptions(Sim sim)
                               "SimSetFromOptions", GruneisenForms, 2, GruneisenForms[gf], &gf, NULL));
   PetscCall(PetscOptionsEList("-mcsph_energy_velocity",
                               "Velocity in the energy equation: new v(t) (paper) or centred (v(t) + v(t - dt))/2",
-                              "SimSetFromOptions", EnergyVelocityTypes, 2, EnergyVelocityTypes[ev], &ev, &evset));
+                              "SimSetFromOptions", EnergyVelocityTypes, 2, EnergyVelocityTypes[ev], &ev, NULL));
   PetscCall(PetscOptionsEList("-mcsph_jaumann_velocity",
                               "Velocity of the strain rate in the Jaumann update: star v** (as continuity; stable) or "
                               "new v(t) (paper's order)",
@@ -118,12 +118,11 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   PetscCall(PetscOptionsEList("-mcsph_density_update",
                               "Density at the end of the step: star rho* of Eq. 24 (paper, Eq. 25.4) or motion "
                               "(continuity with the velocity that moves the particles, (v(t) + v(t - dt))/2)",
-                              "SimSetFromOptions", DensityUpdateTypes, 2, DensityUpdateTypes[du], &du, &duset));
+                              "SimSetFromOptions", DensityUpdateTypes, 2, DensityUpdateTypes[du], &du, NULL));
   PetscCall(PetscOptionsEList("-mcsph_gradient_correction",
                               "Kernel gradient: none (the paper) or linear (Bonet & Lok 1999: B_i^-T grad W, exact for "
                               "linear fields, also at free surfaces)",
-                              "SimSetFromOptions", GradientCorrectionTypes, 2, GradientCorrectionTypes[gc], &gc,
-                              &gcset));
+                              "SimSetFromOptions", GradientCorrectionTypes, 2, GradientCorrectionTypes[gc], &gc, NULL));
   PetscCall(PetscOptionsBool("-mcsph_predicted_geometry",
                              "Evaluate continuity and pressure correction on r* of Eq. 23.3 (else on r(t - dt))",
                              "SimSetFromOptions", sim->scheme.predicted_geometry, &sim->scheme.predicted_geometry,
@@ -169,14 +168,9 @@ PetscErrorCode SimSetFromOptions(Sim sim)
              "-mcsph_cfl must lie in (0, 1], got %g", (double)sim->scheme.cfl);
   PetscCheck(sim->scheme.skin >= 0.0 && sim->scheme.skin <= 2.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-mcsph_skin must lie in [0, 2], got %g", (double)sim->scheme.skin);
-  // -mcsph_artificial_stress and the artificial viscosity serve both schemes (README "Numerical stability"); XSPH
-  // belongs to the conventional scheme. MCSPH has no artificial viscosity unless it is asked for.
-  PetscCheck(sim->scheme.type == SchemeType::Conventional || !avset[4], sim->comm, PETSC_ERR_ARG_INCOMP,
-             "-mcsph_xsph belongs to -mcsph_scheme conventional; MCSPH does not use it");
-  if (sim->scheme.type == SchemeType::MCSPH) {
-    if (!avset[0]) sim->scheme.av_alpha = 0.0;
-    if (!avset[1]) sim->scheme.av_beta = 0.0;
-  }
+  // Options of another scheme are an error (SchemeOps::own_options); the artificial viscosity and the artificial
+  // stress serve every scheme (for MCSPH they are remedies outside the method, off unless asked for).
+  PetscCall(SchemeCheckOptions(sim->comm, sim->ops));
   PetscCheck(sim->scheme.av_alpha >= 0.0 && sim->scheme.av_beta >= 0.0 && sim->scheme.av_eta > 0.0, sim->comm,
              PETSC_ERR_ARG_OUTOFRANGE,
              "-mcsph_av_alpha and -mcsph_av_beta must be non-negative and -mcsph_av_eta positive");
@@ -192,16 +186,6 @@ PetscErrorCode SimSetFromOptions(Sim sim)
              "-mcsph_density_update motion needs -mcsph_jaumann_velocity new: with v** in the Jaumann update the "
              "volumetric and deviatoric strain rates come from different velocities (measured: the oscillating plate's "
              "period doubles; README \"The density update\")");
-  PetscCheck(sim->scheme.type == SchemeType::MCSPH || !duset, sim->comm, PETSC_ERR_ARG_INCOMP,
-             "-mcsph_density_update belongs to -mcsph_scheme mcsph (the conventional scheme integrates the continuity "
-             "equation with its own stages)");
-  PetscCheck(sim->scheme.type == SchemeType::MCSPH || !(gcset && gc != (PetscInt)GradientCorrection::None), sim->comm,
-             PETSC_ERR_ARG_INCOMP,
-             "-mcsph_gradient_correction linear belongs to -mcsph_scheme mcsph (the conventional scheme's stages use "
-             "the plain kernel gradient)");
-  PetscCheck(sim->scheme.type == SchemeType::MCSPH || !evset, sim->comm, PETSC_ERR_ARG_INCOMP,
-             "-mcsph_energy_velocity belongs to -mcsph_scheme mcsph (the conventional scheme integrates Eq. 16 with "
-             "its own stages)");
   sim->particles->geom_n.kernel = sim->particles->geom_star.kernel = sim->scheme.kernel;
   sim->scheme.energy_velocity                                      = (EnergyVelocity)ev;
   sim->scheme.jaumann_velocity                                     = (JaumannVelocity)jv;

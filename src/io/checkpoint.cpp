@@ -318,11 +318,8 @@ PetscErrorCode CheckpointCreate(Sim sim, int argc, char **argv)
              "-mcsph_checkpoint_wall must be non-negative, got %g", (double)ck->wall);
   PetscCheck(path[0], sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_checkpoint needs a file name");
   PetscCheck(!rset || restart[0], sim->comm, PETSC_ERR_ARG_WRONG, "-mcsph_restart needs a file name");
-  // The conventional scheme's step limit uses the last step's artificial-viscosity phi, which the checkpoint does not
-  // hold: a restart would not continue the run bit for bit.
-  PetscCheck(!rset || sim->scheme.type == SchemeType::MCSPH, sim->comm, PETSC_ERR_SUP,
-             "-mcsph_restart supports -mcsph_scheme mcsph only for now (the conventional scheme's step-limit state is "
-             "not checkpointed)");
+  PetscCheck(!rset || !sim->ops.no_restart, sim->comm, PETSC_ERR_SUP,
+             "-mcsph_restart does not support -mcsph_scheme %s: %s", SchemeName(sim->ops), sim->ops.no_restart);
   ck->path    = path;
   ck->restart = restart;
   PetscCallMPI(MPI_Comm_rank(sim->comm, &rank));
@@ -507,7 +504,7 @@ PetscErrorCode CheckpointSetUpScene(Sim sim, const Scene &scene)
   add("-mcsph_jaumann_velocity", std::to_string((int)sc.jaumann_velocity));
   add("-mcsph_density_update", std::to_string((int)sc.density_update));
   add("-mcsph_gradient_correction", std::to_string((int)sc.gradient_correction));
-  add("-mcsph_scheme", std::to_string((int)sc.type));
+  add("-mcsph_scheme", SchemeName(sim->ops));
   add("-mcsph_artificial_stress", Num(sc.art_stress_eps));
   add("-mcsph_artificial_stress_n", Num(sc.art_stress_n));
   add("-mcsph_av_alpha", Num(sc.av_alpha));

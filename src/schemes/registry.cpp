@@ -1,8 +1,9 @@
 // The scheme registry (scheme.hpp): one line per scheme.
+#include <cstring>
 #include "mcsph/scheme.hpp"
 
 namespace mcsph {
-static SchemeRegistry Schemes("scheme", [](const SchemeOps &ops) { return ops.type; });
+static SchemeRegistry Schemes("scheme", [](const SchemeOps &ops) { return ops.create; });
 
 static PetscErrorCode SchemeFinalizePackage()
 {
@@ -34,6 +35,35 @@ PetscErrorCode SchemeGetRegistry(const SchemeRegistry **reg)
   PetscFunctionBeginUser;
   PetscCall(SchemeRegisterAll());
   *reg = &Schemes;
+  PetscFunctionReturn(0);
+}
+
+const char *SchemeName(const SchemeOps &ops)
+{
+  const SchemeRegistry *reg = nullptr;
+  if (SchemeGetRegistry(&reg) || !reg) return "?";
+  const char *name = reg->NameOf(ops);
+  return name ? name : "?";
+}
+
+PetscErrorCode SchemeCheckOptions(MPI_Comm comm, const SchemeOps &ops)
+{
+  const SchemeRegistry *reg;
+  PetscFunctionBeginUser;
+  PetscCall(SchemeGetRegistry(&reg));
+  for (const std::string &name : reg->List()) {
+    SchemeOps other;
+    PetscCall(reg->Set(name.c_str(), "", &other));
+    for (const SchemeOption &o : other.own_options) {
+      bool mine = false;
+      for (const SchemeOption &q : ops.own_options) mine = mine || !strcmp(q.name, o.name);
+      PetscBool given;
+      PetscCall(PetscOptionsHasName(NULL, NULL, o.name, &given));
+      PetscCheck(mine || !given, comm, PETSC_ERR_ARG_INCOMP,
+                 "%s belongs to -mcsph_scheme %s (%s); -mcsph_scheme %s does not read it", o.name, name.c_str(), o.what,
+                 SchemeName(ops));
+    }
+  }
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

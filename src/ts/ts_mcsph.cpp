@@ -83,15 +83,7 @@ static PetscErrorCode TSView_MCSPH(TS ts, PetscViewer viewer)
   PetscCall(TSGetApplicationContext(ts, &sim));
   PetscCall(PetscObjectTypeCompare((PetscObject)viewer, PETSCVIEWERASCII, &ascii));
   if (ascii && sim) {
-    if (sim->scheme.type == SchemeType::Conventional)
-      PetscCall(PetscViewerASCIIPrintf(viewer,
-                                       "  conventional SPH (paper Eqs. 14-16), midpoint predictor-corrector; "
-                                       "artificial viscosity alpha %g beta %g, artificial stress eps %g, XSPH eps %g\n",
-                                       (double)sim->scheme.av_alpha, (double)sim->scheme.av_beta,
-                                       (double)sim->scheme.art_stress_eps, (double)sim->scheme.xsph_eps));
-    else
-      PetscCall(
-        PetscViewerASCIIPrintf(viewer, "  MCSPH three-step split (paper Eqs. 22-25), no artificial viscosity\n"));
+    if (sim->ops.view) PetscCall((*sim->ops.view)(sim, viewer));
     if (sim->adaptive)
       PetscCall(PetscViewerASCIIPrintf(viewer, "  step: CFL %g of min h/(c + |v|)\n", (double)sim->scheme.cfl));
     else PetscCall(PetscViewerASCIIPrintf(viewer, "  step: fixed %g s\n", (double)sim->dt_fixed));

@@ -183,7 +183,6 @@ int main(int argc, char **argv)
   }
   PetscCall(SchemeCreate_Conventional(&sim->ops));
   Scheme &sc          = sim->scheme;
-  sc.type             = SchemeType::Conventional;
   sc.kernel           = KernelType::CubicSpline;
   sc.av_alpha         = 1.0;
   sc.av_beta          = 1.0;

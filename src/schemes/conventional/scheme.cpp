@@ -26,7 +26,8 @@ using namespace field;
 const int kCore = -1;
 
 // Each record: name, equations; log event, effect; swarm fields read and written, ghosts read (none: the scheme runs
-// on one rank); step products consumed and produced, own scratch; apply function and its condition (pipeline.hpp).
+// on one rank); step products consumed and produced, own scratch; apply function and its condition; what it also
+// uses when an effect is on (pipeline.hpp).
 // clang-format off
 const Stage ConvStages[] = {
   {"Geometry", "kernel gradients on the pass's positions (r(t), then r(t + dt/2))",
@@ -38,7 +39,8 @@ const Stage ConvStages[] = {
    &MCSPH_EOS, kCore,
    /* reads */ {rho, body}, /* writes */ {p}, /* ghost reads */ {},
    /* consumes */ {}, /* produces */ {}, /* own scratch */ nullptr,
-   StageEOS},
+   StageEOS, nullptr,
+   /* with energy */ {{Effect::Energy, {e}, {}, {}}}},
   {"ConvContinuity", "Eq. 14: drho/dt = -rho tr L, L by Eqs. 7-8",
    &MCSPH_ConvContinuity, kCore,
    /* reads */ {m, rho, v}, /* writes */ {}, /* ghost reads */ {},
@@ -48,17 +50,20 @@ const Stage ConvStages[] = {
    &MCSPH_ConvMomentum, kCore,
    /* reads */ {m, p, rho, v}, /* writes */ {}, /* ghost reads */ {},
    /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
-   StageConvMomentum},
+   StageConvMomentum, nullptr,
+   /* with strength */ {{Effect::Strength, {S}, {}, {}}}},
   {"ArtViscosity", "Eqs. 20-21: Monaghan's Pi_ij in Eqs. 15-16",
    &MCSPH_ArtificialViscosity, kCore,
    /* reads */ {x, v, m, h, rho, body}, /* writes */ {}, /* ghost reads */ {},
    /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
-   StageArtificialViscosity, ViscosityOn},
+   StageArtificialViscosity, ViscosityOn,
+   /* with energy */ {{Effect::Energy, {e}, {}, {}}}},
   {"ArtStress", "Monaghan 2000, Gray et al. 2001: artificial stress in Eqs. 15-16",
    &MCSPH_ArtificialStress, kCore,
    /* reads */ {x, v, m, h, rho, p}, /* writes */ {}, /* ghost reads */ {},
    /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
-   StageArtificialStress, ArtStressOn},
+   StageArtificialStress, ArtStressOn,
+   /* with strength */ {{Effect::Strength, {S}, {}, {}}}},
   {"XSPH", "Monaghan 1989: the velocity that moves the particles",
    &MCSPH_XSPH, kCore,
    /* reads */ {x, v, m, h, rho}, /* writes */ {}, /* ghost reads */ {},
@@ -68,7 +73,8 @@ const Stage ConvStages[] = {
    &MCSPH_ConvUpdate, kCore,
    /* reads */ {x, v, rho, body}, /* writes */ {x, v, rho}, /* ghost reads */ {},
    /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
-   StageConvUpdate},
+   StageConvUpdate, nullptr,
+   /* with strength, energy */ {{Effect::Strength, {S}, {S}, {}}, {Effect::Energy, {e}, {e}, {}}}},
   {"Plasticity", "Eqs. 33-35: von Mises limit S -> f S",
    &MCSPH_Plasticity, (int)Effect::Plasticity,
    /* reads */ {S, body}, /* writes */ {S}, /* ghost reads */ {},
@@ -167,19 +173,38 @@ PetscErrorCode ConventionalStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *o
   sim->counters.steps++;
   PetscFunctionReturn(0);
 }
+
+PetscErrorCode ConventionalView(Sim sim, PetscViewer viewer)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscViewerASCIIPrintf(viewer,
+                                   "  conventional SPH (paper Eqs. 14-16), midpoint predictor-corrector; artificial "
+                                   "viscosity alpha %g beta %g, artificial stress eps %g, XSPH eps %g\n",
+                                   (double)sim->scheme.av_alpha, (double)sim->scheme.av_beta,
+                                   (double)sim->scheme.art_stress_eps, (double)sim->scheme.xsph_eps));
+  PetscFunctionReturn(0);
+}
 } // namespace
 
 PetscErrorCode SchemeCreate_Conventional(SchemeOps *ops)
 {
   PetscFunctionBeginUser;
-  ops->type        = SchemeType::Conventional;
+  ops->create      = SchemeCreate_Conventional;
   ops->description = "Eqs. 14-16 with artificial viscosity, midpoint predictor-corrector";
   ops->default_cfl = 0.2; // the midpoint integrator is stable at a larger CFL than the split's energy budget allows
   ops->passes      = 2;
   ops->passes_view = "predictor dt/2, corrector dt";
   ops->viscous_step_limit = true; // its artificial viscosity is always on (Monaghan 1992: the signal speed)
-  ops->stages             = ConventionalStageList;
-  ops->step               = ConventionalStep;
+  ops->default_av_alpha   = 1.0;  // Monaghan's viscosity is part of the scheme (Eqs. 20-21)
+  ops->default_av_beta    = 1.0;
+  ops->own_options        = {
+           {"-mcsph_xsph", "XSPH, the velocity that moves the particles"}
+  };
+  // The step limit uses the last step's artificial-viscosity phi, which the checkpoint does not hold.
+  ops->no_restart = "its step-limit state (the last step's artificial-viscosity phi) is not checkpointed";
+  ops->stages     = ConventionalStageList;
+  ops->step       = ConventionalStep;
+  ops->view       = ConventionalView;
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

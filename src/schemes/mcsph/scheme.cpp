@@ -29,7 +29,8 @@ using G         = Ghost;
 const int kCore = -1;
 
 // Each record: name, equations; log event, effect; swarm fields read and written, ghosts read; step products
-// consumed and produced, own scratch; apply function and its condition (pipeline.hpp Stage).
+// consumed and produced, own scratch; apply function and its condition; what it also uses when an effect is on
+// (pipeline.hpp Stage).
 // clang-format off
 const Stage MCSPHStages[] = {
   {"BodyForce", "Eq. 22: v* = v(t - dt) + g dt",
@@ -41,7 +42,8 @@ const Stage MCSPHStages[] = {
    &MCSPH_ArtificialStress, kCore,
    /* reads */ {v_star, e}, /* writes */ {v_star, e}, /* ghost reads */ {G::x, G::v_star, G::rho, G::p},
    /* consumes */ {}, /* produces */ {"remedy_b"}, /* own scratch */ "art_stress",
-   StageRemedyArtificialStress, ArtStressOn},
+   StageRemedyArtificialStress, ArtStressOn,
+   /* with strength */ {{Effect::Strength, {S}, {}, {G::S}}}},
   {"Deviatoric", "Eq. 23.2: v** = v* + (1/rho) div S dt",
    &MCSPH_Deviatoric, (int)Effect::Strength,
    /* reads */ {v_star}, /* writes */ {v_star}, /* ghost reads */ {G::rho, G::S},
@@ -66,7 +68,8 @@ const Stage MCSPHStages[] = {
    &MCSPH_EOS, kCore,
    /* reads */ {rho, body}, /* writes */ {p}, /* ghost reads */ {},
    /* consumes */ {}, /* produces */ {}, /* own scratch */ nullptr,
-   StageEOS},
+   StageEOS, nullptr,
+   /* with energy */ {{Effect::Energy, {e}, {}, {}}}},
   {"PressCorr", "Eqs. 25.1-25.2: v(t) = v** - (1/rho) grad p dt",
    &MCSPH_PressureCorrection, kCore,
    /* reads */ {v_star}, /* writes */ {v}, /* ghost reads */ {G::rho, G::p},
@@ -121,17 +124,35 @@ PetscErrorCode MCSPHStageList(Sim sim, std::vector<Stage> &stages)
   }
   PetscFunctionReturn(0);
 }
+
+PetscErrorCode MCSPHView(Sim, PetscViewer viewer)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PetscViewerASCIIPrintf(viewer, "  MCSPH three-step split (paper Eqs. 22-25), no artificial viscosity\n"));
+  PetscFunctionReturn(0);
+}
 } // namespace
 
 PetscErrorCode SchemeCreate_MCSPH(SchemeOps *ops)
 {
   PetscFunctionBeginUser;
-  ops->type        = SchemeType::MCSPH;
-  ops->description = "the paper's three-step split (section 5)";
-  ops->default_cfl = 0.05;
-  ops->passes      = 1;
-  ops->stages      = MCSPHStageList;
-  ops->step        = SimStep;
+  ops->create           = SchemeCreate_MCSPH;
+  ops->description      = "the paper's three-step split (section 5)";
+  ops->default_cfl      = 0.05;
+  // No artificial viscosity in the method: -mcsph_av_alpha/-mcsph_av_beta turn it on as a remedy.
+  ops->default_av_alpha = 0.0;
+  ops->default_av_beta  = 0.0;
+  ops->passes           = 1;
+  ops->own_options      = {
+         {"-mcsph_density_update",      "the density at the end of the split's step"           },
+         {"-mcsph_gradient_correction", "the kernel gradient of the split's pair stages"       },
+         {"-mcsph_energy_velocity",     "the velocity of the energy equation, Eq. 19"          },
+         {"-mcsph_jaumann_velocity",    "the velocity of the strain rate in the Jaumann update"},
+         {"-mcsph_predicted_geometry",  "continuity and pressure correction on r* of Eq. 23.3" },
+  };
+  ops->stages = MCSPHStageList;
+  ops->step   = SimStep;
+  ops->view   = MCSPHView;
   PetscFunctionReturn(0);
 }
 } // namespace mcsph
