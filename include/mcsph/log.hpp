@@ -7,8 +7,8 @@ namespace mcsph {
 extern PetscClassId  MCSPH_CLASSID;
 extern PetscLogEvent MCSPH_Neighbours, MCSPH_Geometry, MCSPH_GradientCorrection, MCSPH_BodyForce, MCSPH_Deviatoric,
   MCSPH_Continuity, MCSPH_Density, MCSPH_EOS, MCSPH_PressureCorrection, MCSPH_PositionUpdate, MCSPH_Energy,
-  MCSPH_Jaumann, MCSPH_Plasticity, MCSPH_Hold, MCSPH_Migrate, MCSPH_StableStep, MCSPH_FiniteCheck, MCSPH_Monitor,
-  MCSPH_Output, MCSPH_Checkpoint;
+  MCSPH_Jaumann, MCSPH_Plasticity, MCSPH_SmoothingLength, MCSPH_Hold, MCSPH_Migrate, MCSPH_StableStep,
+  MCSPH_FiniteCheck, MCSPH_Monitor, MCSPH_Output, MCSPH_Checkpoint;
 extern PetscLogEvent MCSPH_HaloBuild, MCSPH_HaloUpdate; // particle halo (src/parallel/halo.cpp)
 // The conventional SPH baseline (src/schemes/conventional/): one event per term.
 extern PetscLogEvent MCSPH_ConvContinuity, MCSPH_ConvMomentum, MCSPH_ArtificialViscosity, MCSPH_ArtificialStress,

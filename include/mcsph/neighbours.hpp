@@ -36,10 +36,12 @@ struct CellList {
 };
 
 struct PairList {
-  std::vector<PetscInt> i, j;
-  std::vector<Vec2>     x_build; // positions of the owned particles when the list was built
-  PetscReal             skin    = 0.0;
-  PetscInt              npoints = 0; // points the list indexes: owned plus ghosts (halo.hpp)
+  std::vector<PetscInt>  i, j;
+  std::vector<Vec2>      x_build; // positions of the owned particles when the list was built
+  std::vector<PetscReal> h_build; // their smoothing lengths then, when h varies (empty: h is fixed)
+  PetscReal              skin    = 0.0;
+  PetscInt               npoints = 0; // points the list indexes: owned plus ghosts (halo.hpp)
+  PetscInt               stencil = 1; // cells searched on each side: more than one when h outgrew the cells
 };
 
 // The pairs of the list that interact on one configuration (|x_ij| < 2 h_ij), compacted, with grad_i W_ij: every
@@ -54,7 +56,9 @@ struct PairGeometry {
 };
 
 PetscErrorCode CellListBuild(const Domain &dom, PetscInt n, const Vec2 *x, CellList &cl);
-// All pairs i < j with |x_ij| < 2 h_ij + skin, h_ij = (h_i + h_j)/2 (the symmetric average where spacings differ).
+// All pairs i < j with |x_ij| < 2 h_ij + skin, h_ij = (h_i + h_j)/2 (the symmetric average where spacings differ),
+// searched over pl.stencil cells on each side of a particle's cell (cells narrower than 2 h_max + skin need more
+// than one).
 PetscErrorCode PairListBuild(const Domain &dom, const CellList &cl, PetscInt n, const Vec2 *x, const PetscReal *h,
                              PetscReal skin, PairList &pl);
 PetscErrorCode PairListBuildBruteForce(const Domain &dom, PetscInt n, const Vec2 *x, const PetscReal *h, PetscReal skin,
@@ -63,8 +67,10 @@ PetscErrorCode PairListBuildBruteForce(const Domain &dom, PetscInt n, const Vec2
 // (pid_i, pid_j) ascending), so that every sum over a particle's neighbours runs in the same order whatever the
 // rank layout and the local numbering: N ranks then reproduce one rank's arithmetic.
 PetscErrorCode PairListOrder(PairList &pl, PetscInt nowned, const PetscInt64 *pid);
-// True when some particle moved more than skin/2 since the list was built (then a pair could be missing).
-[[nodiscard]] bool PairListStale(const Domain &dom, const PairList &pl, PetscInt n, const Vec2 *x);
+// True when some particle moved more than skin/2 since the list was built (then a pair could be missing); when h
+// varies (pl.h_build), its displacement plus the growth of its h: a pair outside the list had |x_ij| >= 2 h_ij + skin
+// at the build, so it cannot interact while |dx_i| + dh_i + |dx_j| + dh_j < skin.
+[[nodiscard]] bool PairListStale(const Domain &dom, const PairList &pl, PetscInt n, const Vec2 *x, const PetscReal *h);
 PetscErrorCode     PairGeometryCompute(const Domain &dom, const PairList &pl, const Vec2 *x, const PetscReal *h,
                                        PairGeometry &g);
 // The geometry of a nearby configuration (r* of Eq. 23.3, one step's motion away) over the pairs active in base:

@@ -27,7 +27,9 @@ struct _p_Particles {
   Ghosted                  ghost;                        // owned plus ghost values of the fields read at a neighbour
   std::vector<std::string> fields;                       // swarm fields registered, DMSwarm's own first
   bool                     has_S = false, has_e = false; // the optional fields S and e are registered
-  PetscInt                 escaped    = 0;               // particles removed outside the domain, over all ranks
+  bool                     variable_h = false;           // h changes during the run: the reach follows the largest h
+  PetscReal                reach_min  = 0.0; // the set-up reach (cells are this wide); the halo's reach is never less
+  PetscInt                 escaped    = 0;   // particles removed outside the domain, over all ranks
   ParticlesEscapeFn        on_escape  = nullptr;
   void                    *escape_ctx = nullptr;
 };
@@ -49,8 +51,11 @@ PetscErrorCode ParticlesGetSize(Particles P, PetscInt *n);
 // (index-based structures must be rebuilt).
 PetscErrorCode ParticlesMigrate(Particles P, PetscBool *reordered);
 // Collective. The halo, cell list and pair list on the current positions, over the owned and ghost particles; with
-// xbuild (the owned particles' positions), on those instead (a restart rebuilding a checkpointed run's pair list).
-PetscErrorCode ParticlesBuildNeighbours(Particles P, const Vec2 *xbuild = nullptr);
+// xbuild (the owned particles' positions), on those instead (a restart rebuilding a checkpointed run's pair list),
+// and with hbuild their smoothing lengths at that build. With variable h the reach is one kernel support of the
+// largest h now plus the skin (at least the set-up reach): the halo takes ghosts that far, and the cell search spans
+// as many cells as that needs; a kernel support that reaches half a periodic width is an error.
+PetscErrorCode ParticlesBuildNeighbours(Particles P, const Vec2 *xbuild = nullptr, const PetscReal *hbuild = nullptr);
 // Collective. When some particle (on any rank) has moved more than half the skin since the pair list was built
 // (P->halo.stale): migration and a rebuild of the halo, cell and pair lists. Particle indices may change.
 PetscErrorCode ParticlesUpdateNeighbours(Particles P);

@@ -32,8 +32,8 @@ enum class EffectMode {
 typedef PetscErrorCode (*StageFn)(_p_Sim *, PetscReal dt);
 
 // The per-particle values a stage may read at a neighbour: the ghost copies of the particle layer (halo.hpp
-// Ghosted), each filled from the swarm field of the same name. (m, h, body and pid are refreshed when the halo is
-// built: they do not change between builds.)
+// Ghosted), each filled from the swarm field of the same name. (m, body and pid are refreshed when the halo is
+// built: they do not change between builds; nor does h unless it follows the density.)
 enum class Ghost {
   x      = 0,
   v_prev = 1,
@@ -43,7 +43,8 @@ enum class Ghost {
   p      = 5,
   e      = 6,
   S      = 7,
-  Count  = 8
+  h      = 8, // refreshed at each build; a stage refreshes it when h varies (-mcsph_smoothing_length density)
+  Count  = 9
 };
 
 // What a stage also reads and writes when an effect is on: the field of that effect (S of Strength, e of Energy) in
@@ -89,6 +90,7 @@ PetscErrorCode PipelineApply(_p_Sim *sim, PetscReal dt);
 // Collective. Marks every ghost copy stale (the start of a step, after its start-of-step copies), then refreshes
 // those listed, in one exchange.
 PetscErrorCode PipelineBeginStep(_p_Sim *sim, std::initializer_list<Ghost> refresh);
+PetscErrorCode PipelineBeginStep(_p_Sim *sim, const Ghost *refresh, size_t nrefresh);
 // Collective. Refreshes the listed ghost copies that are stale, in one exchange.
 PetscErrorCode PipelineRefreshGhosts(_p_Sim *sim, const Ghost *ghosts, size_t nghosts);
 // Prints the pipeline: effects (on/off and why), stages in order, fields registered, effects per body.

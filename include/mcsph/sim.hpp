@@ -32,6 +32,16 @@ enum class DensityUpdate {
   Motion = 1
 };
 
+// Smoothing length. Fixed: h = hdx dx of the particle's initial spacing for the whole run, as in the paper. Density:
+// h_i = hdx (m_i / rho_i)^(1/2) after each step's density update (2D; Monaghan 1992 section 3.1, Monaghan 2005
+// section 2.5: h proportional to rho^(-1/d)), so that h stays hdx times the local spacing where a body expands or
+// compresses. Pair terms use h_ij = (h_i + h_j)/2, so they stay antisymmetric and linear momentum exact; the grad-h
+// terms of the fully conservative form (Springel & Hernquist 2002, Price 2012) are left out, as in most solid codes.
+enum class SmoothingLength {
+  Fixed   = 0,
+  Density = 1
+};
+
 // Kernel gradient. None: grad_i W_ij as in every equation of the paper. Linear: the corrected gradient of Bonet & Lok
 // (CMAME 180 (1999) 97), B_i^-T grad_i W_ij with B_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij, which makes every SPH
 // gradient exact for a linear field, also at a free surface where the kernel support is cut off. Each particle's
@@ -69,7 +79,8 @@ struct Scheme {
   JaumannVelocity    jaumann_velocity    = JaumannVelocity::Star;
   DensityUpdate      density_update      = DensityUpdate::Star;
   GradientCorrection gradient_correction = GradientCorrection::None;
-  PetscBool          predicted_geometry  = PETSC_TRUE; // Eq. 24-25.1 evaluated on r* of Eq. 23.3
+  SmoothingLength    smoothing_length    = SmoothingLength::Fixed; // -mcsph_smoothing_length
+  PetscBool          predicted_geometry  = PETSC_TRUE;             // Eq. 24-25.1 evaluated on r* of Eq. 23.3
   PetscBool          keep_szz            = PETSC_TRUE;
   Vec2               g{0.0, 0.0};
   // Monaghan artificial viscosity (Eqs. 20-21), artificial stress (Monaghan 2000, Gray et al. 2001; eps 0 is off)

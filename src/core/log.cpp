@@ -4,8 +4,8 @@ namespace mcsph {
 PetscClassId  MCSPH_CLASSID;
 PetscLogEvent MCSPH_Neighbours, MCSPH_Geometry, MCSPH_GradientCorrection, MCSPH_BodyForce, MCSPH_Deviatoric,
   MCSPH_Continuity, MCSPH_Density, MCSPH_EOS, MCSPH_PressureCorrection, MCSPH_PositionUpdate, MCSPH_Energy,
-  MCSPH_Jaumann, MCSPH_Plasticity, MCSPH_Hold, MCSPH_Migrate, MCSPH_StableStep, MCSPH_FiniteCheck, MCSPH_Monitor,
-  MCSPH_Output, MCSPH_Checkpoint;
+  MCSPH_Jaumann, MCSPH_Plasticity, MCSPH_SmoothingLength, MCSPH_Hold, MCSPH_Migrate, MCSPH_StableStep,
+  MCSPH_FiniteCheck, MCSPH_Monitor, MCSPH_Output, MCSPH_Checkpoint;
 PetscLogEvent MCSPH_HaloBuild, MCSPH_HaloUpdate;
 PetscLogEvent MCSPH_ConvContinuity, MCSPH_ConvMomentum, MCSPH_ArtificialViscosity, MCSPH_ArtificialStress, MCSPH_XSPH,
   MCSPH_ConvUpdate;
@@ -30,6 +30,7 @@ PetscErrorCode LogRegisterAll()
   PetscCall(PetscLogEventRegister("MCSPHEnergy", MCSPH_CLASSID, &MCSPH_Energy));
   PetscCall(PetscLogEventRegister("MCSPHJaumann", MCSPH_CLASSID, &MCSPH_Jaumann));
   PetscCall(PetscLogEventRegister("MCSPHPlasticity", MCSPH_CLASSID, &MCSPH_Plasticity));
+  PetscCall(PetscLogEventRegister("MCSPHSmoothLen", MCSPH_CLASSID, &MCSPH_SmoothingLength));
   PetscCall(PetscLogEventRegister("MCSPHHold", MCSPH_CLASSID, &MCSPH_Hold));
   PetscCall(PetscLogEventRegister("MCSPHMigrate", MCSPH_CLASSID, &MCSPH_Migrate));
   PetscCall(PetscLogEventRegister("MCSPHStableStep", MCSPH_CLASSID, &MCSPH_StableStep));

@@ -121,6 +121,7 @@ static HaloItem GhostItem(Sim sim, Ghost gf)
   case Ghost::rho: return {field::rho, g.rho};
   case Ghost::p: return {field::p, g.p};
   case Ghost::e: return {field::e, g.e};
+  case Ghost::h: return {field::h, g.h};
   default: return {field::S, g.S};
   }
 }
@@ -139,6 +140,7 @@ static Ghost GhostOfField(const char *f, bool *found)
     {field::p,      Ghost::p     },
     {field::e,      Ghost::e     },
     {field::S,      Ghost::S     },
+    {field::h,      Ghost::h     },
   };
   for (const auto &m : map)
     if (!strcmp(m.name, f)) {
@@ -166,11 +168,18 @@ PetscErrorCode PipelineRefreshGhosts(Sim sim, const Ghost *ghosts, size_t nghost
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode PipelineBeginStep(Sim sim, std::initializer_list<Ghost> refresh)
+PetscErrorCode PipelineBeginStep(Sim sim, const Ghost *refresh, size_t nrefresh)
 {
   PetscFunctionBeginUser;
   for (bool &f : sim->pipeline.fresh) f = false;
-  PetscCall(PipelineRefreshGhosts(sim, refresh.begin(), refresh.size()));
+  PetscCall(PipelineRefreshGhosts(sim, refresh, nrefresh));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode PipelineBeginStep(Sim sim, std::initializer_list<Ghost> refresh)
+{
+  PetscFunctionBeginUser;
+  PetscCall(PipelineBeginStep(sim, refresh.begin(), refresh.size()));
   PetscFunctionReturn(0);
 }
 

@@ -19,6 +19,8 @@ static const char *const JaumannVelocityTypes[] = {"star", "new", "JaumannVeloci
 static const char *const DensityUpdateTypes[]   = {"star", "motion", "DensityUpdate", "MCSPH_DENSITY_UPDATE_", NULL};
 static const char *const GradientCorrectionTypes[] = {"none", "linear", "GradientCorrection",
                                                       "MCSPH_GRADIENT_CORRECTION_", NULL};
+static const char *const SmoothingLengthTypes[]    = {"fixed", "density", "SmoothingLength", "MCSPH_SMOOTHING_LENGTH_",
+                                                      NULL};
 
 PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
 {
@@ -48,7 +50,8 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   char        casename[64] = "high_velocity", matfile[PETSC_MAX_PATH_LEN];
   std::string cases;
   PetscInt    gf = 0, ev = (PetscInt)sim->scheme.energy_velocity, jv = (PetscInt)sim->scheme.jaumann_velocity,
-           du = (PetscInt)sim->scheme.density_update, gc = (PetscInt)sim->scheme.gradient_correction, ng = 2;
+           du = (PetscInt)sim->scheme.density_update, gc = (PetscInt)sim->scheme.gradient_correction, ng = 2,
+           sl = (PetscInt)sim->scheme.smoothing_length;
   const SchemeRegistry *schemes;
   PetscReal             g[2] = {0.0, 0.0};
 
@@ -123,6 +126,10 @@ PetscErrorCode SimSetFromOptions(Sim sim)
                               "Kernel gradient: none (the paper) or linear (Bonet & Lok 1999: B_i^-T grad W, exact for "
                               "linear fields, also at free surfaces)",
                               "SimSetFromOptions", GradientCorrectionTypes, 2, GradientCorrectionTypes[gc], &gc, NULL));
+  PetscCall(PetscOptionsEList("-mcsph_smoothing_length",
+                              "Smoothing length: fixed (h = hdx dx for the whole run, the paper) or density (h = hdx "
+                              "(m/rho)^(1/2) after each step; the neighbour search follows the largest h)",
+                              "SimSetFromOptions", SmoothingLengthTypes, 2, SmoothingLengthTypes[sl], &sl, NULL));
   PetscCall(PetscOptionsBool("-mcsph_predicted_geometry",
                              "Evaluate continuity and pressure correction on r* of Eq. 23.3 (else on r(t - dt))",
                              "SimSetFromOptions", sim->scheme.predicted_geometry, &sim->scheme.predicted_geometry,
@@ -191,6 +198,7 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   sim->scheme.jaumann_velocity                                     = (JaumannVelocity)jv;
   sim->scheme.density_update                                       = (DensityUpdate)du;
   sim->scheme.gradient_correction                                  = (GradientCorrection)gc;
+  sim->scheme.smoothing_length                                     = (SmoothingLength)sl;
   sim->scheme.g                                                    = {g[0], g[1]};
   sim->case_name                                                   = casename;
   PetscCall(MaterialTableLoad(sim->comm, matfile, sim->materials));
@@ -333,6 +341,7 @@ PetscErrorCode SimSetUpParticles(Sim sim)
   PetscCheck(sim->reach > 0.0, sim->comm, PETSC_ERR_ORDER, "SimSetUpDomain() must come before SimSetUpParticles()");
   PetscCall(ParticlesSetFields(sim->particles, sim->pipeline.has_S, sim->pipeline.has_e));
   PetscCall(ParticlesSetUp(sim->particles, sim->particles->domain, sim->reach, sim->skin));
+  sim->particles->variable_h = sim->scheme.smoothing_length == SmoothingLength::Density;
   sim->particles->on_escape  = BookEscapes;
   sim->particles->escape_ctx = sim;
   PetscFunctionReturn(0);

@@ -53,7 +53,10 @@ PetscErrorCode StageCheckFinite(Sim sim, PetscReal t, PetscBool *ok)
                             (double)p[i], (double)v[i].x, (double)v[i].y));
   }
   // The same reduction tells every rank whether the pair list is stale for the next step (UpdateNeighbours).
-  PetscInt red[2] = {bad, PairListStale(sim->particles->domain, sim->particles->pairs, n, x.data) ? 1 : 0}, gred[2];
+  Field<PetscReal> h;
+  PetscCall(h.Get(sim->particles->swarm, field::h));
+  PetscInt red[2] = {bad, PairListStale(sim->particles->domain, sim->particles->pairs, n, x.data, h.data) ? 1 : 0},
+           gred[2];
   PetscCall(MPIU_Allreduce(red, gred, 2, MPIU_INT, MPI_MAX, sim->comm));
   badg                       = gred[0];
   sim->particles->halo.stale = gred[1] ? PETSC_TRUE : PETSC_FALSE;

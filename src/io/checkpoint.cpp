@@ -421,11 +421,18 @@ static std::string ReadCheckpoint(const Sim sim, const std::string &path, const 
   const hsize_t N = (hsize_t)d.s.particles;
   d.rank_counts.resize(d.s.ranks);
   ok = d.s.ranks > 0 && ReadData(g, "rank_counts", H5T_NATIVE_INT64, d.s.ranks, 1, d.rank_counts.data(), 8);
-  for (size_t k = 0; ok && k < kNumFields + 2; k++) {
-    const char *name = k < kNumFields ? kFields[k].name : k == kNumFields ? "x_build" : "rate";
+  const bool variable_h = sim->scheme.smoothing_length == SmoothingLength::Density; // the setup keys match
+  for (size_t k = 0; ok && k < kNumFields + 3; k++) {
+    const char *name = k < kNumFields ? kFields[k].name
+      : k == kNumFields               ? "x_build"
+      : k == kNumFields + 1           ? "rate"
+                                      : "h_build";
     const int   bs   = k < kNumFields ? kFields[k].bs : k == kNumFields ? 2 : 1;
     const Kind  kind = k < kNumFields ? kFields[k].kind : Kind::Real;
-    if (k == kNumFields + 1 && !d.s.rate_valid) break;
+    if ((k == kNumFields + 1 && !d.s.rate_valid) || (k == kNumFields + 2 && !variable_h)) {
+      d.fields.emplace_back();
+      continue;
+    }
     std::vector<char> buf(N * bs * ElemSize(kind) + 1);
     if (k < kNumFields && !Present(sim, kFields[k])) { // the setup check made sure the fields are the same
       d.fields.push_back(std::move(buf));
@@ -504,6 +511,7 @@ PetscErrorCode CheckpointSetUpScene(Sim sim, const Scene &scene)
   add("-mcsph_jaumann_velocity", std::to_string((int)sc.jaumann_velocity));
   add("-mcsph_density_update", std::to_string((int)sc.density_update));
   add("-mcsph_gradient_correction", std::to_string((int)sc.gradient_correction));
+  add("-mcsph_smoothing_length", std::to_string((int)sc.smoothing_length));
   add("-mcsph_scheme", SchemeName(sim->ops));
   add("-mcsph_artificial_stress", Num(sc.art_stress_eps));
   add("-mcsph_artificial_stress_n", Num(sc.art_stress_n));
@@ -607,8 +615,13 @@ PetscErrorCode CheckpointLoadParticles(Sim sim)
     for (PetscInt i = 0; i < nlocal; i++) r[i] = rank;
     PetscCall(DMSwarmRestoreField(sim->particles->swarm, DMSwarmField_rank, NULL, NULL, (void **)&r));
   }
-  std::vector<Vec2> xb(nlocal);
+  std::vector<Vec2>      xb(nlocal);
+  std::vector<PetscReal> hb;
   PetscCall(Scatter(kNumFields, sizeof(Vec2), xb.data()));
+  if (sim->particles->variable_h) {
+    hb.resize(nlocal);
+    PetscCall(Scatter(kNumFields + 2, sizeof(PetscReal), hb.data()));
+  }
   sim->scratch.step.rate.clear();
   if (d.s.rate_valid) {
     sim->scratch.step.rate.resize(nlocal);
@@ -630,7 +643,7 @@ PetscErrorCode CheckpointLoadParticles(Sim sim)
   if (same) {
     // The pair list and halo the checkpointed run had: built from the same positions, so the same pairs in the same
     // order, and the same staleness for the next step.
-    PetscCall(ParticlesBuildNeighbours(sim->particles, xb.data()));
+    PetscCall(ParticlesBuildNeighbours(sim->particles, xb.data(), hb.empty() ? nullptr : hb.data()));
   } else {
     PetscBool reordered;
     PetscCall(ParticlesMigrate(sim->particles, &reordered));
@@ -729,7 +742,7 @@ PetscErrorCode CheckpointWrite(Sim sim, TS ts)
   PetscReal                      t, dt;
   PetscBool                      rate_valid;
   std::vector<int>               counts, displs;
-  std::vector<std::vector<char>> all(kNumFields + 2);
+  std::vector<std::vector<char>> all(kNumFields + 3);
   Scalars                        s;
   StateList                      state;
   PetscLogDouble                 now;
@@ -773,6 +786,11 @@ PetscErrorCode CheckpointWrite(Sim sim, TS ts)
     PetscCall(DMSwarmRestoreField(sim->particles->swarm, kFields[k].swarm, NULL, NULL, &data));
   }
   PetscCall(Gather(kNumFields, sizeof(Vec2), sim->particles->pairs.x_build.data()));
+  if (sim->particles->variable_h) {
+    PetscCheck((PetscInt)sim->particles->pairs.h_build.size() == n, PETSC_COMM_SELF, PETSC_ERR_PLIB,
+               "The pair list's build smoothing lengths do not match the particles");
+    PetscCall(Gather(kNumFields + 2, sizeof(PetscReal), sim->particles->pairs.h_build.data()));
+  }
   {
     // The last step's rates limit the next step (SimComputeStableStep); after a reordering migration there are none.
     PetscBool loc = (PetscBool)((PetscInt)sim->scratch.step.rate.size() == n);
@@ -844,6 +862,8 @@ PetscErrorCode CheckpointWrite(Sim sim, TS ts)
           ok = w.Data(g, kFields[k].name, H5Type(kFields[k].kind), N, kFields[k].bs, all[k].data());
       ok = ok && w.Data(g, "x_build", H5T_NATIVE_DOUBLE, N, 2, all[kNumFields].data());
       if (rate_valid) ok = ok && w.Data(g, "rate", H5T_NATIVE_DOUBLE, N, 1, all[kNumFields + 1].data());
+      if (sim->particles->variable_h)
+        ok = ok && w.Data(g, "h_build", H5T_NATIVE_DOUBLE, N, 1, all[kNumFields + 2].data());
       H5Gclose(g);
       g = H5Gcreate2(f, "monitors", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
       for (const auto &e : state)

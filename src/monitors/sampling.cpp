@@ -55,9 +55,10 @@ PetscErrorCode SmoothOverBody(Sim sim, PetscInt b, SmoothedQuantity q, std::vect
 
   PetscFunctionBeginUser;
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
-  // The sums run over the pair list, owned and ghost particles (halo.hpp), with the current state (m, h, body are
-  // refreshed at every halo build).
+  // The sums run over the pair list, owned and ghost particles (halo.hpp), with the current state (m, body and a
+  // fixed h are refreshed at every halo build; an h that follows the density here).
   const bool has_S = sim->pipeline.has_S;
+  if (sim->particles->variable_h) PetscCall(HaloUpdateField(sim->particles, field::h, gh.h));
   if (has_S)
     PetscCall(HaloUpdateFields(sim->particles,
                                {

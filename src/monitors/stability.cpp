@@ -24,6 +24,7 @@ PetscErrorCode StabilityEvaluate(Sim sim, PetscReal low_fraction, PetscInt *full
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   // Pairs over owned and ghost particles (halo.hpp) at the current positions; only the owned ends are counted.
   PetscCall(HaloUpdateField(sim->particles, field::x, gh.x));
+  if (sim->particles->variable_h) PetscCall(HaloUpdateField(sim->particles, field::h, gh.h)); // the step changed h
   const auto &x = gh.x;
   const auto &h = gh.h;
   PetscCall(rho.Get(sim->particles->swarm, field::rho));

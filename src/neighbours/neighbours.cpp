@@ -50,12 +50,16 @@ PetscErrorCode PairListBuild(const Domain &dom, const CellList &cl, PetscInt n, 
   pl.j.clear();
   for (PetscInt cy = 0; cy < dom.ncell[1]; cy++) {
     for (PetscInt cx = 0; cx < dom.ncell[0]; cx++) {
-      const PetscInt c = cy * dom.ncell[0] + cx;
-      // Visit each neighbouring cell once: in a periodic direction with fewer than three cells two offsets can
+      const PetscInt        c = cy * dom.ncell[0] + cx;
+      // Visit each neighbouring cell once: in a periodic direction with fewer than 2 k + 1 cells two offsets can
       // name the same cell, so collect the distinct ones first.
-      PetscInt       nb[9], nnb = 0;
-      for (PetscInt oy = -1; oy <= 1; oy++) {
-        for (PetscInt ox = -1; ox <= 1; ox++) {
+      const PetscInt        k = pl.stencil;
+      PetscInt              nb9[9], nnb = 0;
+      std::vector<PetscInt> nbk;
+      if (k > 1) nbk.resize((2 * k + 1) * (2 * k + 1));
+      PetscInt *nb = k > 1 ? nbk.data() : nb9;
+      for (PetscInt oy = -k; oy <= k; oy++) {
+        for (PetscInt ox = -k; ox <= k; ox++) {
           PetscInt ix = cx + ox, iy = cy + oy;
           if (dom.periodic[0]) ix = (ix + dom.ncell[0]) % dom.ncell[0];
           if (dom.periodic[1]) iy = (iy + dom.ncell[1]) % dom.ncell[1];
@@ -65,8 +69,8 @@ PetscErrorCode PairListBuild(const Domain &dom, const CellList &cl, PetscInt n, 
           if (std::find(nb, nb + nnb, d) == nb + nnb) nb[nnb++] = d;
         }
       }
-      for (PetscInt k = 0; k < nnb; k++) {
-        const PetscInt d = nb[k];
+      for (PetscInt t = 0; t < nnb; t++) {
+        const PetscInt d = nb[t];
         for (PetscInt a = cl.start[c]; a < cl.start[c + 1]; a++) {
           const PetscInt p  = cl.order[a];
           const PetscInt b0 = d == c ? a + 1 : cl.start[d];
@@ -120,6 +124,7 @@ PetscErrorCode PairListOrder(PairList &pl, PetscInt nowned, const PetscInt64 *pi
   pl.i.swap(oi);
   pl.j.swap(oj);
   if ((PetscInt)pl.x_build.size() > nowned) pl.x_build.resize(nowned);
+  if ((PetscInt)pl.h_build.size() > nowned) pl.h_build.resize(nowned);
   PetscFunctionReturn(0);
 }
 
@@ -141,9 +146,17 @@ PetscErrorCode PairListBuildBruteForce(const Domain &dom, PetscInt n, const Vec2
   PetscFunctionReturn(0);
 }
 
-bool PairListStale(const Domain &dom, const PairList &pl, PetscInt n, const Vec2 *x)
+bool PairListStale(const Domain &dom, const PairList &pl, PetscInt n, const Vec2 *x, const PetscReal *h)
 {
   if ((PetscInt)pl.x_build.size() != n) return true;
+  if (!pl.h_build.empty()) {
+    if ((PetscInt)pl.h_build.size() != n) return true;
+    for (PetscInt p = 0; p < n; p++)
+      if (std::sqrt(Norm2(dom.Separation(x[p], pl.x_build[p]))) + std::max((PetscReal)0.0, h[p] - pl.h_build[p]) >
+          0.5 * pl.skin)
+        return true;
+    return false;
+  }
   const PetscReal lim = 0.25 * pl.skin * pl.skin; // (skin/2)^2: two particles closing by at most skin in total
   for (PetscInt p = 0; p < n; p++)
     if (Norm2(dom.Separation(x[p], pl.x_build[p])) > lim) return true;

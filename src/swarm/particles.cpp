@@ -1,5 +1,7 @@
 // The particle layer (particles.hpp): DMSwarm (PIC) with a DMDA cell DM, field registration, insertion, migration with
 // accounting, and the neighbour structures over the owned and ghost particles.
+#include <algorithm>
+#include <cmath>
 #include <vector>
 #include <cstdlib>
 #include <petscdmda.h>
@@ -45,6 +47,7 @@ PetscErrorCode ParticlesSetUp(Particles P, const Domain &domain, PetscReal reach
 
   PetscFunctionBeginUser;
   P->pairs.skin = skin;
+  P->reach_min  = reach;
   // The rank layout is the DMDA's, or -da_processors_x/y (read here: the cell DM takes no other DMDA option, as its
   // grid is the neighbour-cell grid).
   PetscOptionsBegin(P->comm, NULL, "Rank layout of the cell DM (README \"Running on several ranks\")", "mcsph");
@@ -220,25 +223,62 @@ PetscErrorCode ParticlesMigrate(Particles P, PetscBool *reordered)
   PetscFunctionReturn(0);
 }
 // The halo, cell list and pair list on the current positions (or on xbuild), over the owned and ghost particles.
-PetscErrorCode ParticlesBuildNeighbours(Particles P, const Vec2 *xbuild)
+// With variable h: the halo's reach and the cell stencil for the largest h of the build (hbuild, or the field h).
+static PetscErrorCode ReachForH(Particles P, const PetscReal *hbuild)
+{
+  PetscInt         n;
+  PetscReal        hloc = 0.0, hmax;
+  Field<PetscReal> h;
+  PetscFunctionBeginUser;
+  PetscCall(ParticlesGetLocalSize(P, &n));
+  PetscCall(h.Get(P->swarm, field::h));
+  const PetscReal *hb = hbuild ? hbuild : h.data;
+  for (PetscInt i = 0; i < n; i++) hloc = std::max(hloc, hb[i]);
+  PetscCallMPI(MPI_Allreduce(&hloc, &hmax, 1, MPIU_REAL, MPI_MAX, P->comm));
+  const Domain   &dom   = P->domain;
+  const PetscReal reach = std::max(P->reach_min, kernel::kSupport * hmax + P->pairs.skin);
+  P->halo.reach         = reach;
+  P->pairs.stencil      = 1;
+  for (int d = 0; d < 2; d++) {
+    PetscCheck(!dom.periodic[d] || reach < 0.5 * dom.Length(d), P->comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "The smoothing length grew to %g m: a kernel support plus skin (%g m) reaches half the periodic width "
+               "in %s (%g m), where a particle would meet two images of a neighbour; widen the periodic direction",
+               (double)hmax, (double)reach, d ? "y" : "x", (double)dom.Length(d));
+    P->pairs.stencil = std::max(P->pairs.stencil, (PetscInt)std::ceil(reach / dom.cell[d] * (1.0 - 1e-12)));
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode ParticlesBuildNeighbours(Particles P, const Vec2 *xbuild, const PetscReal *hbuild)
 {
   Ghosted &g = P->ghost;
 
   PetscFunctionBeginUser;
+  if (P->variable_h) PetscCall(ReachForH(P, hbuild));
   PetscCall(HaloBuild(P, xbuild));
-  P->halo.stale = PETSC_FALSE;
-  PetscCall(PetscLogEventBegin(MCSPH_Neighbours, 0, 0, 0, 0));
+  P->halo.stale     = PETSC_FALSE;
   const PetscInt nx = P->halo.n + P->halo.ng;
+  if (hbuild) { // the build's smoothing lengths, then the current ones back
+    g.h.assign(hbuild, hbuild + P->halo.n);
+    g.h.resize(nx);
+    PetscCall(HaloUpdateArray(P->halo, g.h));
+  }
+  PetscCall(PetscLogEventBegin(MCSPH_Neighbours, 0, 0, 0, 0));
   PetscCall(CellListBuild(P->domain, nx, g.x.data(), P->cells));
   PetscCall(PairListBuild(P->domain, P->cells, nx, g.x.data(), g.h.data(), P->pairs.skin, P->pairs));
   PetscCall(PairListOrder(P->pairs, P->halo.n, g.pid.data()));
+  if (P->variable_h) P->pairs.h_build.assign(g.h.begin(), g.h.begin() + P->halo.n);
+  else P->pairs.h_build.clear();
   PetscCall(PetscLogEventEnd(MCSPH_Neighbours, 0, 0, 0, 0));
+  if (hbuild) PetscCall(HaloUpdateField(P, field::h, g.h));
   if (xbuild) {
     // Built from earlier positions: whether it is already stale at the current ones, as the end of the step decides.
-    Field<Vec2> x;
-    PetscBool   stale, any;
+    Field<Vec2>      x;
+    Field<PetscReal> h;
+    PetscBool        stale, any;
     PetscCall(x.Get(P->swarm, field::x));
-    stale = PairListStale(P->domain, P->pairs, P->halo.n, x.data) ? PETSC_TRUE : PETSC_FALSE;
+    PetscCall(h.Get(P->swarm, field::h));
+    stale = PairListStale(P->domain, P->pairs, P->halo.n, x.data, h.data) ? PETSC_TRUE : PETSC_FALSE;
     PetscCall(MPIU_Allreduce(&stale, &any, 1, MPIU_BOOL, MPI_LOR, P->comm));
     P->halo.stale = any;
   }

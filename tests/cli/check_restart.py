@@ -4,7 +4,8 @@
 identical: N steps in one go and k steps + restart + N - k steps give bit-identical fields (every dataset of the final
   particle frame), the same metrics (all but the wall-clock ones), and the same conservation, stability and gauge
   tables, for plate_impact at 3.1 km/s, low_velocity past 1 us (peak tension, Lagrangian gauges), high_velocity
-  across 1 us (P1 is interpolated across it) and the Sod scene (a fluid: no S field). Guards every piece of state the step and the monitors carry (a pair
+  across 1 us (P1 is interpolated across it) and the Sod scene (a fluid: no S field), also with the smoothing length
+  following the density. Guards every piece of state the step and the monitors carry (a pair
   list rebuilt from the current positions instead of the stored build positions changes v, e, p and S here). Also:
   the wall-clock checkpoint interval.
 signal: SIGTERM while the run steps writes a checkpoint at the end of the step, the run exits 4 (interrupted, the
@@ -82,6 +83,8 @@ def identical():
         ("high_velocity", ["-mcsph_case", "high_velocity", "-mcsph_dx", "0.5e-3", "-ts_max_time", "1.2e-6"], 370, ["stab"]),
         # A fluid scene: no S field (the pipeline leaves it out), held walls.
         ("sod", ["-options_file", os.path.join(SRCDIR, "options", "scenes", "sod.opts"), "-ts_max_steps", "120"], 50, ["cons", "stab"]),
+        # h following the density: the checkpoint holds the build's h; by step 500 the expanded gas's h needs two cells.
+        ("sod_variable_h", ["-options_file", os.path.join(SRCDIR, "options", "scenes", "sod.opts"), "-mcsph_smoothing_length", "density", "-ts_max_steps", "700"], 500, ["cons", "stab"]),
     ]
     opt = {"cons": "-mcsph_monitor_conservation", "stab": "-mcsph_monitor_stability", "gauges": "-mcsph_monitor_gauges"}
     for name, args, k, tables in cases:

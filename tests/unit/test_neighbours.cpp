@@ -1,9 +1,11 @@
 // Checks that the binned pair finder (cell list on the cell DM's grid) and the O(N^2) reference finder give the same
 // pair set, for a disordered cloud with two smoothing lengths (the symmetric average h_ij) in an open and in a
 // y-periodic domain (minimum image), and that a list built with a skin stays complete while particles move less
-// than half the skin, and that PairListOrder gives the order of a full sort by particle ids. Guards against missed
-// pairs at cell and periodic boundaries and against an order that would make N ranks differ from one.
+// than half the skin (with h growing, its move plus its h growth), that a search spanning two cells each side finds
+// every pair when h outgrew the cells, and that PairListOrder gives the order of a full sort by particle ids. Guards
+// against missed pairs at cell and periodic boundaries and against an order that would make N ranks differ from one.
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 #include <petscsys.h>
@@ -89,6 +91,43 @@ int main(int argc, char **argv)
       Verdict("pair order by ids as a full sort gives, ghost-ghost pairs dropped",
               got == want && first_smaller && want.size() < binned.i.size());
     }
+    // h grown past the cells (-mcsph_smoothing_length density): 2 h_max + skin wider than a cell, the search spans
+    // as many cells on each side as that needs (in the periodic case more than half the cells: each visited once).
+    {
+      std::vector<PetscReal> hg(n);
+      PetscReal              hgmax = 0.0;
+      for (PetscInt p = 0; p < n; p++) hgmax = std::max(hgmax, hg[p] = h[p] * (1.0 + 0.8 * U(gen)));
+      PairList wide, ref;
+      wide.stencil = (PetscInt)std::ceil((kernel::kSupport * hgmax + skin) / std::min(dom.cell[0], dom.cell[1]));
+      PetscCall(PairListBuild(dom, cl, n, x.data(), hg.data(), skin, wide));
+      PetscCall(PairListBuildBruteForce(dom, n, x.data(), hg.data(), skin, ref));
+      std::set<std::pair<PetscInt, PetscInt>> c, d;
+      for (size_t k = 0; k < wide.i.size(); k++) c.insert({wide.i[k], wide.j[k]});
+      for (size_t k = 0; k < ref.i.size(); k++) d.insert({ref.i[k], ref.j[k]});
+      Verdict("h grown past the cells: binned (two cells each side) and brute-force pair sets identical",
+              wide.stencil == 2 && c == d && c.size() == wide.i.size());
+      // A list built with h_build stays complete while each particle's move plus its h growth stays below skin/2,
+      // and is stale once one particle's h grows more.
+      wide.h_build             = hg;
+      std::vector<Vec2>      y = x;
+      std::vector<PetscReal> hn(n);
+      for (PetscInt p = 0; p < n; p++) {
+        const double ang = 2 * PETSC_PI * U(gen), r = 0.24 * skin * U(gen);
+        y[p] = {std::min(std::max(x[p].x + r * std::cos(ang), dom.lo[0]), dom.hi[0] - 1e-9),
+                x[p].y + r * std::sin(ang)};
+        if (periodic) y[p].y -= dom.Length(1) * std::floor((y[p].y - dom.lo[1]) / dom.Length(1));
+        else y[p].y = std::min(std::max(y[p].y, dom.lo[1]), dom.hi[1] - 1e-9);
+        hn[p] = hg[p] + 0.25 * skin * U(gen);
+      }
+      PairList fresh;
+      PetscCall(PairListBuildBruteForce(dom, n, y.data(), hn.data(), 0.0, fresh));
+      Verdict("list with skin still complete after moves plus h growth below skin/2",
+              Active(dom, wide, y, hn) == Active(dom, fresh, y, hn) &&
+                !PairListStale(dom, wide, n, y.data(), hn.data()));
+      hn[n / 2] = hg[n / 2] + 0.51 * skin;
+      Verdict("list stale once one particle's h grows by more than skin/2",
+              PairListStale(dom, wide, n, x.data(), hn.data()));
+    }
     // Move every particle by less than skin/2 and compare the active pairs of the old list with a fresh search.
     std::vector<Vec2> y = x;
     for (PetscInt p = 0; p < n; p++) {
@@ -100,7 +139,8 @@ int main(int argc, char **argv)
     PairList fresh;
     PetscCall(PairListBuildBruteForce(dom, n, y.data(), h.data(), 0.0, fresh));
     Verdict("list with skin still complete after moves below skin/2",
-            Active(dom, binned, y, h) == Active(dom, fresh, y, h) && !PairListStale(dom, binned, n, y.data()));
+            Active(dom, binned, y, h) == Active(dom, fresh, y, h) &&
+              !PairListStale(dom, binned, n, y.data(), h.data()));
   }
   PetscCall(PetscFinalize());
   return 0;

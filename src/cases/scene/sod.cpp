@@ -39,61 +39,136 @@ static void ExactStar(const RiemannState &L, const RiemannState &R, PetscReal g,
   *us = 0.5 * (L.u + R.u) + 0.5 * (f(R, p, &dr) - f(L, p, &dl));
 }
 
-// Sod tube (REFERENCE.md 4.3): bodies 0 (left) and 1 (right) of an ideal gas, held walls beyond. At the end, bin
-// means of p and v_x (bins two spacings wide) over the star region between the rarefaction tail and the shock,
-// leaving out three smoothing lengths at each wave and around the contact: the star pressure and velocity are their
-// means, the post-shock oscillation the largest bin deviation of p from the exact p*.
+// Sod tube (REFERENCE.md 4.3): bodies 0 (left) and 1 (right) of an ideal gas, held walls beyond. Each gas is
+// judged on its own star plateau, so that two wrong plateaus cannot average into a right one: the left gas between
+// the rarefaction tail and the contact, the right gas between the contact and the shock (the exact wave positions at
+// t, three smoothing lengths left out at each), each particle counted with its own body. Pressure must be
+// continuous across the contact, density not: the jump of the two plateaus' pressures is reported against p*. The
+// post-shock ringing of a scheme without artificial viscosity is the largest deviation from p* of the plateau's bin
+// means (bins two spacings wide). The contact is where the two gases meet (between the rightmost left-gas and the
+// leftmost right-gas particle), the shock the first bin ahead of the contact whose mean p is below (p* + p_R)/2.
 struct SodMetrics final : Metrics {
   RiemannState   Ls{}, Rs{};
   PetscReal      g = 1.4, x0 = 0, dx = 0, h = 0;
   PetscErrorCode Observe(Sim, PetscReal) override { return 0; }
   PetscErrorCode Save(StateList &) const override { return 0; } // measured at the end only
   PetscErrorCode Load(MPI_Comm, const StateList &) override { return 0; }
+
+  // Bin sums (p, rho, u, count) of the particles of body b with a <= x < b_end; empty bins are skipped.
+  struct Plateau {
+    PetscReal p = NAN, rho = NAN, u = NAN, osc = NAN, count = 0;
+  };
+  static PetscErrorCode Measure(Sim sim, PetscInt body_id, PetscReal a, PetscReal b, PetscReal w, PetscReal ps,
+                                Plateau *out)
+  {
+    const PetscInt         nbin = std::max((PetscInt)1, (PetscInt)std::ceil((b - a) / w));
+    std::vector<PetscReal> glob(4 * nbin);
+    ExactSum               bins(4 * nbin); // the same on any number of ranks (reduce.hpp)
+    PetscInt               n;
+    Field<Vec2>            x, v;
+    Field<PetscReal>       p, rho;
+    Field<PetscInt>        body;
+    PetscFunctionBeginUser;
+    PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+    PetscCall(x.Get(sim->particles->swarm, field::x));
+    PetscCall(v.Get(sim->particles->swarm, field::v));
+    PetscCall(p.Get(sim->particles->swarm, field::p));
+    PetscCall(rho.Get(sim->particles->swarm, field::rho));
+    PetscCall(body.Get(sim->particles->swarm, field::body));
+    for (PetscInt i = 0; i < n; i++) {
+      if (body[i] != body_id || !(x[i].x >= a && x[i].x < b)) continue;
+      const PetscInt k = std::min(nbin - 1, (PetscInt)((x[i].x - a) / w));
+      bins.Add(4 * k, p[i]);
+      bins.Add(4 * k + 1, rho[i]);
+      bins.Add(4 * k + 2, v[i].x);
+      bins.Add(4 * k + 3, 1.0);
+    }
+    PetscCall(bins.Reduce(sim->comm, glob.data()));
+    PetscReal sp = 0, sr = 0, su = 0, cnt = 0, osc = 0;
+    for (PetscInt k = 0; k < nbin; k++) {
+      if (glob[4 * k + 3] == 0) continue;
+      sp += glob[4 * k];
+      sr += glob[4 * k + 1];
+      su += glob[4 * k + 2];
+      cnt += glob[4 * k + 3];
+      osc = std::max(osc, std::abs(glob[4 * k] / glob[4 * k + 3] - ps) / ps);
+    }
+    if (cnt > 0) *out = {sp / cnt, sr / cnt, su / cnt, osc, cnt};
+    PetscFunctionReturn(0);
+  }
+
   PetscErrorCode Report(Sim sim, PetscReal t, MetricList &out) override
   {
     PetscReal ps, us;
     PetscFunctionBeginUser;
     ExactStar(Ls, Rs, g, &ps, &us);
     const PetscReal cl = std::sqrt(g * Ls.p / Ls.rho), csl = cl * std::pow(ps / Ls.p, (g - 1.0) / (2.0 * g));
-    const PetscReal cr       = std::sqrt(g * Rs.p / Rs.rho),
-                    S        = Rs.u + cr * std::sqrt((g + 1.0) / (2.0 * g) * ps / Rs.p + (g - 1.0) / (2.0 * g));
-    const PetscReal        a = x0 + (us - csl) * t + 3.0 * h, b = x0 + S * t - 3.0 * h, xc = x0 + us * t;
-    const PetscReal        w    = 2.0 * dx;
-    const PetscInt         nbin = std::max((PetscInt)1, (PetscInt)std::ceil((b - a) / w));
-    std::vector<PetscReal> glob(3 * nbin);
-    ExactSum               bins(3 * nbin); // the same on any number of ranks (reduce.hpp)
-    PetscInt               n;
-    Field<Vec2>            x, v;
-    Field<PetscReal>       p;
-    Field<PetscInt>        body;
+    const PetscReal cr = std::sqrt(g * Rs.p / Rs.rho),
+                    S  = Rs.u + cr * std::sqrt((g + 1.0) / (2.0 * g) * ps / Rs.p + (g - 1.0) / (2.0 * g));
+    // Exact star densities: the left gas isentropic, the right across the shock (Toro, section 4.2).
+    const PetscReal rl = Ls.rho * std::pow(ps / Ls.p, 1.0 / g), q = (g - 1.0) / (g + 1.0),
+                    rr = Rs.rho * (ps / Rs.p + q) / (q * ps / Rs.p + 1.0);
+    const PetscReal xt = x0 + (us - csl) * t, xc = x0 + us * t, xs = x0 + S * t, w = 2.0 * dx;
+    Plateau         L, R;
+    PetscCall(Measure(sim, 0, xt + 3.0 * h, xc - 3.0 * h, w, ps, &L));
+    PetscCall(Measure(sim, 1, xc + 3.0 * h, xs - 3.0 * h, w, ps, &R));
+
+    // The contact: between the rightmost particle of the left gas and the leftmost of the right gas.
+    PetscInt        n;
+    PetscReal       ext[2] = {-PETSC_MAX_REAL, -PETSC_MAX_REAL}, gext[2]; // max x of left, -min x of right
+    Field<Vec2>     x;
+    Field<PetscInt> body;
     PetscCall(ParticlesGetLocalSize(sim->particles, &n));
     PetscCall(x.Get(sim->particles->swarm, field::x));
-    PetscCall(v.Get(sim->particles->swarm, field::v));
-    PetscCall(p.Get(sim->particles->swarm, field::p));
     PetscCall(body.Get(sim->particles->swarm, field::body));
     for (PetscInt i = 0; i < n; i++) {
-      if (body[i] > 1 || x[i].x < a || x[i].x >= b || std::abs(x[i].x - xc) < 3.0 * h) continue;
-      const PetscInt k = std::min(nbin - 1, (PetscInt)((x[i].x - a) / w));
-      bins.Add(3 * k, p[i]);
-      bins.Add(3 * k + 1, v[i].x);
-      bins.Add(3 * k + 2, 1.0);
+      if (body[i] == 0) ext[0] = std::max(ext[0], x[i].x);
+      if (body[i] == 1) ext[1] = std::max(ext[1], -x[i].x);
     }
-    PetscCall(bins.Reduce(sim->comm, glob.data()));
-    PetscReal sp = 0, su = 0, cnt = 0, osc = 0;
-    for (PetscInt k = 0; k < nbin; k++) {
-      if (glob[3 * k + 2] == 0) continue;
-      sp += glob[3 * k];
-      su += glob[3 * k + 1];
-      cnt += glob[3 * k + 2];
-      osc = std::max(osc, std::abs(glob[3 * k] / glob[3 * k + 2] - ps) / ps);
+    PetscCall(x.Restore());
+    PetscCall(body.Restore());
+    PetscCallMPI(MPI_Allreduce(ext, gext, 2, MPIU_REAL, MPI_MAX, sim->comm));
+    const PetscReal contact = 0.5 * (gext[0] - gext[1]);
+    // The shock: the first bin of the right gas ahead of the contact whose mean pressure is below (p* + p_R)/2.
+    PetscReal       shock   = NAN;
+    {
+      const PetscReal lo = contact, hi = x0 + 2.0 * S * t + 6.0 * h, half = 0.5 * (ps + Rs.p);
+      const PetscInt  nb = std::max((PetscInt)1, (PetscInt)std::ceil((hi - lo) / w));
+      for (PetscInt k = 0; k < nb; k++) {
+        Plateau bin;
+        PetscCall(Measure(sim, 1, lo + k * w, lo + (k + 1) * w, w, ps, &bin));
+        if (bin.count > 0 && bin.p < half) {
+          shock = lo + k * w;
+          break;
+        }
+      }
     }
-    out.push_back({"sod_p_star", cnt > 0 ? sp / cnt : NAN});
+    const PetscReal u = (L.count + R.count) > 0
+      ? ((std::isnan(L.u) ? 0.0 : L.u * L.count) + (std::isnan(R.u) ? 0.0 : R.u * R.count)) / (L.count + R.count)
+      : NAN;
     out.push_back({"sod_p_star_exact", ps});
-    out.push_back({"sod_p_star_error_rel", cnt > 0 ? sp / cnt / ps - 1.0 : NAN});
-    out.push_back({"sod_u_star", cnt > 0 ? su / cnt : NAN});
     out.push_back({"sod_u_star_exact", us});
-    out.push_back({"sod_u_star_error_rel", cnt > 0 ? su / cnt / us - 1.0 : NAN});
-    out.push_back({"sod_oscillation_rel", cnt > 0 ? osc : NAN});
+    out.push_back({"sod_p_left", L.p});
+    out.push_back({"sod_p_left_error_rel", L.p / ps - 1.0});
+    out.push_back({"sod_p_right", R.p});
+    out.push_back({"sod_p_right_error_rel", R.p / ps - 1.0});
+    out.push_back({"sod_contact_p_jump_rel", (L.p - R.p) / ps});
+    out.push_back({"sod_rho_left", L.rho});
+    out.push_back({"sod_rho_left_exact", rl});
+    out.push_back({"sod_rho_left_error_rel", L.rho / rl - 1.0});
+    out.push_back({"sod_rho_right", R.rho});
+    out.push_back({"sod_rho_right_exact", rr});
+    out.push_back({"sod_rho_right_error_rel", R.rho / rr - 1.0});
+    out.push_back({"sod_u_left", L.u});
+    out.push_back({"sod_u_right", R.u});
+    out.push_back({"sod_u_star", u});
+    out.push_back({"sod_u_star_error_rel", u / us - 1.0});
+    out.push_back({"sod_contact_x", contact});
+    out.push_back({"sod_contact_x_exact", xc});
+    out.push_back({"sod_shock_x", shock});
+    out.push_back({"sod_shock_x_exact", xs});
+    out.push_back({"sod_oscillation_left_rel", L.osc});
+    out.push_back({"sod_oscillation_right_rel", R.osc});
     PetscFunctionReturn(0);
   }
 };

@@ -23,6 +23,10 @@ bool DensityMotionOn(const _p_Sim *sim)
 {
   return sim->scheme.density_update == DensityUpdate::Motion;
 }
+bool VariableHOn(const _p_Sim *sim)
+{
+  return sim->scheme.smoothing_length == SmoothingLength::Density;
+}
 
 using namespace field;
 using G         = Ghost;
@@ -110,6 +114,11 @@ const Stage MCSPHStages[] = {
    /* reads */ {rho}, /* writes */ {rho}, /* ghost reads */ {G::rho, G::v, G::v_prev},
    /* consumes */ {"rho_n"}, /* produces */ {}, /* own scratch */ "density",
    StageDensity, DensityMotionOn},
+  {"SmoothLen", "h = hdx (m/rho(t))^(1/2) (Monaghan 2005 section 2.5; not the paper)",
+   &MCSPH_SmoothingLength, kCore,
+   /* reads */ {m, rho}, /* writes */ {h}, /* ghost reads */ {},
+   /* consumes */ {}, /* produces */ {}, /* own scratch */ nullptr,
+   StageSmoothingLength, VariableHOn},
 };
 // clang-format on
 

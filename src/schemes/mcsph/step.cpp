@@ -39,9 +39,15 @@ PetscErrorCode SimStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
       st.rho_n[i]  = rho[i];
     }
   }
-  // The start-of-step state the geometry and the deviatoric step read at a neighbour: r, v(t - dt), rho and S.
-  if (sim->pipeline.has_S) PetscCall(PipelineBeginStep(sim, {Ghost::x, Ghost::v_prev, Ghost::rho, Ghost::S}));
-  else PetscCall(PipelineBeginStep(sim, {Ghost::x, Ghost::v_prev, Ghost::rho}));
+  // The start-of-step state the geometry and the deviatoric step read at a neighbour: r, v(t - dt), rho, S, and h
+  // when it varies.
+  {
+    Ghost  refresh[5] = {Ghost::x, Ghost::v_prev, Ghost::rho};
+    size_t nrefresh   = 3;
+    if (sim->pipeline.has_S) refresh[nrefresh++] = Ghost::S;
+    if (sim->particles->variable_h) refresh[nrefresh++] = Ghost::h;
+    PetscCall(PipelineBeginStep(sim, refresh, nrefresh));
+  }
   PetscCall(PetscLogEventBegin(MCSPH_Geometry, 0, 0, 0, 0));
   PetscCall(
     PairGeometryCompute(sim->particles->domain, sim->particles->pairs, g.x.data(), g.h.data(), sim->particles->geom_n));
