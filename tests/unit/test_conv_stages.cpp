@@ -1,10 +1,10 @@
 // Checks each pair stage of the conventional scheme (src/schemes/conventional/stages.cpp) against a brute-force
-// O(N^2) reference, on one rank and without a case, in the manner of test_stages.cpp: a Sim is put together by hand
-// (two bodies of share/materials.dat, aluminium with strength and copper as a fluid, the conventional scheme's ops)
-// over a particle layer filled directly with a jittered lattice (no two particles coincide; h varying by +-10 % so
-// that h_ij = (h_i + h_j)/2 matters; periodic in y, so that pairs across the periodic edge take the minimum image).
-// The fields are random within physical ranges; p comes from StageEOS (EOS first, as the scheme's stage list runs
-// it), with rho within +-2 % of rho0 so that both compression and tension occur.
+// O(N^2) reference, on one rank and without a case, over the random cloud of stage_cloud.hpp that test_stages.cpp
+// also uses: a Sim put together by hand (two bodies of share/materials.dat, aluminium with strength and copper as a
+// fluid, here with the conventional scheme's ops) over a jittered lattice (no two particles coincide; h varying by
+// +-10 % so that h_ij = (h_i + h_j)/2 matters; periodic in y, so that pairs across the periodic edge take the minimum
+// image). The fields are random within physical ranges, with v(t - dt) = v** = v; p comes from StageEOS (EOS first,
+// as the scheme's stage list runs it), with rho within +-2 % of rho0 so that both compression and tension occur.
 //
 // The stages accumulate into sim->scratch.conv (and scratch.step.av_phimax) on the pair geometry that
 // StageConvGeometry points sim->scratch.conv.geom at (pass 0: geom_n); the scratch arrays are sized to n as
@@ -25,8 +25,6 @@
 // maximum over neighbours, may keep its value when the dropped pair is not the largest |phi_ij| of either end).
 #include <algorithm>
 #include <cmath>
-#include <functional>
-#include <random>
 #include <string>
 #include <vector>
 #include <petscsys.h>
@@ -39,94 +37,28 @@
 #include "mcsph/stages.hpp"
 #include "mcsph/stages/conventional_terms.hpp"
 #include "mcsph/swarm.hpp"
+#include "stage_cloud.hpp"
 
 using namespace mcsph;
+using namespace mcsph::stage_cloud;
 
 namespace {
-struct Cloud {
-  std::vector<Vec2>      x, v;
-  std::vector<PetscReal> m, rho, p, e, h;
-  std::vector<Stress>    S;
-  std::vector<PetscInt>  body;
-  PetscInt               n = 0;
-};
-
-PetscErrorCode ReadCloud(Sim sim, Cloud &c)
-{
-  DM               swarm = sim->particles->swarm;
-  Field<Vec2>      x, v;
-  Field<PetscReal> m, rho, p, e, h;
-  Field<Stress>    S;
-  Field<PetscInt>  body;
-
-  PetscFunctionBeginUser;
-  PetscCall(ParticlesGetLocalSize(sim->particles, &c.n));
-  PetscCall(x.Get(swarm, field::x));
-  PetscCall(v.Get(swarm, field::v));
-  PetscCall(m.Get(swarm, field::m));
-  PetscCall(rho.Get(swarm, field::rho));
-  PetscCall(p.Get(swarm, field::p));
-  PetscCall(e.Get(swarm, field::e));
-  PetscCall(h.Get(swarm, field::h));
-  PetscCall(S.Get(swarm, field::S));
-  PetscCall(body.Get(swarm, field::body));
-  const PetscInt n = c.n;
-  c.x.assign(x.data, x.data + n);
-  c.v.assign(v.data, v.data + n);
-  c.m.assign(m.data, m.data + n);
-  c.rho.assign(rho.data, rho.data + n);
-  c.p.assign(p.data, p.data + n);
-  c.e.assign(e.data, e.data + n);
-  c.h.assign(h.data, h.data + n);
-  c.S.assign(S.data, S.data + n);
-  c.body.assign(body.data, body.data + n);
-  PetscFunctionReturn(0);
-}
-
-// The brute-force pair loop: every ordered pair (i, j != i) with |x_ij| < 2 h_ij, minimum image.
+// The brute-force pair loop with the kernel values: f(i, j, x_ij, h_ij, r, W_ij, grad_i W_ij).
 struct Reference {
   const Domain &dom;
   const Cloud  &c;
   KernelType    kern;
 
-  // f(i, j, x_ij, h_ij, r, W_ij, grad_i W_ij)
-  void ForPairs(const std::function<void(PetscInt, PetscInt, Vec2, PetscReal, PetscReal, PetscReal, Vec2)> &f) const
+  template <class F>
+  void ForPairs(F &&f) const
   {
-    const bool wl = kern == KernelType::WendlandC2;
-    for (PetscInt i = 0; i < c.n; i++)
-      for (PetscInt j = 0; j < c.n; j++) {
-        if (j == i) continue;
-        const Vec2      d   = dom.Separation(c.x[i], c.x[j]);
-        const PetscReal hij = 0.5 * (c.h[i] + c.h[j]), r = std::sqrt(Norm2(d));
-        if (!(r < 2.0 * hij && r > 0.0)) continue;
-        const PetscReal W  = wl ? wendland::W(r, hij) : kernel::W(r, hij);
-        const PetscReal dw = wl ? wendland::dWdr(r, hij) : kernel::dWdr(r, hij);
-        f(i, j, d, hij, r, W, (dw / r) * d);
-      }
+    stage_cloud::ForPairs(dom, c, [&](PetscInt i, PetscInt j, Vec2 d, PetscReal hij) {
+      const PetscReal r = std::sqrt(Norm2(d));
+      f(i, j, d, hij, r, RefW(kern, r, hij), RefGradW(kern, d, hij));
+    });
   }
 };
 
-Vec2 Contract(const Stress &A, Vec2 g)
-{
-  return {A.xx * g.x + A.xy * g.y, A.xy * g.x + A.yy * g.y};
-}
-
-void Flat(const std::vector<Vec2> &a, std::vector<PetscReal> &f)
-{
-  f.clear();
-  for (const Vec2 &q : a) f.insert(f.end(), {q.x, q.y});
-}
-void Flat(const std::vector<PetscReal> &a, std::vector<PetscReal> &f)
-{
-  f = a;
-}
-void Flat(const std::vector<Grad2> &a, std::vector<PetscReal> &f)
-{
-  f.clear();
-  for (const Grad2 &q : a) f.insert(f.end(), {q.xx, q.xy, q.yx, q.yy});
-}
-
-const PetscReal kTol = 1e-12;
 // The first n entries of the stage's array against the reference: |out - ref| <= kTol max |ref|, max |ref| > 0.
 template <class T>
 bool Compare(const std::vector<T> &out_all, const std::vector<T> &ref, PetscReal *err_rel)
@@ -150,12 +82,7 @@ bool Compare(const std::vector<T> &out_all, const std::vector<T> &ref, PetscReal
 
 PetscErrorCode Verdict(const std::string &what, bool ok, PetscReal err, PetscBool verbose)
 {
-  PetscFunctionBeginUser;
-  PetscCall(PetscPrintf(PETSC_COMM_SELF, "%s: %s\n", what.c_str(), ok ? "yes" : "no"));
-  if (verbose) {
-    PetscCall(PetscPrintf(PETSC_COMM_SELF, "  (largest difference %.3e of the largest value)\n", (double)err));
-  }
-  PetscFunctionReturn(0);
+  return stage_cloud::Verdict(what, ok, err, verbose, "largest value");
 }
 } // namespace
 
@@ -170,17 +97,7 @@ int main(int argc, char **argv)
   PetscCall(PetscOptionsGetBool(NULL, NULL, "-verbose", &verbose, NULL));
   PetscCall(PetscOptionsGetInt(NULL, NULL, "-nside", &nside, NULL));
 
-  PetscCall(SimCreate(PETSC_COMM_SELF, &sim));
-  PetscCall(MaterialTableLoad(PETSC_COMM_SELF, MCSPH_SHARE_DIR "/materials.dat", sim->materials));
-  {
-    Body al, cu;
-    PetscCall(MaterialTableFind(sim->materials, "aluminium", al.material));
-    PetscCall(MaterialTableFind(sim->materials, "copper", cu.material));
-    cu.material.strength = StrengthModel::None; // a fluid body: S = 0 there
-    al.name              = "target";
-    cu.name              = "projectile";
-    sim->bodies          = {al, cu};
-  }
+  PetscCall(CreateTwoBodySim(&sim));
   PetscCall(SchemeCreate_Conventional(&sim->ops));
   Scheme &sc          = sim->scheme;
   sc.kernel           = KernelType::CubicSpline;
@@ -191,77 +108,14 @@ int main(int argc, char **argv)
   sim->pipeline.has_S = true;
   sim->pipeline.has_e = true;
   Particles P         = sim->particles;
-  P->geom_n.kernel = P->geom_star.kernel = sc.kernel;
 
-  const PetscReal dx = 1.0e-4, hmax = 1.1 * sc.hdx * dx, skin = sc.skin * hmax,
-                  reach = (kernel::kSupport + sc.skin) * hmax;
-  Domain dom;
-  dom.lo[0]       = -3.0 * dx;
-  dom.hi[0]       = (nside + 3) * dx;
-  dom.lo[1]       = 0.0;
-  dom.hi[1]       = nside * dx;
-  dom.periodic[1] = PETSC_TRUE;
-  for (int d = 0; d < 2; d++) {
-    dom.ncell[d] = std::max((PetscInt)1, (PetscInt)std::floor(dom.Length(d) / reach));
-    dom.cell[d]  = dom.Length(d) / dom.ncell[d];
-  }
-  PetscCheck(dom.ncell[1] >= 3, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "-nside too small for a periodic direction");
-  PetscCall(ParticlesSetFields(P, true, true));
-  PetscCall(ParticlesSetUp(P, dom, reach, skin));
-  {
-    const PetscInt                         N = nside * nside;
-    PetscInt                               first;
-    std::mt19937                           gen(20240607);
-    std::uniform_real_distribution<double> U(-1.0, 1.0);
-    DM                                     swarm = P->swarm;
-    PetscCall(ParticlesAddPoints(P, N, &first));
-    Field<Vec2>       x, v, vp, vs, xs;
-    Field<PetscReal>  m, rho, p, e, h;
-    Field<Stress>     S;
-    Field<PetscInt>   body;
-    Field<PetscInt64> pid;
-    PetscCall(x.Get(swarm, field::x));
-    PetscCall(v.Get(swarm, field::v));
-    PetscCall(vp.Get(swarm, field::v_prev));
-    PetscCall(vs.Get(swarm, field::v_star));
-    PetscCall(xs.Get(swarm, field::x_star));
-    PetscCall(m.Get(swarm, field::m));
-    PetscCall(rho.Get(swarm, field::rho));
-    PetscCall(p.Get(swarm, field::p));
-    PetscCall(e.Get(swarm, field::e));
-    PetscCall(h.Get(swarm, field::h));
-    PetscCall(S.Get(swarm, field::S));
-    PetscCall(body.Get(swarm, field::body));
-    PetscCall(pid.Get(swarm, field::pid));
-    for (PetscInt k = 0; k < N; k++) {
-      const PetscInt  q = first + k, a = k % nside, b = k / nside;
-      const PetscInt  bd  = U(gen) > 0.5 ? 1 : 0; // a quarter (fluid) copper, scattered among the aluminium
-      const Material &mat = sim->bodies[bd].material;
-      const PetscReal r0 = mat.rho0(), vs0 = 200.0, s0 = 2.0e8;
-      x[q]    = {(a + 0.5 + 0.3 * U(gen)) * dx, (b + 0.5 + 0.3 * U(gen)) * dx};
-      xs[q]   = x[q];
-      v[q]    = {vs0 * U(gen), vs0 * U(gen)};
-      vp[q]   = v[q];
-      vs[q]   = v[q];
-      m[q]    = r0 * dx * dx * (1.0 + 0.05 * U(gen));
-      rho[q]  = r0 * (1.0 + 0.02 * U(gen));
-      e[q]    = 1.0e5 * (1.0 + 0.5 * U(gen));
-      p[q]    = 0.0; // from the EOS below
-      h[q]    = sc.hdx * dx * (1.0 + 0.1 * U(gen));
-      S[q]    = mat.HasStrength() ? Stress{s0 * U(gen), s0 * U(gen), s0 * U(gen), s0 * U(gen)}
-                                  : Stress{0.0, 0.0, 0.0, 0.0};
-      body[q] = bd;
-      pid[q]  = k;
-    }
-  }
-  PetscBool reordered;
-  PetscCall(ParticlesMigrate(P, &reordered));
-  PetscCall(ParticlesBuildNeighbours(P));
+  // v(t - dt) = v** = v (the conventional stages read v only); p from the EOS below.
+  PetscCall(FillLattice(sim, nside, LatticeDraws{false, false}));
   PetscCall(StageEOS(sim, 0.0)); // p = p(rho, e), the first stage of the conventional list after the geometry
   Cloud c;
   PetscCall(ReadCloud(sim, c));
   const PetscInt n = c.n;
-  PetscCall(PetscPrintf(PETSC_COMM_SELF, "particles: %" PetscInt_FMT ", ghosts: %" PetscInt_FMT "\n", n, P->halo.ng));
+  PetscCall(PrintCloud(sim, c));
 
   // The scratch as ConventionalStep sizes it.
   {
@@ -286,45 +140,20 @@ int main(int argc, char **argv)
     if (R[i].xx != 0.0 || R[i].yy != 0.0 || R[i].xy != 0.0) ntens++;
     if (c.p[i] > 0.0) ncomp++;
   }
-  {
-    PetscInt periodic = 0, unequal = 0;
-    for (PetscInt i = 0; i < n; i++)
-      for (PetscInt j = i + 1; j < n; j++) {
-        const PetscReal hij = 0.5 * (c.h[i] + c.h[j]);
-        if (Norm2(P->domain.Separation(c.x[i], c.x[j])) >= 4.0 * hij * hij) continue;
-        if (std::abs(c.x[i].y - c.x[j].y) > 0.5 * P->domain.Length(1)) periodic++;
-        if (c.h[i] != c.h[j]) unequal++;
-      }
-    PetscCall(
-      PetscPrintf(PETSC_COMM_SELF, "interacting pairs across the periodic edge: %s\n", periodic > 0 ? "yes" : "no"));
-    PetscCall(PetscPrintf(PETSC_COMM_SELF, "interacting pairs of unequal h: %s\n", unequal > 0 ? "yes" : "no"));
-    PetscCall(PetscPrintf(PETSC_COMM_SELF, "particles in compression and in tension (EOS p): %s\n",
-                          ncomp > 0 && ncomp < n ? "yes" : "no"));
-    PetscCall(PetscPrintf(PETSC_COMM_SELF, "particles with a tensile principal stress: %s\n",
-                          ntens > 0 && ntens < n ? "yes" : "no"));
-  }
+  PetscCall(PetscPrintf(PETSC_COMM_SELF, "particles in compression and in tension (EOS p): %s\n",
+                        ncomp > 0 && ncomp < n ? "yes" : "no"));
+  PetscCall(PetscPrintf(PETSC_COMM_SELF, "particles with a tensile principal stress: %s\n",
+                        ntens > 0 && ntens < n ? "yes" : "no"));
 
   // The geometry of pass 0 (geom_n), by the scheme's own stage; -drop_pair then removes one interacting pair.
   sim->scratch.conv.pass = 0;
   PetscCall(StageConvGeometry(sim, 0.0));
   PetscCheck(sim->scratch.conv.geom == &P->geom_n, PETSC_COMM_SELF, PETSC_ERR_PLIB, "pass 0 must use geom_n");
   if (drop) {
-    PairGeometry &g       = P->geom_n;
-    bool          dropped = false;
-    for (size_t k = 0; k < g.i.size() && !dropped; k++) {
-      const PetscInt i = g.i[k], j = g.j[k];
-      if (c.body[i] != 0 || c.body[j] != 0 || Dot(c.v[i] - c.v[j], P->domain.Separation(c.x[i], c.x[j])) >= 0.0)
-        continue;
-      const bool ti = R[i].xx != 0.0 || R[i].yy != 0.0 || R[i].xy != 0.0;
-      const bool tj = R[j].xx != 0.0 || R[j].yy != 0.0 || R[j].xy != 0.0;
-      if (!ti && !tj) continue;
-      g.i.erase(g.i.begin() + k);
-      g.j.erase(g.j.begin() + k);
-      g.gradW.erase(g.gradW.begin() + k);
-      g.active--;
-      dropped = true;
-    }
-    PetscCheck(dropped, PETSC_COMM_SELF, PETSC_ERR_PLIB, "no pair to drop");
+    auto tensile = [&](PetscInt i) { return R[i].xx != 0.0 || R[i].yy != 0.0 || R[i].xy != 0.0; };
+    PetscCheck(DropPair(
+                 P->domain, c, [&](PetscInt i, PetscInt j) { return tensile(i) || tensile(j); }, P->geom_n),
+               PETSC_COMM_SELF, PETSC_ERR_PLIB, "no pair to drop");
   }
 
   const Reference ref{P->domain, c, sc.kernel};
@@ -397,10 +226,9 @@ int main(int argc, char **argv)
   {
     std::vector<Vec2>      acc(n, Vec2{0.0, 0.0});
     std::vector<PetscReal> dedt(n, 0.0);
-    const bool             wl = sc.kernel == KernelType::WendlandC2;
     ref.ForPairs([&](PetscInt i, PetscInt j, Vec2, PetscReal hij, PetscReal, PetscReal W, Vec2 g) {
       const PetscReal dp  = hij / sc.hdx;
-      const PetscReal Wdp = wl ? wendland::W(dp, hij) : kernel::W(dp, hij);
+      const PetscReal Wdp = RefW(sc.kernel, dp, hij);
       const PetscReal f   = std::pow(W / Wdp, sc.art_stress_n);
       const Stress    B{R[i].xx + R[j].xx, R[i].xy + R[j].xy, R[i].yy + R[j].yy, 0.0};
       const Vec2      b = f * Contract(B, g);

@@ -1,13 +1,14 @@
 // Checks each pair stage of the MCSPH scheme (src/schemes/mcsph/) against a brute-force O(N^2) reference, on one
-// rank and without a case (the SWIFT habit): a Sim is put together by hand (two bodies of share/materials.dat, the
-// scheme's defaults, the strength and energy fields) over a particle layer filled directly with a small random cloud
-// (jittered lattice, so no two particles coincide; h varying by +-10 % so that h_ij = (h_i + h_j)/2 matters; periodic
-// in y, so that pairs across the periodic edge take the minimum image). Every field is random, within physical ranges.
-// For each stage the state is put back, the ghost arrays refreshed as the step does, the stage run, and its output
-// field compared with the same quantity summed over ALL ordered pairs (i, j != i) with |x_ij| < 2 h_ij, the kernel
-// gradient dW/dr(r, h_ij) x_ij / r taken from include/mcsph/kernels/ directly: the reference never sees the pair list,
-// the cell list or the pair geometry. Per-particle functions that are not pair sums (the EOS sound speed, the Jaumann
-// rate of a velocity gradient, the artificial-stress tensor of one particle) are reused; they have their own tests.
+// rank and without a case (the SWIFT habit), over the random cloud of stage_cloud.hpp: a Sim put together by hand
+// (two bodies of share/materials.dat, the scheme's defaults, the strength and energy fields) over a particle layer
+// filled directly with a jittered lattice (no two particles coincide; h varying by +-10 % so that h_ij =
+// (h_i + h_j)/2 matters; periodic in y, so that pairs across the periodic edge take the minimum image; free surfaces
+// at both ends in x). Every field is random, within physical ranges. For each stage the state is put back, the ghost
+// arrays refreshed as the step does, the stage run, and its output field compared with the same quantity summed over
+// ALL ordered pairs (i, j != i) with |x_ij| < 2 h_ij, the kernel gradient dW/dr(r, h_ij) x_ij / r taken from
+// include/mcsph/kernels/ directly: the reference never sees the pair list, the cell list or the pair geometry.
+// Per-particle functions that are not pair sums (the EOS sound speed, the Jaumann rate of a velocity gradient, the
+// artificial-stress tensor of one particle) are reused; they have their own tests.
 //
 // Each stage runs with a step dt chosen so that its increment dt * rate is as large as the field it updates; a
 // particle's output must then match the reference to 1e-12 of the largest increment. The reference adds the same
@@ -20,6 +21,24 @@
 // Jaumann and density stages, there with -mcsph_energy_velocity centred (and the remedies' work deferred to the
 // energy stage) and -mcsph_jaumann_velocity new. With -drop_pair one interacting pair is removed from the pair
 // geometry after it is computed (as a broken pair loop would miss it): every verdict must then turn to "no".
+//
+// With -gradient_correction the same two configurations run with -mcsph_gradient_correction linear instead: the
+// pair geometry of r(t - dt) corrected by PairGeometryCorrect as SimStep does, that of r* by StagePredictedGeometry.
+// The reference forms B_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij itself over the same pairs (V_j = m_j/rho_j, on
+// each geometry its positions and kernel gradients), takes the identity where det B_i < 0.1 (the rule of
+// pair::InverseOrIdentity) and otherwise solves B_i^T g_i = grad_i W_ij, and each stage's sum takes each particle's
+// own corrected gradient as the stage does (in particle i's sum over j: g_i in i's own terms, g_j = B_j^-T grad_i
+// W_ij in j's; the energy: each particle books the work of its own stress and pressure). The output says whether
+// some particle took the identity fallback and that the correction matters (the plain gradient of a linear field is
+// off by more than 1 % somewhere: at the free surfaces), and checks the pair geometry's corrected gradients on their
+// own, without the stages: the SPH gradient of the linear field f = a . x, sum_j V_j (f_j - f_i) g_i, is a to 1e-12
+// of |a| for every particle whose B is invertible (the reference's own gradients must pass the same check before
+// they judge, or the test stops). On the random cloud every B is invertible (det B from about 0.2 to 1.2); -stray
+// moves one particle past the free surface, where only kernel tails reach it (det B ~ 1e-5), so that the fallback is
+// exercised too. The tolerance stays 1e-12: B is summed in another order here, and solving with it multiplies those
+// few ulps by its condition number, a few units on this cloud, which keeps the differences at some 1e-15 of the
+// increments (-verbose prints them, and the range of det B); the correction itself changes the rates by 20 to 70 %
+// of the largest increment.
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -37,62 +56,16 @@
 #include "mcsph/stages/conventional_terms.hpp"
 #include "mcsph/strength.hpp"
 #include "mcsph/swarm.hpp"
+#include "stage_cloud.hpp"
 
 using namespace mcsph;
+using namespace mcsph::stage_cloud;
 
 namespace {
-// The owned particles' fields, by local index.
-struct Cloud {
-  std::vector<Vec2>       x, v, vp, vs;
-  std::vector<PetscReal>  m, rho, p, e, h, rho_n;
-  std::vector<Stress>     S;
-  std::vector<PetscInt>   body;
-  std::vector<PetscInt64> pid;
-  PetscInt                n = 0;
-};
-
-PetscErrorCode ReadCloud(Sim sim, Cloud &c)
-{
-  DM                swarm = sim->particles->swarm;
-  Field<Vec2>       x, v, vp, vs;
-  Field<PetscReal>  m, rho, p, e, h;
-  Field<Stress>     S;
-  Field<PetscInt>   body;
-  Field<PetscInt64> pid;
-
-  PetscFunctionBeginUser;
-  PetscCall(ParticlesGetLocalSize(sim->particles, &c.n));
-  PetscCall(x.Get(swarm, field::x));
-  PetscCall(v.Get(swarm, field::v));
-  PetscCall(vp.Get(swarm, field::v_prev));
-  PetscCall(vs.Get(swarm, field::v_star));
-  PetscCall(m.Get(swarm, field::m));
-  PetscCall(rho.Get(swarm, field::rho));
-  PetscCall(p.Get(swarm, field::p));
-  PetscCall(e.Get(swarm, field::e));
-  PetscCall(h.Get(swarm, field::h));
-  PetscCall(S.Get(swarm, field::S));
-  PetscCall(body.Get(swarm, field::body));
-  PetscCall(pid.Get(swarm, field::pid));
-  const PetscInt n = c.n;
-  c.x.assign(x.data, x.data + n);
-  c.v.assign(v.data, v.data + n);
-  c.vp.assign(vp.data, vp.data + n);
-  c.vs.assign(vs.data, vs.data + n);
-  c.m.assign(m.data, m.data + n);
-  c.rho.assign(rho.data, rho.data + n);
-  c.p.assign(p.data, p.data + n);
-  c.e.assign(e.data, e.data + n);
-  c.h.assign(h.data, h.data + n);
-  c.S.assign(S.data, S.data + n);
-  c.body.assign(body.data, body.data + n);
-  c.pid.assign(pid.data, pid.data + n);
-  PetscFunctionReturn(0);
-}
-
 // Puts the state of c back into the swarm (the stages change v, v_star, rho, e, S) and refreshes every ghost array
-// the stages read, as the step's halo refreshes do (one rank has no ghosts, but the arrays get their owned part).
-PetscErrorCode WriteCloud(Sim sim, const Cloud &c)
+// the stages read, as the step's halo refreshes do (one rank has no ghosts, but the arrays get their owned part);
+// rho_n is rho(t - dt), which the density stage starts from.
+PetscErrorCode WriteCloud(Sim sim, const Cloud &c, const std::vector<PetscReal> &rho_n)
 {
   DM               swarm = sim->particles->swarm;
   Ghosted         &g     = sim->particles->ghost;
@@ -136,71 +109,129 @@ PetscErrorCode WriteCloud(Sim sim, const Cloud &c)
                                {field::S,      g.S     }
   }));
   sim->scratch.step.xstart = c.x;
-  sim->scratch.step.rho_n  = c.rho_n;
+  sim->scratch.step.rho_n  = rho_n;
   PetscFunctionReturn(0);
 }
 
+// The kernel gradients of one ordered pair (i, j) in particle i's sums, in i's convention (grad_i W_ij): the one of
+// i's own terms and the one of j's, on r(t - dt) (ni, nj) and on the continuity step's geometry (si, sj). All four
+// are grad_i W_ij on their geometry, except with the gradient correction: B_i^-T grad_i W_ij and B_j^-T grad_i W_ij.
+struct PairGrads {
+  Vec2 ni, nj, si, sj;
+};
+
+const PetscReal kDetMin = 0.1;         // below it B_i is replaced by the identity (pair::InverseOrIdentity)
+const Vec2      kLinear = {0.7, -1.3}; // grad f of the linear field f = a . x of the correction's checks
+
 // The brute-force reference: every ordered pair (i, j != i) of the cloud with |x_ij| < 2 h_ij (the pairs interacting
 // at the start of the step), with grad_i W_ij on r(t - dt) and on the geometry of the continuity step (r* when
-// predicted: zero for a pair that has left the support there).
+// predicted: zero for a pair that has left the support there); corrected, B_i of each geometry summed over the same
+// pairs (SetUp) and each particle's gradient B_i^-T grad_i W_ij.
 struct Reference {
-  const Domain &dom;
-  const Cloud  &c;
-  KernelType    kern;
-  bool          predicted = false;
-  PetscReal     dt_geom   = 0.0;
+  const Domain      &dom;
+  const Cloud       &c;
+  KernelType         kern;
+  bool               predicted = false, corrected = false;
+  PetscReal          dt_geom = 0.0;
+  std::vector<Grad2> B[2]; // B_i on r(t - dt) and on the continuity step's geometry (corrected)
 
-  Vec2 Grad(Vec2 d, PetscReal hij) const
+  // Particle i's position on r(t - dt) (geo 0) or on the continuity step's geometry (geo 1).
+  Vec2 X(PetscInt i, int geo) const { return geo == 1 && predicted ? c.x[i] + dt_geom * c.vs[i] : c.x[i]; }
+  // f(i, j, h_ij, x_ij and grad_i W_ij on r(t - dt), x_ij and grad_i W_ij on the continuity step's geometry)
+  template <class F>
+  void ForRawPairs(F &&f) const
   {
-    const PetscReal r = std::sqrt(Norm2(d));
-    if (!(r < 2.0 * hij && r > 0.0)) return {0.0, 0.0};
-    const PetscReal dw = kern == KernelType::WendlandC2 ? wendland::dWdr(r, hij) : kernel::dWdr(r, hij);
-    return (dw / r) * d;
+    stage_cloud::ForPairs(dom, c, [&](PetscInt i, PetscInt j, Vec2 d, PetscReal hij) {
+      const Vec2 gn = RefGradW(kern, d, hij);
+      if (!predicted) return f(i, j, hij, d, gn, d, gn);
+      const Vec2 ds = dom.Separation(X(i, 1), X(j, 1));
+      f(i, j, hij, d, gn, ds, RefGradW(kern, ds, hij));
+    });
   }
-  // f(i, j, x_ij, h_ij, grad_i W_ij on r(t - dt), grad_i W_ij on the continuity step's geometry)
-  void ForPairs(const std::function<void(PetscInt, PetscInt, Vec2, PetscReal, Vec2, Vec2)> &f) const
+  void SetUp()
   {
-    for (PetscInt i = 0; i < c.n; i++)
-      for (PetscInt j = 0; j < c.n; j++) {
-        if (j == i) continue;
-        const Vec2      d   = dom.Separation(c.x[i], c.x[j]);
-        const PetscReal hij = 0.5 * (c.h[i] + c.h[j]), r2 = Norm2(d);
-        if (!(r2 < 4.0 * hij * hij && r2 > 0.0)) continue;
-        const Vec2 gn = Grad(d, hij);
-        Vec2       gs = gn;
-        if (predicted) gs = Grad(dom.Separation(c.x[i] + dt_geom * c.vs[i], c.x[j] + dt_geom * c.vs[j]), hij);
-        f(i, j, d, hij, gn, gs);
+    if (!corrected) return;
+    for (auto &b : B) b.assign(c.n, Grad2{0.0, 0.0, 0.0, 0.0});
+    ForRawPairs([&](PetscInt i, PetscInt j, PetscReal, Vec2 d, Vec2 gn, Vec2 ds, Vec2 gs) {
+      const PetscReal V = c.m[j] / c.rho[j]; // (x_j - x_i)^a (grad_i W_ij)^b, x_j - x_i = -x_ij
+      for (int geo = 0; geo < 2; geo++) {
+        const Vec2 dx = geo ? ds : d, g = geo ? gs : gn;
+        B[geo][i].xx -= V * dx.x * g.x;
+        B[geo][i].xy -= V * dx.x * g.y;
+        B[geo][i].yx -= V * dx.y * g.x;
+        B[geo][i].yy -= V * dx.y * g.y;
       }
+    });
+  }
+  static bool Invertible(const Grad2 &b) { return b.xx * b.yy - b.xy * b.yx >= kDetMin; }
+  // B^-T g, the solution of B^T y = g by Cramer's rule, where B is invertible; g itself (the identity) elsewhere.
+  static Vec2 Corrected(const Grad2 &b, Vec2 g)
+  {
+    const PetscReal det = b.xx * b.yy - b.xy * b.yx;
+    if (!(det >= kDetMin)) return g;
+    return {(b.yy * g.x - b.yx * g.y) / det, (b.xx * g.y - b.xy * g.x) / det};
+  }
+  // f(i, j, x_ij, h_ij, the gradients of i's sum)
+  template <class F>
+  void ForPairs(F &&f) const
+  {
+    ForRawPairs([&](PetscInt i, PetscInt j, PetscReal hij, Vec2 d, Vec2 gn, Vec2, Vec2 gs) {
+      PairGrads g{gn, gn, gs, gs};
+      if (corrected)
+        g = {Corrected(B[0][i], gn), Corrected(B[0][j], gn), Corrected(B[1][i], gs), Corrected(B[1][j], gs)};
+      f(i, j, d, hij, g);
+    });
+  }
+  // The particles whose B is invertible on a geometry (every one when not corrected).
+  std::vector<bool> Regular(int geo) const
+  {
+    std::vector<bool> r(c.n, true);
+    if (corrected)
+      for (PetscInt i = 0; i < c.n; i++) r[i] = Invertible(B[geo][i]);
+    return r;
+  }
+  // The SPH gradient of f = a . x on a geometry, sum_j V_j (f_j - f_i) g_i with the plain or the corrected g_i
+  // (f_j - f_i = -a . x_ij: the field is linear across the periodic edge too, in the minimum image).
+  std::vector<Vec2> LinearGradient(int geo, bool with_correction) const
+  {
+    std::vector<Vec2> grad(c.n, Vec2{0.0, 0.0});
+    ForRawPairs([&](PetscInt i, PetscInt j, PetscReal, Vec2 d, Vec2 gn, Vec2 ds, Vec2 gs) {
+      const Vec2      dx = geo ? ds : d, g = geo ? gs : gn;
+      const PetscReal df = -Dot(kLinear, dx);
+      grad[i]            = grad[i] + (c.m[j] / c.rho[j] * df) * (with_correction ? Corrected(B[geo][i], g) : g);
+    });
+    return grad;
   }
 };
+
+// The largest error of a gradient of f = a . x over the particles `use` selects, relative to |a| (largest component).
+PetscReal LinearError(const std::vector<Vec2> &grad, const std::vector<bool> &use)
+{
+  PetscReal err = 0.0;
+  for (size_t i = 0; i < grad.size(); i++)
+    if (use[i]) err = std::max({err, std::abs(grad[i].x - kLinear.x), std::abs(grad[i].y - kLinear.y)});
+  return err / std::max(std::abs(kLinear.x), std::abs(kLinear.y));
+}
+
+// The same gradient with the pair geometry's kernel gradients: g.gradW in i's sum, g.gradWj (GradJ) in j's, over the
+// interacting pairs of `pairs` (g may be the geometry of r*, which holds only the gradients).
+std::vector<Vec2> GeometryLinearGradient(const Reference &ref, const PairGeometry &pairs, const PairGeometry &g,
+                                         int geo)
+{
+  const Cloud      &c = ref.c;
+  std::vector<Vec2> grad(c.n, Vec2{0.0, 0.0});
+  for (size_t k = 0; k < pairs.i.size(); k++) {
+    const PetscInt  i = pairs.i[k], j = pairs.j[k];
+    const PetscReal df = -Dot(kLinear, ref.dom.Separation(ref.X(i, geo), ref.X(j, geo)));
+    grad[i]            = grad[i] + (c.m[j] / c.rho[j] * df) * g.gradW[k];
+    grad[j]            = grad[j] + (c.m[i] / c.rho[i] * df) * GradJ(g, k);
+  }
+  return grad;
+}
 
 Stress Scaled(const Stress &S, PetscReal rho)
 {
   return {S.xx / (rho * rho), S.xy / (rho * rho), S.yy / (rho * rho), S.zz / (rho * rho)};
-}
-Vec2 Contract(const Stress &A, Vec2 g) // (A . g) for a symmetric in-plane tensor
-{
-  return {A.xx * g.x + A.xy * g.y, A.xy * g.x + A.yy * g.y};
-}
-Stress Sum(const Stress &a, const Stress &b)
-{
-  return {a.xx + b.xx, a.xy + b.xy, a.yy + b.yy, a.zz + b.zz};
-}
-
-// Components of a per-particle quantity, for one comparison routine.
-void Flat(const std::vector<Vec2> &a, std::vector<PetscReal> &f)
-{
-  f.clear();
-  for (const Vec2 &q : a) f.insert(f.end(), {q.x, q.y});
-}
-void Flat(const std::vector<PetscReal> &a, std::vector<PetscReal> &f)
-{
-  f = a;
-}
-void Flat(const std::vector<Stress> &a, std::vector<PetscReal> &f)
-{
-  f.clear();
-  for (const Stress &q : a) f.insert(f.end(), {q.xx, q.xy, q.yy, q.zz});
 }
 
 // A stage's rate (its increment per unit dt) from the reference, and the swarm field it updates.
@@ -229,10 +260,10 @@ PetscReal MaxAbs(const std::vector<PetscReal> &a)
 
 // Runs the stage from state c with the dt that makes the increment of the checked field as large as the field, and
 // compares the field with in + dt rate: |out - expected| <= tol * max |dt rate| for every component.
-const PetscReal kTol = 1e-12;
 template <class T>
-PetscErrorCode RunAndCompare(Sim sim, const Cloud &c, StageFn stage, const Check<T> &chk,
-                             const std::function<PetscErrorCode()> &before, bool *ok, PetscReal *err_rel)
+PetscErrorCode RunAndCompare(Sim sim, const Cloud &c, const std::vector<PetscReal> &rho_n, StageFn stage,
+                             const Check<T> &chk, const std::function<PetscErrorCode()> &before, bool *ok,
+                             PetscReal *err_rel)
 {
   std::vector<PetscReal> fin, frate, fout;
   std::vector<T>         out;
@@ -242,7 +273,7 @@ PetscErrorCode RunAndCompare(Sim sim, const Cloud &c, StageFn stage, const Check
   Flat(chk.rate, frate);
   const PetscReal rmax = MaxAbs(frate), fmax = MaxAbs(fin);
   const PetscReal dt = rmax > 0.0 ? (fmax > 0.0 ? fmax / rmax : 1.0) : 1.0;
-  PetscCall(WriteCloud(sim, c));
+  PetscCall(WriteCloud(sim, c, rho_n));
   if (before) PetscCall(before());
   PetscCall((*stage)(sim, dt));
   PetscCall(ReadField(sim, chk.field, c.n, out));
@@ -256,38 +287,27 @@ PetscErrorCode RunAndCompare(Sim sim, const Cloud &c, StageFn stage, const Check
 
 PetscErrorCode Verdict(const std::string &what, bool ok, PetscReal err, PetscBool verbose)
 {
-  PetscFunctionBeginUser;
-  PetscCall(PetscPrintf(PETSC_COMM_SELF, "%s: %s\n", what.c_str(), ok ? "yes" : "no"));
-  if (verbose)
-    PetscCall(PetscPrintf(PETSC_COMM_SELF, "  (largest difference %.3e of the largest increment)\n", (double)err));
-  PetscFunctionReturn(0);
+  return stage_cloud::Verdict(what, ok, err, verbose, "largest increment");
 }
 } // namespace
 
 int main(int argc, char **argv)
 {
   Sim       sim;
-  PetscBool drop = PETSC_FALSE, verbose = PETSC_FALSE, wendland_kernel = PETSC_FALSE;
-  PetscInt  nside = 14;
+  PetscBool drop = PETSC_FALSE, verbose = PETSC_FALSE, wendland_kernel = PETSC_FALSE, gc = PETSC_FALSE,
+            stray = PETSC_FALSE;
+  PetscInt nside  = 14;
 
   PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
   PetscCall(PetscOptionsGetBool(NULL, NULL, "-drop_pair", &drop, NULL));
   PetscCall(PetscOptionsGetBool(NULL, NULL, "-verbose", &verbose, NULL));
   PetscCall(PetscOptionsGetBool(NULL, NULL, "-wendland", &wendland_kernel, NULL));
+  PetscCall(PetscOptionsGetBool(NULL, NULL, "-gradient_correction", &gc, NULL));
+  PetscCall(PetscOptionsGetBool(NULL, NULL, "-stray", &stray, NULL));
   PetscCall(PetscOptionsGetInt(NULL, NULL, "-nside", &nside, NULL));
 
   // The run without a case: bodies, scheme and pipeline fields by hand.
-  PetscCall(SimCreate(PETSC_COMM_SELF, &sim));
-  PetscCall(MaterialTableLoad(PETSC_COMM_SELF, MCSPH_SHARE_DIR "/materials.dat", sim->materials));
-  {
-    Body al, cu;
-    PetscCall(MaterialTableFind(sim->materials, "aluminium", al.material));
-    PetscCall(MaterialTableFind(sim->materials, "copper", cu.material));
-    cu.material.strength = StrengthModel::None; // a fluid body: the Jaumann stage must leave its S alone
-    al.name              = "target";
-    cu.name              = "projectile";
-    sim->bodies          = {al, cu};
-  }
+  PetscCall(CreateTwoBodySim(&sim));
   Scheme &sc          = sim->scheme;
   sc.kernel           = wendland_kernel ? KernelType::WendlandC2 : KernelType::CubicSpline;
   sc.av_alpha         = 1.0; // the remedies on, with non-trivial constants
@@ -298,165 +318,125 @@ int main(int argc, char **argv)
   sim->pipeline.has_S = true;
   sim->pipeline.has_e = true;
   Particles P         = sim->particles;
-  P->geom_n.kernel = P->geom_star.kernel = sc.kernel;
-
-  // A jittered nside x nside lattice of spacing dx: no two particles closer than 0.4 dx.
-  const PetscReal dx = 1.0e-4, hmax = 1.1 * sc.hdx * dx, skin = sc.skin * hmax,
-                  reach = (kernel::kSupport + sc.skin) * hmax;
-  Domain dom;
-  dom.lo[0]       = -3.0 * dx;
-  dom.hi[0]       = (nside + 3) * dx;
-  dom.lo[1]       = 0.0;
-  dom.hi[1]       = nside * dx;
-  dom.periodic[1] = PETSC_TRUE;
-  for (int d = 0; d < 2; d++) {
-    dom.ncell[d] = std::max((PetscInt)1, (PetscInt)std::floor(dom.Length(d) / reach));
-    dom.cell[d]  = dom.Length(d) / dom.ncell[d];
+  PetscCall(FillLattice(sim, nside, LatticeDraws{}));
+  if (stray) { // one particle moved off the lattice, past the free surface: only the kernel tails of a few reach it
+    Field<Vec2> x, xs;
+    PetscCall(x.Get(P->swarm, field::x));
+    PetscCall(xs.Get(P->swarm, field::x_star));
+    x[0].x = xs[0].x = -1.5 * kSpacing;
+    PetscCall(x.Restore());
+    PetscCall(xs.Restore());
+    PetscCall(ParticlesBuildNeighbours(P));
   }
-  PetscCheck(dom.ncell[1] >= 3, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "-nside too small for a periodic direction");
-  PetscCall(ParticlesSetFields(P, true, true));
-  PetscCall(ParticlesSetUp(P, dom, reach, skin));
-  {
-    const PetscInt                         N = nside * nside;
-    PetscInt                               first;
-    std::mt19937                           gen(20240607);
-    std::uniform_real_distribution<double> U(-1.0, 1.0);
-    DM                                     swarm = P->swarm;
-    PetscCall(ParticlesAddPoints(P, N, &first));
-    Field<Vec2>       x, v, vp, vs, xs;
-    Field<PetscReal>  m, rho, p, e, h;
-    Field<Stress>     S;
-    Field<PetscInt>   body;
-    Field<PetscInt64> pid;
-    PetscCall(x.Get(swarm, field::x));
-    PetscCall(v.Get(swarm, field::v));
-    PetscCall(vp.Get(swarm, field::v_prev));
-    PetscCall(vs.Get(swarm, field::v_star));
-    PetscCall(xs.Get(swarm, field::x_star));
-    PetscCall(m.Get(swarm, field::m));
-    PetscCall(rho.Get(swarm, field::rho));
-    PetscCall(p.Get(swarm, field::p));
-    PetscCall(e.Get(swarm, field::e));
-    PetscCall(h.Get(swarm, field::h));
-    PetscCall(S.Get(swarm, field::S));
-    PetscCall(body.Get(swarm, field::body));
-    PetscCall(pid.Get(swarm, field::pid));
-    for (PetscInt k = 0; k < N; k++) {
-      const PetscInt  q = first + k, a = k % nside, b = k / nside;
-      const PetscInt  bd  = U(gen) > 0.5 ? 1 : 0; // a quarter (fluid) copper, scattered among the aluminium
-      const Material &mat = sim->bodies[bd].material;
-      const PetscReal r0 = mat.rho0(), vs0 = 200.0, s0 = 2.0e8;
-      x[q]    = {(a + 0.5 + 0.3 * U(gen)) * dx, (b + 0.5 + 0.3 * U(gen)) * dx};
-      xs[q]   = x[q];
-      v[q]    = {vs0 * U(gen), vs0 * U(gen)};
-      vp[q]   = {vs0 * U(gen), vs0 * U(gen)};
-      vs[q]   = {vs0 * U(gen), vs0 * U(gen)};
-      m[q]    = r0 * dx * dx * (1.0 + 0.05 * U(gen));
-      rho[q]  = r0 * (1.0 + 0.02 * U(gen));
-      e[q]    = 1.0e5 * (1.0 + 0.5 * U(gen));
-      p[q]    = 1.0e9 * U(gen); // both signs: tension gives the artificial stress something to do
-      h[q]    = sc.hdx * dx * (1.0 + 0.1 * U(gen));
-      S[q]    = mat.HasStrength() ? Stress{s0 * U(gen), s0 * U(gen), s0 * U(gen), s0 * U(gen)}
-                                  : Stress{0.0, 0.0, 0.0, 0.0};
-      body[q] = bd;
-      pid[q]  = k;
-    }
-  }
-  PetscBool reordered;
-  PetscCall(ParticlesMigrate(P, &reordered));
-  PetscCall(ParticlesBuildNeighbours(P));
   Cloud c;
   PetscCall(ReadCloud(sim, c));
+  std::vector<PetscReal> rho_n(c.n); // rho(t - dt), not rho*
   {
     std::mt19937                           gen(99);
     std::uniform_real_distribution<double> U(-1.0, 1.0);
-    c.rho_n.resize(c.n);
-    for (PetscInt i = 0; i < c.n; i++) c.rho_n[i] = c.rho[i] * (1.0 + 0.01 * U(gen)); // rho(t - dt), not rho*
+    for (PetscInt i = 0; i < c.n; i++) rho_n[i] = c.rho[i] * (1.0 + 0.01 * U(gen));
   }
-  PetscCall(WriteCloud(sim, c));
-  PetscCall(PetscPrintf(PETSC_COMM_SELF, "particles: %" PetscInt_FMT ", ghosts: %" PetscInt_FMT "\n", c.n, P->halo.ng));
-  {
-    // The cloud exercises what the stages must get right: pairs across the periodic edge (minimum image) and pairs
-    // of unequal h (h_ij).
-    PetscInt periodic = 0, unequal = 0;
-    for (PetscInt i = 0; i < c.n; i++)
-      for (PetscInt j = i + 1; j < c.n; j++) {
-        const PetscReal hij = 0.5 * (c.h[i] + c.h[j]);
-        if (Norm2(P->domain.Separation(c.x[i], c.x[j])) >= 4.0 * hij * hij) continue;
-        if (std::abs(c.x[i].y - c.x[j].y) > 0.5 * P->domain.Length(1)) periodic++;
-        if (c.h[i] != c.h[j]) unequal++;
-      }
-    PetscCall(
-      PetscPrintf(PETSC_COMM_SELF, "interacting pairs across the periodic edge: %s\n", periodic > 0 ? "yes" : "no"));
-    PetscCall(PetscPrintf(PETSC_COMM_SELF, "interacting pairs of unequal h: %s\n", unequal > 0 ? "yes" : "no"));
-  }
+  PetscCall(WriteCloud(sim, c, rho_n));
+  PetscCall(PrintCloud(sim, c));
 
-  // The pair geometry of the start of the step, as SimStep computes it; -drop_pair then removes one interacting
-  // pair (an approaching pair with an end in the strength body, away from the copper body's fluid).
-  const PetscReal dt_geom  = 0.1 * dx / 200.0; // one step's motion: a tenth of the spacing at the fastest speed
-  auto            geometry = [&](bool predicted) -> PetscErrorCode {
+  // The pair geometry of the start of the step as SimStep computes it (corrected as SimStep does, when corrected),
+  // and that of r* when predicted (StagePredictedGeometry, which corrects it); -drop_pair then removes one interacting
+  // pair from both (an approaching pair with both ends in the strength body, away from the copper body's fluid).
+  const PetscReal dt_geom  = 0.1 * kSpacing / 200.0; // one step's motion: a tenth of the spacing at the fastest speed
+  auto            geometry = [&](bool predicted, bool corrected) -> PetscErrorCode {
     PetscFunctionBeginUser;
-    PetscCall(WriteCloud(sim, c));
+    PetscCall(WriteCloud(sim, c, rho_n));
     PetscCall(PairGeometryCompute(P->domain, P->pairs, P->ghost.x.data(), P->ghost.h.data(), P->geom_n));
-    if (drop) {
-      PairGeometry &g = P->geom_n;
-      for (size_t k = 0; k < g.i.size(); k++) {
-        const PetscInt i = g.i[k], j = g.j[k];
-        if (c.body[i] != 0 || c.body[j] != 0 || Dot(c.v[i] - c.v[j], P->domain.Separation(c.x[i], c.x[j])) >= 0.0)
-          continue;
-        g.i.erase(g.i.begin() + k);
-        g.j.erase(g.j.begin() + k);
-        g.gradW.erase(g.gradW.begin() + k);
-        g.active--;
-        break;
-      }
-    }
+    P->geom_n.gradWj.clear(); // a geometry of an earlier configuration keeps it (PairGeometryCompute leaves it)
+    P->geom_star.gradWj.clear();
+    if (corrected) PetscCall(PairGeometryCorrect(sim, P->ghost.x.data(), P->geom_n));
     if (predicted) PetscCall(StagePredictedGeometry(sim, dt_geom));
+    if (drop)
+      PetscCheck(DropPair(P->domain, c, nullptr, P->geom_n, predicted ? &P->geom_star : nullptr), PETSC_COMM_SELF,
+                            PETSC_ERR_PLIB, "no pair to drop");
     PetscFunctionReturn(0);
   };
 
   for (int config = 0; config < 2; config++) {
-    const bool predicted    = config == 1;
-    sc.predicted_geometry   = predicted ? PETSC_TRUE : PETSC_FALSE;
-    sc.energy_velocity      = predicted ? EnergyVelocity::Centred : EnergyVelocity::New;
-    sc.jaumann_velocity     = predicted ? JaumannVelocity::New : JaumannVelocity::Star;
-    const bool        defer = sc.energy_velocity == EnergyVelocity::Centred;
-    const std::string tag   = predicted ? "[r* geometry, centred energy, Jaumann of v(t)] " : "[r(t - dt) geometry] ";
-    PetscCall(geometry(predicted));
-    const Reference ref{P->domain, c, sc.kernel, predicted, dt_geom};
-    const PetscInt  n = c.n;
-    bool            ok;
-    PetscReal       err;
+    const bool predicted = config == 1, corrected = gc;
+    sc.predicted_geometry  = predicted ? PETSC_TRUE : PETSC_FALSE;
+    sc.energy_velocity     = predicted ? EnergyVelocity::Centred : EnergyVelocity::New;
+    sc.jaumann_velocity    = predicted ? JaumannVelocity::New : JaumannVelocity::Star;
+    sc.gradient_correction = corrected ? GradientCorrection::Linear : GradientCorrection::None;
+    const bool  defer      = sc.energy_velocity == EnergyVelocity::Centred;
+    std::string tag        = predicted ? "[r* geometry, centred energy, Jaumann of v(t)] " : "[r(t - dt) geometry] ";
+    if (corrected) tag.insert(1, "corrected gradient, ");
+    PetscCall(geometry(predicted, corrected));
+    Reference ref{P->domain, c, sc.kernel, predicted, corrected, dt_geom, {}};
+    ref.SetUp();
+    const PetscInt n = c.n;
+    bool           ok;
+    PetscReal      err;
 
-    // Deviatoric, Eq. 23.2: v** += dt sum_j m_j (S_i/rho_i^2 + S_j/rho_j^2) . grad_i W_ij on r(t - dt).
+    // The correction itself, on each geometry the stages of this configuration use: whether some particle's B took
+    // the identity fallback, that the plain gradient of a linear field is off somewhere (so that the correction is
+    // exercised), and that the pair geometry's corrected gradients make it exact wherever B is invertible.
+    for (int geo = 0; corrected && geo < (predicted ? 2 : 1); geo++) {
+      const std::string       on           = geo ? " on r*" : " on r(t - dt)";
+      const std::vector<bool> regular      = ref.Regular(geo);
+      const bool              any_fallback = std::find(regular.begin(), regular.end(), false) != regular.end();
+      const std::vector<bool> all(n, true);
+      PetscCheck(LinearError(ref.LinearGradient(geo, true), regular) <= kTol, PETSC_COMM_SELF, PETSC_ERR_PLIB,
+                 "the reference's corrected gradient is not exact for a linear field");
+      PetscCall(PetscPrintf(PETSC_COMM_SELF, "%ssome particle's B on the identity fallback (det B < 0.1)%s: %s\n",
+                            tag.c_str(), on.c_str(), any_fallback ? "yes" : "no"));
+      if (verbose) {
+        PetscReal lo = PETSC_MAX_REAL, hi = 0.0, lo_reg = PETSC_MAX_REAL;
+        for (PetscInt i = 0; i < n; i++) {
+          const Grad2    &b   = ref.B[geo][i];
+          const PetscReal det = b.xx * b.yy - b.xy * b.yx;
+          lo                  = std::min(lo, det);
+          hi                  = std::max(hi, det);
+          if (regular[i]) lo_reg = std::min(lo_reg, det);
+        }
+        PetscCall(PetscPrintf(PETSC_COMM_SELF, "  (det B from %.3g to %.3g; smallest above the fallback %.3g)\n",
+                              (double)lo, (double)hi, (double)lo_reg));
+      }
+      PetscCall(PetscPrintf(PETSC_COMM_SELF,
+                            "%splain gradient of a linear field off by more than 1 %% somewhere%s: %s\n", tag.c_str(),
+                            on.c_str(), LinearError(ref.LinearGradient(geo, false), all) > 0.01 ? "yes" : "no"));
+      err = LinearError(GeometryLinearGradient(ref, P->geom_n, geo ? P->geom_star : P->geom_n, geo), regular);
+      PetscCall(stage_cloud::Verdict(tag + "corrected gradient of a linear field exact where B is invertible" + on,
+                                     err <= kTol, err, verbose, "linear field's gradient"));
+    }
+
+    // Deviatoric, Eq. 23.2: v** += dt sum_j m_j (S_i/rho_i^2 . g_i + S_j/rho_j^2 . g_j) on r(t - dt).
     {
       Check<Vec2> chk{field::v_star, c.vs, std::vector<Vec2>(n, Vec2{0.0, 0.0})};
-      ref.ForPairs([&](PetscInt i, PetscInt j, Vec2, PetscReal, Vec2 gn, Vec2) {
-        chk.rate[i] = chk.rate[i] + c.m[j] * Contract(Sum(Scaled(c.S[i], c.rho[i]), Scaled(c.S[j], c.rho[j])), gn);
+      ref.ForPairs([&](PetscInt i, PetscInt j, Vec2, PetscReal, const PairGrads &g) {
+        chk.rate[i] = chk.rate[i] +
+          c.m[j] * (Contract(Scaled(c.S[i], c.rho[i]), g.ni) + Contract(Scaled(c.S[j], c.rho[j]), g.nj));
       });
-      PetscCall(RunAndCompare(sim, c, StageDeviatoric, chk, nullptr, &ok, &err));
+      PetscCall(RunAndCompare(sim, c, rho_n, StageDeviatoric, chk, nullptr, &ok, &err));
       PetscCall(Verdict(tag + "deviatoric (Eq. 23.2) matches brute force", ok, err, verbose));
     }
-    // Continuity, Eq. 24: rho* = rho - rho dt sum_j (m_j/rho_j) (v**_j - v**_i) . grad_i W_ij.
+    // Continuity, Eq. 24: rho* = rho - rho dt sum_j (m_j/rho_j) (v**_j - v**_i) . g_i.
     {
       Check<PetscReal> chk{field::rho, c.rho, std::vector<PetscReal>(n, 0.0)};
-      ref.ForPairs([&](PetscInt i, PetscInt j, Vec2, PetscReal, Vec2, Vec2 gs) {
-        chk.rate[i] -= c.rho[i] * (c.m[j] / c.rho[j]) * Dot(c.vs[j] - c.vs[i], gs);
+      ref.ForPairs([&](PetscInt i, PetscInt j, Vec2, PetscReal, const PairGrads &g) {
+        chk.rate[i] -= c.rho[i] * (c.m[j] / c.rho[j]) * Dot(c.vs[j] - c.vs[i], g.si);
       });
-      PetscCall(RunAndCompare(sim, c, StageContinuity, chk, nullptr, &ok, &err));
+      PetscCall(RunAndCompare(sim, c, rho_n, StageContinuity, chk, nullptr, &ok, &err));
       PetscCall(Verdict(tag + "continuity (Eq. 24) matches brute force", ok, err, verbose));
     }
-    // Pressure correction, Eqs. 25.1-25.2: v(t) = v** - dt sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad_i W_ij.
+    // Pressure correction, Eqs. 25.1-25.2: v(t) = v** - dt sum_j m_j (p_i/rho_i^2 g_i + p_j/rho_j^2 g_j).
     {
       Check<Vec2> chk{field::v, c.vs, std::vector<Vec2>(n, Vec2{0.0, 0.0})};
-      ref.ForPairs([&](PetscInt i, PetscInt j, Vec2, PetscReal, Vec2, Vec2 gs) {
-        chk.rate[i] = chk.rate[i] - (c.m[j] * (c.p[i] / (c.rho[i] * c.rho[i]) + c.p[j] / (c.rho[j] * c.rho[j]))) * gs;
+      ref.ForPairs([&](PetscInt i, PetscInt j, Vec2, PetscReal, const PairGrads &g) {
+        chk.rate[i] = chk.rate[i] -
+          c.m[j] * ((c.p[i] / (c.rho[i] * c.rho[i])) * g.si + (c.p[j] / (c.rho[j] * c.rho[j])) * g.sj);
       });
-      PetscCall(RunAndCompare(sim, c, StagePressureCorrection, chk, nullptr, &ok, &err));
+      PetscCall(RunAndCompare(sim, c, rho_n, StagePressureCorrection, chk, nullptr, &ok, &err));
       PetscCall(Verdict(tag + "pressure correction (Eqs. 25.1-25.2) matches brute force", ok, err, verbose));
     }
     // The remedies (not MCSPH), on r(t - dt): Monaghan's artificial viscosity into v(t) and e, and the artificial
-    // stress into v* and e; their pair brackets, for the energy stage when it books their work.
+    // stress into v* and e; their pair brackets, for the energy stage when it books their work. The viscosity's
+    // scalar Pi_ij takes the mean of the two particles' gradients (the one gradient when not corrected).
     std::vector<PetscReal> c_s(n);
     for (PetscInt i = 0; i < n; i++) {
       const eos::Model &mdl = sim->bodies[c.body[i]].material.eos;
@@ -469,10 +449,10 @@ int main(int argc, char **argv)
     };
     std::vector<Stress> R(n);
     for (PetscInt i = 0; i < n; i++) R[i] = pair::ArtificialStressTensor(c.S[i], c.p[i], c.rho[i], sc.art_stress_eps);
-    auto as_bracket = [&](PetscInt i, PetscInt j, Vec2 d, PetscReal hij, Vec2 gn) {
+    auto as_bracket = [&](PetscInt i, PetscInt j, Vec2 d, PetscReal hij, const PairGrads &g) {
       const PetscReal r = std::sqrt(Norm2(d)), dp = hij / sc.hdx;
       const PetscReal f = std::pow(KernelW(sc.kernel, r, hij) / KernelW(sc.kernel, dp, hij), sc.art_stress_n);
-      return f * Contract(Sum(R[i], R[j]), gn);
+      return f * (Contract(R[i], g.ni) + Contract(R[j], g.nj));
     };
     auto clear_remedies = [&]() -> PetscErrorCode {
       sim->scratch.step.remedy_b.clear();
@@ -482,17 +462,18 @@ int main(int argc, char **argv)
       Check<Vec2>            chk_v{field::v, c.v, std::vector<Vec2>(n, Vec2{0.0, 0.0})};
       Check<PetscReal>       chk_e{field::e, c.e, std::vector<PetscReal>(n, 0.0)};
       std::vector<PetscReal> phimax(n, 0.0);
-      ref.ForPairs([&](PetscInt i, PetscInt j, Vec2 d, PetscReal hij, Vec2 gn, Vec2) {
+      ref.ForPairs([&](PetscInt i, PetscInt j, Vec2 d, PetscReal hij, const PairGrads &g) {
         PetscReal       phi;
         const PetscReal Pi = av_pi(i, j, d, hij, &phi);
         if (phi == 0.0) return;
+        const Vec2 gw = 0.5 * (g.ni + g.nj);
         phimax[i]     = std::max(phimax[i], std::abs(phi));
-        chk_v.rate[i] = chk_v.rate[i] - (c.m[j] * Pi) * gn;
-        if (!defer) chk_e.rate[i] += 0.5 * c.m[j] * Pi * Dot(c.v[i] - c.v[j], gn);
+        chk_v.rate[i] = chk_v.rate[i] - (c.m[j] * Pi) * gw;
+        if (!defer) chk_e.rate[i] += 0.5 * c.m[j] * Pi * Dot(c.v[i] - c.v[j], gw);
       });
       bool      ok_e, ok_s = true;
       PetscReal err_e;
-      PetscCall(RunAndCompare(sim, c, StageRemedyArtificialViscosity, chk_v, clear_remedies, &ok, &err));
+      PetscCall(RunAndCompare(sim, c, rho_n, StageRemedyArtificialViscosity, chk_v, clear_remedies, &ok, &err));
       const std::vector<PetscReal> &sig = sim->scratch.step.av_signal; // signal speed of the next step's limit
       ok_s                              = (PetscInt)sig.size() == n;
       for (PetscInt i = 0; ok_s && i < n; i++)
@@ -503,7 +484,8 @@ int main(int argc, char **argv)
         PetscCall(ReadField(sim, field::e, n, e_out));
         ok_e  = e_out == c.e;
         err_e = 0.0;
-      } else PetscCall(RunAndCompare(sim, c, StageRemedyArtificialViscosity, chk_e, clear_remedies, &ok_e, &err_e));
+      } else
+        PetscCall(RunAndCompare(sim, c, rho_n, StageRemedyArtificialViscosity, chk_e, clear_remedies, &ok_e, &err_e));
       PetscCall(Verdict(tag + "artificial viscosity remedy: acceleration matches brute force", ok, err, verbose));
       PetscCall(Verdict(tag +
                           (defer ? "artificial viscosity remedy: heating left to the energy stage"
@@ -514,20 +496,20 @@ int main(int argc, char **argv)
     {
       Check<Vec2>      chk_v{field::v_star, c.vs, std::vector<Vec2>(n, Vec2{0.0, 0.0})};
       Check<PetscReal> chk_e{field::e, c.e, std::vector<PetscReal>(n, 0.0)};
-      ref.ForPairs([&](PetscInt i, PetscInt j, Vec2 d, PetscReal hij, Vec2 gn, Vec2) {
-        const Vec2 b  = as_bracket(i, j, d, hij, gn);
+      ref.ForPairs([&](PetscInt i, PetscInt j, Vec2 d, PetscReal hij, const PairGrads &g) {
+        const Vec2 b  = as_bracket(i, j, d, hij, g);
         chk_v.rate[i] = chk_v.rate[i] + c.m[j] * b;
         if (!defer) chk_e.rate[i] += 0.5 * c.m[j] * Dot(c.vs[j] - c.vs[i], b);
       });
       bool      ok_e;
       PetscReal err_e;
-      PetscCall(RunAndCompare(sim, c, StageRemedyArtificialStress, chk_v, clear_remedies, &ok, &err));
+      PetscCall(RunAndCompare(sim, c, rho_n, StageRemedyArtificialStress, chk_v, clear_remedies, &ok, &err));
       if (defer) {
         std::vector<PetscReal> e_out;
         PetscCall(ReadField(sim, field::e, n, e_out));
         ok_e  = e_out == c.e;
         err_e = 0.0;
-      } else PetscCall(RunAndCompare(sim, c, StageRemedyArtificialStress, chk_e, clear_remedies, &ok_e, &err_e));
+      } else PetscCall(RunAndCompare(sim, c, rho_n, StageRemedyArtificialStress, chk_e, clear_remedies, &ok_e, &err_e));
       PetscCall(Verdict(tag + "artificial stress remedy: acceleration matches brute force", ok, err, verbose));
       PetscCall(Verdict(tag +
                           (defer ? "artificial stress remedy: work left to the energy stage"
@@ -536,17 +518,22 @@ int main(int argc, char **argv)
     }
     // Energy, Eqs. 19, 26 in the form of Eq. 16: de_i/dt = sum_j m_j (1/2) (u_j - u_i) . b_ij with the brackets of the
     // deviatoric step (on r(t - dt)), of the pressure correction (on the continuity step's geometry) and, when
-    // deferred, of the remedies; u = v(t), or (v(t) + v(t - dt))/2 when centred.
+    // deferred, of the remedies; u = v(t), or (v(t) + v(t - dt))/2 when centred. Corrected, each particle books the
+    // work of its own stress and pressure instead, de_i/dt = sum_j m_j (u_j - u_i) . (S_i/rho_i^2 . g_i -
+    // p_i/rho_i^2 g_i*), and the remedies' brackets as before (energy.cpp).
     {
       Check<PetscReal> chk{field::e, c.e, std::vector<PetscReal>(n, 0.0)};
-      ref.ForPairs([&](PetscInt i, PetscInt j, Vec2 d, PetscReal hij, Vec2 gn, Vec2 gs) {
-        const Vec2 ui = defer ? 0.5 * (c.v[i] + c.vp[i]) : c.v[i], uj = defer ? 0.5 * (c.v[j] + c.vp[j]) : c.v[j];
-        Vec2       b = Contract(Sum(Scaled(c.S[i], c.rho[i]), Scaled(c.S[j], c.rho[j])), gn) -
-          (c.p[i] / (c.rho[i] * c.rho[i]) + c.p[j] / (c.rho[j] * c.rho[j])) * gs;
+      ref.ForPairs([&](PetscInt i, PetscInt j, Vec2 d, PetscReal hij, const PairGrads &g) {
+        const Vec2      ui = defer ? 0.5 * (c.v[i] + c.vp[i]) : c.v[i], uj = defer ? 0.5 * (c.v[j] + c.vp[j]) : c.v[j];
+        const Stress    Ai = Scaled(c.S[i], c.rho[i]), Aj = Scaled(c.S[j], c.rho[j]);
+        const PetscReal pi = c.p[i] / (c.rho[i] * c.rho[i]), pj = c.p[j] / (c.rho[j] * c.rho[j]);
+        Vec2            b{0.0, 0.0}; // the pair bracket booked half and half
         if (defer) {
           PetscReal phi;
-          b = b - av_pi(i, j, d, hij, &phi) * gn + as_bracket(i, j, d, hij, gn);
+          b = -av_pi(i, j, d, hij, &phi) * (0.5 * (g.ni + g.nj)) + as_bracket(i, j, d, hij, g);
         }
+        if (corrected) chk.rate[i] += c.m[j] * Dot(uj - ui, Contract(Ai, g.ni) - pi * g.si);
+        else b = b + Contract(Ai, g.ni) + Contract(Aj, g.nj) - (pi * g.si + pj * g.sj);
         chk.rate[i] += 0.5 * c.m[j] * Dot(uj - ui, b);
       });
       // The products the energy stage consumes (S/rho^2 of the deviatoric step, p/rho^2 of the pressure correction,
@@ -560,46 +547,46 @@ int main(int argc, char **argv)
           PetscCall(StageRemedyArtificialStress(sim, 0.0));
           PetscCall(StageRemedyArtificialViscosity(sim, 0.0));
         }
-        PetscCall(WriteCloud(sim, c));
+        PetscCall(WriteCloud(sim, c, rho_n));
         PetscFunctionReturn(0);
       };
-      PetscCall(RunAndCompare(sim, c, StageEnergy, chk, products, &ok, &err));
+      PetscCall(RunAndCompare(sim, c, rho_n, StageEnergy, chk, products, &ok, &err));
       PetscCall(Verdict(tag +
                           (defer ? "energy (Eqs. 19, 26) with the remedies' work matches brute force"
                                  : "energy (Eqs. 19, 26) matches brute force"),
                         ok, err, verbose));
     }
-    // Jaumann, Eqs. 27-29: S += dt rate(S, L) with L_i^ab = sum_j (m_j/rho_j) (u_j - u_i)^a (grad_i W_ij)^b, u = v**
-    // (or v(t)); the fluid body keeps S.
+    // Jaumann, Eqs. 27-29: S += dt rate(S, L) with L_i^ab = sum_j (m_j/rho_j) (u_j - u_i)^a g_i^b, u = v** (or
+    // v(t)); the fluid body keeps S.
     {
       const std::vector<Vec2> &u = sc.jaumann_velocity == JaumannVelocity::Star ? c.vs : c.v;
       std::vector<Grad2>       L(n, Grad2{0.0, 0.0, 0.0, 0.0});
-      ref.ForPairs([&](PetscInt i, PetscInt j, Vec2, PetscReal, Vec2, Vec2 gs) {
+      ref.ForPairs([&](PetscInt i, PetscInt j, Vec2, PetscReal, const PairGrads &g) {
         const PetscReal V  = c.m[j] / c.rho[j];
         const Vec2      du = u[j] - u[i];
-        L[i].xx += V * du.x * gs.x;
-        L[i].xy += V * du.x * gs.y;
-        L[i].yx += V * du.y * gs.x;
-        L[i].yy += V * du.y * gs.y;
+        L[i].xx += V * du.x * g.si.x;
+        L[i].xy += V * du.x * g.si.y;
+        L[i].yx += V * du.y * g.si.x;
+        L[i].yy += V * du.y * g.si.y;
       });
       Check<Stress> chk{field::S, c.S, std::vector<Stress>(n, Stress{0.0, 0.0, 0.0, 0.0})};
       for (PetscInt i = 0; i < n; i++) {
         const Material &mat = sim->bodies[c.body[i]].material;
         if (mat.HasStrength()) chk.rate[i] = strength::JaumannRate(c.S[i], L[i], mat.mu, sc.keep_szz);
       }
-      PetscCall(RunAndCompare(sim, c, StageJaumann, chk, nullptr, &ok, &err));
+      PetscCall(RunAndCompare(sim, c, rho_n, StageJaumann, chk, nullptr, &ok, &err));
       PetscCall(Verdict(tag + "Jaumann (Eqs. 27-29) matches brute force", ok, err, verbose));
     }
-    // Density (-mcsph_density_update motion): rho(t) = rho_n - rho_n dt sum_j (m_j/rho*_j) (w_j - w_i) . grad_i W_ij,
+    // Density (-mcsph_density_update motion): rho(t) = rho_n - rho_n dt sum_j (m_j/rho*_j) (w_j - w_i) . g_i,
     // w = (v(t) + v(t - dt))/2, from rho_n (the start of the step), not rho*.
     {
       Check<PetscReal> chk{field::rho, c.rho, std::vector<PetscReal>(n, 0.0)};
-      ref.ForPairs([&](PetscInt i, PetscInt j, Vec2, PetscReal, Vec2, Vec2 gs) {
-        chk.rate[i] -= c.rho_n[i] * (c.m[j] / c.rho[j]) * Dot(0.5 * (c.v[j] + c.vp[j]) - 0.5 * (c.v[i] + c.vp[i]), gs);
+      ref.ForPairs([&](PetscInt i, PetscInt j, Vec2, PetscReal, const PairGrads &g) {
+        chk.rate[i] -= rho_n[i] * (c.m[j] / c.rho[j]) * Dot(0.5 * (c.v[j] + c.vp[j]) - 0.5 * (c.v[i] + c.vp[i]), g.si);
       });
       // out = rho_n + dt rate: compare the increment over rho_n, as the stage starts from rho_n.
-      Check<PetscReal> chk_n{field::rho, c.rho_n, chk.rate};
-      PetscCall(RunAndCompare(sim, c, StageDensity, chk_n, nullptr, &ok, &err));
+      Check<PetscReal> chk_n{field::rho, rho_n, chk.rate};
+      PetscCall(RunAndCompare(sim, c, rho_n, StageDensity, chk_n, nullptr, &ok, &err));
       PetscCall(Verdict(tag + "density (motion update) matches brute force", ok, err, verbose));
     }
   }
@@ -619,4 +606,17 @@ int main(int argc, char **argv)
   test:
     suffix: drop_pair
     args: -drop_pair -malloc_dump
+  test:
+    suffix: corrected
+    args: -gradient_correction -malloc_dump
+  test:
+    suffix: corrected_wendland
+    args: -gradient_correction -wendland -malloc_dump
+    output_file: output/test_stages_corrected.out
+  test:
+    suffix: corrected_drop_pair
+    args: -gradient_correction -drop_pair -malloc_dump
+  test:
+    suffix: corrected_stray
+    args: -gradient_correction -stray -malloc_dump
 TEST*/
