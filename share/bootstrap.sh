@@ -1,5 +1,5 @@
 #!/bin/bash
-# mcsph quick start on Debian 12 as root (README "Quick start"):
+# mcsph quick start on Debian 12 as root:
 #   bash share/bootstrap.sh run    install what is missing, build, run -mcsph_case high_velocity
 #   bash share/bootstrap.sh test   install what is missing, build, run the whole test suite, then the sanitizer run
 #                                  (what .ci/run does; MCSPH_SANITIZE_RUN=0 skips the sanitizer run)

@@ -17,8 +17,8 @@ if(MCSPH_RUN_TESTS)
   mcsph_add_petsc_tests(EXE mcsph FILES ${MCSPH_RUN_TESTS} LABELS runs TIMEOUT 600)
 endif()
 
-# Long accuracy runs: the full-resolution hard cases (README "Numerical stability"), minutes each, checked against
-# bounds like the suite's runs. Registered only on request, label accuracy (and perf, the label the README names):
+# Long accuracy runs: the full-resolution hard cases (docs/stability.md, "The hard cases"), minutes each, checked
+# against bounds like the suite's runs. Registered only on request, label accuracy (and perf):
 #   cmake -DMCSPH_PERF_TESTS=ON <build> && ctest -L accuracy     (one at a time on a shared machine: -j1)
 # They are not the rate-reporting benchmarks: tests/perf/bench_*.sh measure and report, never fail on a time, and
 # are run by hand, not by CTest.
@@ -121,8 +121,8 @@ set_tests_properties(lint_clang_format PROPERTIES SKIP_RETURN_CODE 77 LABELS lin
 add_test(NAME study_driver_tiny COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_study.py $<TARGET_FILE:mcsph>)
 set_tests_properties(study_driver_tiny PROPERTIES SKIP_RETURN_CODE 77 LABELS scripts TIMEOUT 300)
 
-# Scenes and the effects pipeline (README "Scenes"): a paper case written as a scene gives the same particles and
-# results as the named case (the scene errors are rows of cli/bad_input.table).
+# Scenes and the effects pipeline (docs/usage.md, "Scenes"): a paper case written as a scene gives the same particles
+# and results as the named case (the scene errors are rows of cli/bad_input.table).
 add_test(NAME scene_high_velocity_same_as_case COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/same_metrics.py $<TARGET_FILE:mcsph> particles,steps,energy_error_rel,momentum_error_rel,min_pair_distance_rel,max_density_ratio,low_neighbour_fraction_max
   -mcsph_case high_velocity -mcsph_dx 0.4e-3 -ts_max_time 0.5e-6 -- -options_file ${CMAKE_SOURCE_DIR}/options/scenes/high_velocity_as_scene.opts -mcsph_projectile_dx 0.4e-3 -mcsph_target_dx 0.4e-3 -mcsph_scene_end_time 0.5e-6)
 set_tests_properties(scene_high_velocity_same_as_case PROPERTIES LABELS cli TIMEOUT 120)

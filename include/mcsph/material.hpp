@@ -1,6 +1,6 @@
 #pragma once
-// Materials: the constants of one material read from the data file in share/ (README "Materials"), overridable per
-// body by options: an equation of state (eos.hpp) and a strength model.
+// Materials: the constants of one material read from the data file in share/ (docs/method.md, "Materials"),
+// overridable per body by options: an equation of state (eos.hpp) and a strength model.
 #include <string>
 #include <vector>
 #include <petscsys.h>

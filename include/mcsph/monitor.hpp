@@ -43,8 +43,8 @@ struct PointSample {
 };
 PetscErrorCode SampleAtPoint(Sim sim, Vec2 x, PetscInt body, PointSample *s);
 
-// Stability diagnostics of the current state (README "Numerical stability"): smallest pair distance over the local
-// spacing dx_ij = h_ij / hdx (clumping), fraction of particles with fewer than low_fraction * full_neighbours
+// Stability diagnostics of the current state (docs/stability.md, "What is measured"): smallest pair distance over
+// the local spacing dx_ij = h_ij / hdx (clumping), fraction of particles with fewer than low_fraction * full_neighbours
 // interacting neighbours (numerical fracture; full_neighbours <= 0 is set from this call, the initial lattice),
 // largest rho/rho0 (over-compression), the energy error (E - E0)/E0, the particles that left the domain, and the
 // overshoot of sigma_xx behind the front over its post-shock plateau where the case has one (else NaN).

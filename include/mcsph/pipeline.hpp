@@ -1,6 +1,6 @@
 #pragma once
-// The physics pipeline (README "Effects and the pipeline"): the step is assembled at set-up from the effects the
-// scene calls for. Each effect is a named piece of the MCSPH step with its own stages, log events and swarm fields;
+// The physics pipeline (docs/method.md, "Effects and the pipeline"): the step is assembled at set-up from the effects
+// the scene calls for. Each effect is a named piece of the MCSPH step with its own stages, log events and swarm fields;
 // an effect that is not called for runs no stage, registers no field and costs no time.
 #include <initializer_list>
 #include <string>

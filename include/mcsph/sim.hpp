@@ -15,7 +15,8 @@ namespace mcsph {
 // Velocity whose gradient drives the Jaumann update (Eqs. 27-29). Star: v** of Eq. 23.2, the velocity whose
 // divergence the continuity step (Eq. 24) uses, so that both parts of the stress see one strain rate (tr L = div v**);
 // the linearised step is then neutrally stable. New: v(t) after the pressure correction, the paper's literal order,
-// whose linearised step grows by a factor 1 + O(CFL^2) per step in an elastic solid (README "The Jaumann velocity").
+// whose linearised step grows by a factor 1 + O(CFL^2) per step in an elastic solid (docs/method.md, "The Jaumann
+// velocity").
 enum class JaumannVelocity {
   Star = 0,
   New  = 1
@@ -26,7 +27,7 @@ enum class JaumannVelocity {
 // divergence of the velocity that moves the particles, (v(t) + v(t - dt))/2, so that the density follows the
 // positions; rho* still gives the pressure of the correction. Where the pressure and deviatoric kicks nearly cancel
 // (a free surface under tension) the paper's density drifts from the geometry by O(CFL) per unit time and the
-// surface rows close in unresisted (README "The density update").
+// surface rows close in unresisted (docs/method.md, "The density update").
 enum class DensityUpdate {
   Star   = 0,
   Motion = 1
@@ -36,7 +37,8 @@ enum class DensityUpdate {
 // (CMAME 180 (1999) 97), B_i^-T grad_i W_ij with B_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij, which makes every SPH
 // gradient exact for a linear field, also at a free surface where the kernel support is cut off. Each particle's
 // sums use its own B; the pair forces use both (a_i += m_j (A_i B_i^-T + A_j B_j^-T) grad_i W_ij), so linear momentum
-// stays exact and each stage's work is booked by the particle that does it (README "The oscillating plate").
+// stays exact and each stage's work is booked by the particle that does it (docs/method.md, "The corrected kernel
+// gradient").
 enum class GradientCorrection {
   None   = 0,
   Linear = 1
@@ -61,8 +63,8 @@ struct Body {
 
 struct Scheme {
   SchemeType         type                = SchemeType::MCSPH;
-  PetscReal          hdx                 = 1.3;  // h = hdx * spacing (README "Choice of h")
-  PetscReal          cfl                 = 0.05; // dt = cfl * min h / (c + |v|) (README "Energy and the time step")
+  PetscReal          hdx                 = 1.3;  // h = hdx * spacing (docs/method.md, "Choice of h")
+  PetscReal          cfl                 = 0.05; // dt = cfl min h/(c+|v|) (docs/performance.md, "Energy against steps")
   PetscReal          skin                = 0.2;  // pair-list skin, in units of the largest h
   strength::Limiter  limiter             = strength::Limiter::RadialReturn;
   KernelType         kernel              = KernelType::CubicSpline; // -mcsph_kernel
@@ -75,8 +77,8 @@ struct Scheme {
   Vec2               g{0.0, 0.0};
   // Monaghan artificial viscosity (Eqs. 20-21), artificial stress (Monaghan 2000, Gray et al. 2001; eps 0 is off)
   // and XSPH (Monaghan 1989; eps 0 is off, conventional scheme only). The conventional scheme has the viscosity on
-  // (alpha = beta = 1 unless set); for MCSPH both are remedies outside the method, off unless set (README
-  // "Numerical stability"): alpha = beta = 0 unless -mcsph_av_alpha / -mcsph_av_beta are given.
+  // (alpha = beta = 1 unless set); for MCSPH both are remedies outside the method, off unless set
+  // (docs/stability.md, "Remedies"): alpha = beta = 0 unless -mcsph_av_alpha / -mcsph_av_beta are given.
   PetscReal          av_alpha = 1.0, av_beta = 1.0, av_eta = 0.1; // eta^2 = (av_eta h)^2 in Eq. 21
   PetscReal          art_stress_eps = 0.0, art_stress_n = 4.0;
   PetscReal          xsph_eps = 0.0;

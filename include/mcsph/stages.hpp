@@ -8,7 +8,7 @@
 namespace mcsph {
 // Every stage has the signature of StageFn (pipeline.hpp) so that the pipeline lists them.
 PetscErrorCode StageBodyForce(Sim sim, PetscReal dt); // Eq. 22: v* = v(t - dt) + g dt
-// Remedies outside MCSPH, off by default (README "Numerical stability"); the pipeline lists them when their option
+// Remedies outside MCSPH, off by default (docs/stability.md, "Remedies"); the pipeline lists them when their option
 // is on.
 PetscErrorCode StageRemedyArtificialStress(Sim sim, PetscReal dt); // Monaghan 2000 / Gray et al. 2001, after Eq. 22
 PetscErrorCode StageRemedyArtificialViscosity(Sim       sim,

@@ -110,8 +110,9 @@ PetscErrorCode CaseReserve(Sim sim, Scene *sc, PetscReal bound, const char what[
   PetscCallMPI(MPI_Comm_size(sim->comm, &size));
   sc->particle_bound += bound;
   const PetscReal n     = sc->particle_bound;
-  // Measured: about 2.1 KB a particle for the swarm, halo, pair lists and scratch, plus 128 MB a rank (README
-  // "Speed"); every rank also holds the scene's positions and spacings while it sets up (about 48 bytes a particle).
+  // Measured: about 2.1 KB a particle for the swarm, halo, pair lists and scratch, plus 128 MB a rank
+  // (docs/performance.md, "Memory"); every rank also holds the scene's positions and spacings while it sets up (about
+  // 48 bytes a particle).
   const PetscReal bytes = n * (kBytesPerParticle + 48.0 * size) + 128.0e6 * size;
   PetscCheck(n <= (PetscReal)PETSC_MAX_INT, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
              "The scene needs up to %.3g particles with %s, more than PETSc's %d-bit index holds (%.3g); coarsen its "

@@ -169,7 +169,7 @@ PetscErrorCode SimSetFromOptions(Sim sim)
              "-mcsph_cfl must lie in (0, 1], got %g", (double)sim->scheme.cfl);
   PetscCheck(sim->scheme.skin >= 0.0 && sim->scheme.skin <= 2.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-mcsph_skin must lie in [0, 2], got %g", (double)sim->scheme.skin);
-  // -mcsph_artificial_stress and the artificial viscosity serve both schemes (README "Numerical stability"); XSPH
+  // -mcsph_artificial_stress and the artificial viscosity serve both schemes (docs/stability.md, "Remedies"); XSPH
   // belongs to the conventional scheme. MCSPH has no artificial viscosity unless it is asked for.
   PetscCheck(sim->scheme.type == SchemeType::Conventional || !avset[4], sim->comm, PETSC_ERR_ARG_INCOMP,
              "-mcsph_xsph belongs to -mcsph_scheme conventional; MCSPH does not use it");

@@ -247,7 +247,7 @@ PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal setup, PetscReal solve, P
   else na.push_back({"energy_error_rel", "no initial energy to compare with"});
   ml.push_back({"escaped_particles", (PetscReal)sim->particles->escaped});
   {
-    // The extremes over the run, the final state included (README "Numerical stability").
+    // The extremes over the run, the final state included (docs/stability.md, "What is measured").
     StabilitySample st;
     PetscCall(StabilityEvaluate(sim, mon->low_fraction, &mon->full_neighbours, &st));
     StabilityAccumulate(mon->worst, st);

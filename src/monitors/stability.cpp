@@ -1,4 +1,4 @@
-// Stability diagnostics (README "Numerical stability"): clumping (the smallest pair distance over the local
+// Stability diagnostics (docs/stability.md, "What is measured"): clumping (the smallest pair distance over the local
 // spacing), numerical fracture (the fraction of particles whose neighbour count fell below a fraction, by default a
 // quarter, of a full interior neighbourhood), over-compression (the largest rho/rho0), from the current positions;
 // the energy error, the escaped particles and the case's plateau overshoot from the books and the case metrics.

@@ -83,7 +83,7 @@ PetscErrorCode ParticlesSetUp(Particles P, const Domain &domain, PetscReal reach
   PetscCall(add(field::x_star, 2, PETSC_REAL));
   PetscCall(add(field::m, 1, PETSC_REAL));
   PetscCall(add(field::rho, 1, PETSC_REAL));
-  // e only with the energy equation, S only with strength (README "Effects and the pipeline").
+  // e only with the energy equation, S only with strength (docs/method.md, "Effects and the pipeline").
   if (P->has_e) PetscCall(add(field::e, 1, PETSC_REAL));
   PetscCall(add(field::p, 1, PETSC_REAL));
   if (P->has_S) PetscCall(add(field::S, 4, PETSC_REAL));

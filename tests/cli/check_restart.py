@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""check_restart.py MCSPH WORKDIR MODE: checkpoint and restart (README "Checkpoint and restart").
+"""check_restart.py MCSPH WORKDIR MODE: checkpoint and restart (docs/usage.md, "Checkpoint and restart").
 
 identical: N steps in one go and k steps + restart + N - k steps give bit-identical fields (every dataset of the final
   particle frame), the same metrics (all but the wall-clock ones), and the same conservation, stability and gauge

@@ -4,7 +4,7 @@
 // 1.0067, 0.9991 for hdx 1.3, 1.5, 2.0). Guards against a wrong normalisation constant or a sign error in the kernel
 // gradient, which would bias every stage. At a free surface: the plain gradient of a linear field falls short, the
 // corrected one (-mcsph_gradient_correction linear) is exact, and the bending stiffness of a plate lattice that the
-// README's account of the oscillating plate's period rests on.
+// account of the oscillating plate's period rests on (docs/validation/oscillating_plate.md).
 #include <cmath>
 #include <petscsys.h>
 #include "mcsph/kernels/cubic_spline.hpp"
@@ -148,8 +148,8 @@ int main(int argc, char **argv)
     const Grad2 I = pair::InverseOrIdentity(Grad2{0.2, 0.0, 0.0, 0.3}, 0.1);
     Verdict("InverseOrIdentity keeps the plain gradient where det B < det_min",
             I.xx == 1.0 && I.xy == 0.0 && I.yx == 0.0 && I.yy == 1.0);
-    // The plate's bending stiffness (README "The oscillating plate"): pure bending v_x = -x y (unit curvature rate);
-    // each row's fibre strain rate s_k = L_xx at x = 0 against y_k. Stiffness ratio sum s_k^2 / sum y_k^2: about
+    // The plate's bending stiffness (docs/validation/oscillating_plate.md): pure bending v_x = -x y (unit curvature
+    // rate); each row's fibre strain rate s_k = L_xx at x = 0 against y_k. Stiffness ratio sum s_k^2 / sum y_k^2: about
     // 0.747 plain (a period 15.7% long) and 0.929 corrected (3.8% long) for 10 rows at hdx 1.3; 0.871 plain for 20.
     auto bend  = [](PetscReal x, PetscReal y) { return Vec2{-x * y, 0.5 * x * x}; };
     auto ratio = [&](int rows, bool corrected) {

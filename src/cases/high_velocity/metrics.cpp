@@ -14,7 +14,7 @@ namespace mcsph {
 namespace {
 constexpr PetscInt kProjectile = 0, kTarget = 1;
 
-// P1, P2, d_cra, L_extn, L_proj of the paper's Table 2 (definitions in the README).
+// P1, P2, d_cra, L_extn, L_proj of the paper's Table 2 (definitions: docs/metrics.md, "high_velocity").
 struct HighVelocityMetrics final : Metrics {
   std::vector<char> centre; // by particle id: projectile particles initially within 2 dx of the disc's centre
   PetscReal         v0 = 0, dx = 0, T = 0, front = 0, x_com0 = 0;

@@ -14,7 +14,8 @@ namespace mcsph {
 namespace {
 constexpr PetscInt kProjectile = 0, kTarget = 1;
 
-// Wave speeds and plateaus of the planar impact, from the target's column-averaged profile (README "Metrics").
+// Wave speeds and plateaus of the planar impact, from the target's column-averaged profile (docs/metrics.md,
+// "plate_impact").
 struct PlateImpactMetrics final : Metrics {
   std::vector<PetscInt>  col; // by particle id: target column, -1 for the flyer
   PetscInt               ncol = 0;
@@ -106,8 +107,8 @@ struct PlateImpactMetrics final : Metrics {
     return (k * stx - st * sx) / (k * stt - st * st);
   }
 
-  // Means over the elastic and plastic windows of the last profile (README "Metrics") and the largest stress
-  // behind the plastic front, whose excess over the plastic plateau is the overshoot (ringing behind the shock).
+  // Means over the elastic and plastic windows of the last profile (docs/metrics.md, "plate_impact") and the largest
+  // stress behind the plastic front, whose excess over the plastic plateau is the overshoot (ringing behind the shock).
   struct Plateaus {
     PetscReal elastic = NAN, plastic = NAN, rho = NAN, u = NAN, overshoot = NAN;
   };

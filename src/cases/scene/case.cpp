@@ -1,7 +1,7 @@
-// Scenes without recompiling (README "Scenes"): -mcsph_case scene builds its bodies from options, typically kept in an
-// options file (options/scenes/). Each body listed in -mcsph_scene_bodies has a region (rectangles and discs with
-// unions and differences, shapes.hpp), a spacing, a velocity (or a velocity profile), a material with overrides, an
-// initial internal energy and optionally a hold (fixed or prescribed velocity). Bodies may not overlap.
+// Scenes without recompiling (docs/usage.md, "Scenes"): -mcsph_case scene builds its bodies from options, typically
+// kept in an options file (options/scenes/). Each body listed in -mcsph_scene_bodies has a region (rectangles and discs
+// with unions and differences, shapes.hpp), a spacing, a velocity (or a velocity profile), a material with overrides,
+// an initial internal energy and optionally a hold (fixed or prescribed velocity). Bodies may not overlap.
 #include <cmath>
 #include <cctype>
 #include <cstring>

@@ -1,5 +1,5 @@
 // Artificial stress (Monaghan 2000; Gray, Monaghan & Swift 2001), a remedy for the tensile instability that plain
-// MCSPH does not have (README "Numerical stability"). Off by default (-mcsph_artificial_stress 0). When on, the
+// MCSPH does not have (docs/stability.md, "Remedies"). Off by default (-mcsph_artificial_stress 0). When on, the
 // pipeline runs it between the body force (Eq. 22) and the deviatoric step (Eq. 23.2) and it adds its acceleration to
 // v*, from the stress state and the geometry at the start of the step; pairwise antisymmetric, so linear momentum
 // stays exact. Its work goes into the energy equation as in Monaghan (2000), Eq. 4.12: de_i += dt/2 sum_j m_j

@@ -1,5 +1,5 @@
 // Artificial viscosity (Monaghan & Gingold 1983; Monaghan 1992, Eq. 4.1; the paper's Eqs. 20-21), a remedy outside
-// MCSPH for strong shocks (README "Numerical stability"). Off by default for MCSPH (-mcsph_av_alpha, -mcsph_av_beta
+// MCSPH for strong shocks (docs/stability.md, "Remedies"). Off by default for MCSPH (-mcsph_av_alpha, -mcsph_av_beta
 // unset). When on, the pipeline runs it right after the pressure correction (Eq. 25.1-25.2) and before the holds and
 // the positions (Eq. 25.3): v(t) -= dt sum_j m_j Pi_ij grad_i W_ij, pairwise antisymmetric (momentum exact), and the
 // viscous heating e_i += dt/2 sum_j m_j Pi_ij v_ij . grad_i W_ij (Monaghan 1992, Eq. 4.4), so the energy it takes

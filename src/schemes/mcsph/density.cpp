@@ -1,11 +1,11 @@
-// Density at the end of the step with -mcsph_density_update motion (off by default: the paper's Eq. 25.4 sets
-// rho(t) = rho*). The continuity equation (Eq. 17) integrated with the velocity that moves the particles in Eq. 25.3,
-// vbar = (v(t) + v(t - dt))/2: rho(t) = rho(t - dt) - rho(t - dt) div(vbar) dt, div by Eq. 7 on the geometry of the
-// continuity step (r*, or r(t - dt) with -mcsph_predicted_geometry 0) with the volumes m/rho* of this step. rho* of
-// Eq. 24 still gives the pressure of the correction (Eq. 25.1). Linearised (one acoustic mode, a = c k dt) the
-// paper's update is neutral (determinant 1) and this one damps as det = 1 - a^2/2 per step: negligible for the
-// resolved waves (a << 1), strong for the lattice-scale modes (README "The density update"). The stage runs last, so
-// no later stage of the step reads the new density (each rank's ghosts keep rho* until the next step's refresh).
+// Density at the end of the step with -mcsph_density_update motion (off by default: the paper's Eq. 25.4 sets rho(t) =
+// rho*). The continuity equation (Eq. 17) integrated with the velocity that moves the particles in Eq. 25.3, vbar =
+// (v(t) + v(t - dt))/2: rho(t) = rho(t - dt) - rho(t - dt) div(vbar) dt, div by Eq. 7 on the geometry of the continuity
+// step (r*, or r(t - dt) with -mcsph_predicted_geometry 0) with the volumes m/rho* of this step. rho* of Eq. 24 still
+// gives the pressure of the correction (Eq. 25.1). Linearised (one acoustic mode, a = c k dt) the paper's update is
+// neutral (determinant 1) and this one damps as det = 1 - a^2/2 per step: negligible for the resolved waves (a << 1),
+// strong for the lattice-scale modes (docs/method.md, "The density update"). The stage runs last, so no later stage of
+// the step reads the new density (each rank's ghosts keep rho* until the next step's refresh).
 #include "mcsph/stages.hpp"
 #include "mcsph/swarm.hpp"
 #include "mcsph/log.hpp"

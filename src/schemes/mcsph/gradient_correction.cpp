@@ -2,9 +2,9 @@
 // default; the paper uses grad_i W_ij throughout). B_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij is the identity in the
 // bulk of a lattice, but at a free surface the kernel support is cut off and the SPH gradient of a linear field falls
 // short by B. Bending stiffness lives in the outer fibres, so a plate ten particles thick is about 25% too soft
-// (README "The oscillating plate"). With B_i^-T grad_i W_ij in each particle's own sums every gradient of a linear
-// field is exact. The pairwise forces take each particle's gradient with its own stress, so they stay antisymmetric
-// (linear momentum exact) and each particle books the work of its own stress (pair_terms.hpp).
+// (docs/validation/oscillating_plate.md). With B_i^-T grad_i W_ij in each particle's own sums every gradient of a
+// linear field is exact. The pairwise forces take each particle's gradient with its own stress, so they stay
+// antisymmetric (linear momentum exact) and each particle books the work of its own stress (pair_terms.hpp).
 #include "mcsph/stages.hpp"
 #include "mcsph/halo.hpp"
 #include "mcsph/log.hpp"
