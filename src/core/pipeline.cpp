@@ -55,7 +55,7 @@ PetscErrorCode PipelineSetUp(Sim sim)
      "von Mises plasticity, Eqs. 33-35: auto (elastic_plastic bodies), on or off",
      "Energy equation, Eqs. 19 and 26: auto (an EOS depends on e), on or off",
      "Held (fixed or prescribed-velocity) bodies: auto, on or off"};
-  PetscOptionsBegin(sim->comm, NULL, "Effects of the pipeline (README \"Effects and the pipeline\")", "mcsph");
+  PetscOptionsBegin(sim->comm, NULL, "Effects of the pipeline (docs/method.md, \"Effects and the pipeline\")", "mcsph");
   for (int e = 0; e < (int)Effect::Count; e++) {
     char opt[64];
     PetscCall(PetscSNPrintf(opt, sizeof(opt), "-mcsph_effect_%s", EffectNames[e]));

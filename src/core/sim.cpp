@@ -176,7 +176,8 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   PetscCheck(sim->scheme.skin >= 0.0 && sim->scheme.skin <= 2.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-mcsph_skin must lie in [0, 2], got %g", (double)sim->scheme.skin);
   // Options of another scheme are an error (SchemeOps::own_options); the artificial viscosity and the artificial
-  // stress serve every scheme (for MCSPH they are remedies outside the method, off unless asked for).
+  // stress serve every scheme (for MCSPH they are remedies outside the method, off unless asked for;
+  // docs/stability.md, "Remedies").
   PetscCall(SchemeCheckOptions(sim->comm, sim->ops));
   PetscCheck(sim->scheme.av_alpha >= 0.0 && sim->scheme.av_beta >= 0.0 && sim->scheme.av_eta > 0.0, sim->comm,
              PETSC_ERR_ARG_OUTOFRANGE,
@@ -192,7 +193,7 @@ PetscErrorCode SimSetFromOptions(Sim sim)
              PETSC_ERR_ARG_INCOMP,
              "-mcsph_density_update motion needs -mcsph_jaumann_velocity new: with v** in the Jaumann update the "
              "volumetric and deviatoric strain rates come from different velocities (measured: the oscillating plate's "
-             "period doubles; README \"The density update\")");
+             "period doubles; docs/method.md, \"The density update\")");
   sim->particles->geom_n.kernel = sim->particles->geom_star.kernel = sim->scheme.kernel;
   sim->scheme.energy_velocity                                      = (EnergyVelocity)ev;
   sim->scheme.jaumann_velocity                                     = (JaumannVelocity)jv;

@@ -50,7 +50,7 @@ PetscErrorCode ParticlesSetUp(Particles P, const Domain &domain, PetscReal reach
   P->reach_min  = reach;
   // The rank layout is the DMDA's, or -da_processors_x/y (read here: the cell DM takes no other DMDA option, as its
   // grid is the neighbour-cell grid).
-  PetscOptionsBegin(P->comm, NULL, "Rank layout of the cell DM (README \"Running on several ranks\")", "mcsph");
+  PetscOptionsBegin(P->comm, NULL, "Rank layout of the cell DM (docs/parallel.md)", "mcsph");
   PetscCall(PetscOptionsInt("-da_processors_x", "Ranks along x (default: PETSc decides)", "ParticlesSetUp", procs[0],
                             &procs[0], NULL));
   PetscCall(PetscOptionsInt("-da_processors_y", "Ranks along y (default: PETSc decides)", "ParticlesSetUp", procs[1],
@@ -86,7 +86,7 @@ PetscErrorCode ParticlesSetUp(Particles P, const Domain &domain, PetscReal reach
   PetscCall(add(field::x_star, 2, PETSC_REAL));
   PetscCall(add(field::m, 1, PETSC_REAL));
   PetscCall(add(field::rho, 1, PETSC_REAL));
-  // e only with the energy equation, S only with strength (README "Effects and the pipeline").
+  // e only with the energy equation, S only with strength (docs/method.md, "Effects and the pipeline").
   if (P->has_e) PetscCall(add(field::e, 1, PETSC_REAL));
   PetscCall(add(field::p, 1, PETSC_REAL));
   if (P->has_S) PetscCall(add(field::S, 4, PETSC_REAL));
