@@ -23,9 +23,13 @@ HDF5 snapshot layout (written by the solver through PETSc's HDF5 viewer)::
 
     /                       attr complete = 1 only for a cleanly finished run
     /frames/step_000123     attrs time (float64, s), step (int)
-        x (N,2) m, v (N,2) m/s, rho (N,) kg/m^3, e (N,) J/kg, p (N,) Pa,
-        S (N,4) Pa [Sxx Sxy Syy Szz], sigma_xx (N,) Pa, h (N,) m,
-        m (N,) kg/m, body (N,) float, pid (N,) float
+        x (N,2) m, v (N,2) m/s, v_prev (N,2) m/s, rho (N,) kg/m^3,
+        e (N,) J/kg, p (N,) Pa, S (N,4) Pa [Sxx Sxy Syy Szz],
+        S_xx S_yy S_xy S_zz (N,) Pa (the columns of S one by one),
+        von_mises (N,) Pa (sqrt(3 J2), Szz included), sigma_xx (N,) Pa,
+        h (N,) m, m (N,) kg/m, body (N,) float, pid (N,) float
+    e is written only with the energy equation, S, its components and
+    von_mises only with strength.
 
 Particle order: a run on N ranks writes each frame rank by rank, so the rows of
 a frame are in no particular order.  Frame puts every per-particle dataset in
@@ -53,8 +57,9 @@ __all__ = ["McsphInputError", "BLOCK_SIZES", "reshape_field", "read_frames",
 
 #: Block size (components per particle) of every known particle dataset.
 BLOCK_SIZES = {
-    "x": 2, "v": 2, "S": 4,
+    "x": 2, "v": 2, "v_prev": 2, "S": 4,
     "rho": 1, "e": 1, "p": 1, "sigma_xx": 1, "h": 1, "m": 1,
+    "S_xx": 1, "S_yy": 1, "S_xy": 1, "S_zz": 1, "von_mises": 1,
     "body": 1, "pid": 1,
 }
 

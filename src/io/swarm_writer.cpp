@@ -1,5 +1,6 @@
 // HDF5 particle output with an XDMF index (see io.hpp).
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <unistd.h>
@@ -7,6 +8,7 @@
 #include <petscviewerhdf5.h>
 #include "mcsph/io.hpp"
 #include "mcsph/log.hpp"
+#include "mcsph/strength.hpp"
 #include "mcsph/swarm.hpp"
 
 namespace mcsph {
@@ -45,41 +47,54 @@ static PetscErrorCode WriteXdmf(Sim sim, SwarmWriter *w)
   fprintf(f,
           "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n<Grid Name=\"particles\" "
           "GridType=\"Collection\" CollectionType=\"Temporal\">\n");
-  const char *scalars[] = {"rho", "e", "p", "sigma_xx", "h", "m", "body", "pid"};
+  // The attributes ParaView lists: the name it shows, the frame's dataset it reads and whether the pipeline has the
+  // field. Each one reads a whole dataset: ParaView's Xdmf3 readers (the default for .xmf) skip Function and HyperSlab
+  // items, and its two reader families disagree on the component order of a Tensor6, so the stress is written as
+  // one scalar per component.
+  struct Scalar {
+    const char *name, *dataset;
+    bool        present;
+  };
+  const bool   has_S     = sim->pipeline.has_S;
+  const Scalar scalars[] = {
+    {"density",          "rho",       true               },
+    {"pressure",         "p",         true               },
+    {"internal_energy",  "e",         sim->pipeline.has_e},
+    {"von_mises",        "von_mises", has_S              },
+    {"sigma_xx",         "sigma_xx",  true               },
+    {"S_xx",             "S_xx",      has_S              },
+    {"S_yy",             "S_yy",      has_S              },
+    {"S_xy",             "S_xy",      has_S              },
+    {"S_zz",             "S_zz",      has_S              },
+    {"smoothing_length", "h",         true               },
+    {"mass",             "m",         true               },
+    {"body",             "body",      true               },
+    {"particle_id",      "pid",       true               },
+  };
   for (size_t k = 0; k < w->steps.size(); k++) {
     const PetscInt N = w->counts[k];
     char           grp[64];
     snprintf(grp, sizeof(grp), "/frames/step_%06d", (int)w->steps[k]);
+    // 0.0 + t: the first frame's time is written as 0, not -0
     fprintf(f, "<Grid Name=\"step_%06d\" GridType=\"Uniform\">\n<Time Value=\"%.9e\"/>\n", (int)w->steps[k],
-            (double)w->times[k]);
+            0.0 + (double)w->times[k]);
     fprintf(f, "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%d\" NodesPerElement=\"1\"/>\n", (int)N);
     fprintf(f,
             "<Geometry GeometryType=\"XY\"><DataItem Dimensions=\"%d 2\" NumberType=\"Float\" Precision=\"8\" "
             "Format=\"HDF\">%s:%s/x</DataItem></Geometry>\n",
             (int)N, h5.c_str(), grp);
+    // (N, 2): the XDMF reader pads it to three components with a zero v_z, the Xdmf3 readers keep two
     fprintf(f,
-            "<Attribute Name=\"v\" AttributeType=\"Vector\" Center=\"Node\"><DataItem ItemType=\"Function\" "
-            "Function=\"JOIN($0, $1, 0*$0)\" Dimensions=\"%d 3\">",
-            (int)N);
-    for (int c = 0; c < 2; c++)
-      fprintf(f,
-              "<DataItem ItemType=\"HyperSlab\" Dimensions=\"%d 1\"><DataItem Dimensions=\"3 2\" Format=\"XML\">0 %d 1 "
-              "1 %d 1</DataItem><DataItem Dimensions=\"%d 2\" NumberType=\"Float\" Precision=\"8\" "
-              "Format=\"HDF\">%s:%s/v</DataItem></DataItem>",
-              (int)N, c, (int)N, (int)N, h5.c_str(), grp);
-    fprintf(f, "</DataItem></Attribute>\n");
-    for (const char *s : scalars) {
-      if (!std::strcmp(s, "e") && !sim->pipeline.has_e) continue; // not a field of this pipeline
+            "<Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\"><DataItem Dimensions=\"%d 2\" "
+            "NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:%s/v</DataItem></Attribute>\n",
+            (int)N, h5.c_str(), grp);
+    for (const Scalar &s : scalars) {
+      if (!s.present) continue; // not a field of this pipeline
       fprintf(f,
               "<Attribute Name=\"%s\" AttributeType=\"Scalar\" Center=\"Node\"><DataItem Dimensions=\"%d\" "
               "NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:%s/%s</DataItem></Attribute>\n",
-              s, (int)N, h5.c_str(), grp, s);
+              s.name, (int)N, h5.c_str(), grp, s.dataset);
     }
-    if (sim->pipeline.has_S)
-      fprintf(f,
-              "<Attribute Name=\"S\" AttributeType=\"Tensor6\" Center=\"Node\"><DataItem Dimensions=\"%d 4\" "
-              "NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:%s/S</DataItem></Attribute>\n",
-              (int)N, h5.c_str(), grp);
     fprintf(f, "</Grid>\n");
   }
   fprintf(f, "</Grid>\n</Domain>\n</Xdmf>\n");
@@ -238,12 +253,33 @@ PetscErrorCode SwarmWriterWrite(Sim sim, SwarmWriter *w, PetscInt step, PetscRea
     PetscCall(WriteArray(sim, w->viewer, "v_prev", n, 2,
                          reinterpret_cast<const PetscReal *>(vp.data))); // v(t - dt) of the trapezoidal Eq. 25.3
     PetscCall(WriteArray(sim, w->viewer, "rho", n, 1, rho.data));
-    if (e.Present()) PetscCall(WriteArray(sim, w->viewer, "e", n, 1, e.data)); // fields the pipeline registered
+    // fields the pipeline registered; its flags, not Present(), decide, since a rank without particles may have no
+    // array to point at and every rank must take part in the collective write
+    if (sim->pipeline.has_e) PetscCall(WriteArray(sim, w->viewer, "e", n, 1, e.data));
     PetscCall(WriteArray(sim, w->viewer, "p", n, 1, p.data));
     PetscCall(WriteArray(sim, w->viewer, "h", n, 1, h.data));
     PetscCall(WriteArray(sim, w->viewer, "m", n, 1, m.data));
-    if (S.Present()) PetscCall(WriteArray(sim, w->viewer, "S", n, 4, &S.data[0].xx));
     buf.resize(n);
+    if (sim->pipeline.has_S) {
+      PetscCall(WriteArray(sim, w->viewer, "S", n, 4, reinterpret_cast<const PetscReal *>(S.data)));
+      // the components one by one and the von Mises equivalent stress sqrt(3 J2) (J2 of Eq. 35, S_zz included), for
+      // ParaView (see WriteXdmf)
+      const struct {
+        const char *name;
+        PetscReal Stress::*c;
+      } comps[] = {
+        {"S_xx", &Stress::xx},
+        {"S_yy", &Stress::yy},
+        {"S_xy", &Stress::xy},
+        {"S_zz", &Stress::zz}
+      };
+      for (const auto &c : comps) {
+        for (PetscInt i = 0; i < n; i++) buf[i] = S[i].*c.c;
+        PetscCall(WriteArray(sim, w->viewer, c.name, n, 1, buf.data()));
+      }
+      for (PetscInt i = 0; i < n; i++) buf[i] = std::sqrt(3.0 * strength::J2(S[i]));
+      PetscCall(WriteArray(sim, w->viewer, "von_mises", n, 1, buf.data()));
+    }
     for (PetscInt i = 0; i < n; i++) buf[i] = S.Value(i).xx - p[i];
     PetscCall(WriteArray(sim, w->viewer, "sigma_xx", n, 1, buf.data()));
     for (PetscInt i = 0; i < n; i++) buf[i] = (PetscReal)body[i];

@@ -40,7 +40,9 @@ with h5py.File("out.h5", "r") as f:
         check(f"{name}: time and step attributes", "time" in g.attrs and "step" in g.attrs)
         check(f"{name}: x, v and v_prev are (N, 2)", all(g[k].shape == (n, 2) for k in ("x", "v", "v_prev")))
         check(f"{name}: S is (N, 4)", g["S"].shape == (n, 4))
-        check(f"{name}: scalar fields are (N,)", all(g[k].shape == (n,) for k in ("e", "p", "h", "m", "body", "pid", "sigma_xx")))
+        check(f"{name}: scalar fields are (N,)", all(g[k].shape == (n,) for k in ("e", "p", "h", "m", "body", "pid", "sigma_xx", "S_xx", "S_yy", "S_xy", "S_zz", "von_mises")))
+        S = g["S"][()]
+        check(f"{name}: S_xx S_xy S_yy S_zz are the columns of S", all((g[k][()] == S[:, c]).all() for c, k in enumerate(("S_xx", "S_xy", "S_yy", "S_zz"))))
         check(f"{name}: particle ids unique", len(set(g["pid"][()].astype(int))) == n)
     xdmf = ET.parse("out.xmf").getroot()
     grids = xdmf.findall(".//Grid[@GridType='Uniform']")
