@@ -1,17 +1,23 @@
 #!/bin/bash
 # mcsph quick start on Debian 12 as root (README "Quick start"):
 #   bash share/bootstrap.sh run    install what is missing, build, run -mcsph_case high_velocity
-#   bash share/bootstrap.sh test   install what is missing, build, run the whole test suite, then the sanitizer run
-#                                  (what .ci/run does; MCSPH_SANITIZE_RUN=0 skips the sanitizer run)
+#   bash share/bootstrap.sh test   install what is missing (ParaView and xvfb too), build, run the whole test suite,
+#                                  then the sanitizer run (what .ci/run does; MCSPH_SANITIZE_RUN=0 skips the sanitizer
+#                                  run)
 # Extra arguments after "run" go to mcsph; MCSPH_BUILD_DIR overrides the build directory (default build/).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${MCSPH_BUILD_DIR:-$here/build}"
 packages=(build-essential cmake pkg-config petsc-dev libhdf5-openmpi-dev openmpi-bin python3 python3-numpy python3-h5py python3-matplotlib)
+# The test command also installs ParaView's Python and a virtual X server (Xvfb) for the ParaView test
+# (output_paraview), and xauth, which xvfb-run calls (the way share/scripts/render_paraview.py is run on a machine
+# without a display) and xvfb only recommends.
+test_packages=(paraview python3-paraview xvfb xauth)
 
+# install_missing [PACKAGE...]: the packages above and those given, the ones not installed yet.
 install_missing() {
   local missing=()
-  for p in "${packages[@]}"; do
+  for p in "${packages[@]}" "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   if ((${#missing[@]})); then
@@ -52,7 +58,7 @@ case "$cmd" in
     exec ./mcsph -mcsph_case high_velocity -mcsph_view_swarm hdf5:high_velocity.h5 -mcsph_view_interval 1000 -mcsph_metrics_view ascii:high_velocity_metrics.txt "$@"
     ;;
   test)
-    install_missing
+    install_missing "${test_packages[@]}"
     build_mcsph
     (cd "$build" && ctest --output-on-failure -j "$(nproc)" "$@")
     if [ "${MCSPH_SANITIZE_RUN:-1}" != 0 ]; then sanitize_suite; fi

@@ -113,6 +113,17 @@ set_tests_properties(restart_other_rank_counts PROPERTIES LABELS cli PROCESSORS 
 # One HDF5 file written collectively on 3 ranks holds what one rank writes (read in particle-id order).
 add_test(NAME output_parallel_hdf5 COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_parallel_output.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/output_parallel_check)
 set_tests_properties(output_parallel_hdf5 PROPERTIES SKIP_RETURN_CODE 77 LABELS cli PROCESSORS 3 TIMEOUT 120)
+# ParaView reads every attribute of the XDMF index with the HDF5 file's values (each of its XDMF readers, every time
+# step), and share/scripts/render_paraview.py renders a run to a PNG. ParaView's Python renders on a virtual X
+# server (Xvfb) the test starts. Without them the test fails and says what to install: it is never skipped.
+find_program(MCSPH_PVPYTHON pvpython)
+find_program(MCSPH_XVFB Xvfb)
+if(MCSPH_PVPYTHON AND MCSPH_XVFB)
+  add_test(NAME output_paraview COMMAND ${MCSPH_PVPYTHON} --no-mpi ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_paraview.py ${MCSPH_XVFB} ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/paraview_check)
+else()
+  add_test(NAME output_paraview COMMAND sh -c "echo 'output_paraview: pvpython or Xvfb was not found when CMake configured this build: install paraview python3-paraview xvfb (share/bootstrap.sh test installs them) and re-run cmake' >&2; exit 1")
+endif()
+set_tests_properties(output_paraview PROPERTIES LABELS "cli;paraview" PROCESSORS 2 TIMEOUT 300)
 
 add_test(NAME lint_clang_format COMMAND ${CMAKE_SOURCE_DIR}/tests/harness/lint.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(lint_clang_format PROPERTIES SKIP_RETURN_CODE 77 LABELS lint)
