@@ -2,7 +2,7 @@
 # Reproduces the measured figures of docs/validation/plate_impact.md, high_velocity.md and low_velocity.md and of
 # docs/performance.md ("Energy against steps"): every run, its command, and the metrics the tables quote, printed as
 # "run: name value ..." lines (the metrics file of each run is kept in OUT).
-#   bash share/scripts/measure_issue2.sh [BUILD_DIR] [OUT_DIR] [quick|all]
+#   bash share/scripts/measure_validation.sh [BUILD_DIR] [OUT_DIR] [quick|all]
 # quick (default): the plate-impact rows and the coarse high_velocity runs (about 10 minutes on one core);
 # all: also the paper-resolution high_velocity and the fine low_velocity runs (about 45 minutes more).
 set -euo pipefail
