@@ -2,9 +2,10 @@
 // Checkpoint and restart (docs/usage.md, "Checkpoint and restart"). A checkpoint is an HDF5 file with everything the
 // next step reads: every swarm field (positions, v, v(t - dt) of Eq. 25.3, v**, r*, m, rho, e, p, S, h, body, pid), the
 // pair list's build positions (the list, and so the order of every pair sum, is rebuilt from them), the last step's
-// rates (they limit the next step), the step count, time and dt, the conservation books and reference totals, the
-// monitors' and metrics' run state, and a fingerprint of the setup. It is written to FILE.tmp and renamed over FILE
-// once complete, so the previous checkpoint stays until the new one is whole.
+// rates and, for the conventional scheme, its viscosity's largest |phi_ij| per particle (they limit the next step),
+// the step count, time and dt, the conservation books and reference totals, the monitors' and metrics' run state, and
+// a fingerprint of the setup. It is written to FILE.tmp and renamed over FILE once complete, so the previous
+// checkpoint stays until the new one is whole.
 #include <csignal>
 #include <string>
 #include <vector>

@@ -139,9 +139,9 @@ struct Scratch {
     std::vector<Vec2>      acc;
     std::vector<PetscReal> cs, heat;
   } art_visc;
-  // The conventional scheme's state of one step: the state at its start, one right-hand side (accumulated by its rate
-  // stages, used by its update), the velocity that moves the particles (XSPH), sound speeds, artificial-stress
-  // tensors, and the pass (0 predictor, 1 corrector) with its pair geometry.
+  // The conventional scheme's state of one step: the state at its start (owned), one right-hand side (accumulated by
+  // its rate stages over owned and ghost particles, used by its update), the velocity that moves the particles
+  // (XSPH), sound speeds, artificial-stress tensors, and the pass (0 predictor, 1 corrector) with its pair geometry.
   struct {
     std::vector<Vec2>      xstart, v_n, vpos, acc;
     std::vector<PetscReal> rho_n, e_n, drho, dedt, vol, pr, cs;

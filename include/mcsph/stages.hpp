@@ -54,4 +54,5 @@ PetscErrorCode StageArtificialViscosity(Sim sim, PetscReal tau); // Eqs. 20-21 i
 PetscErrorCode StageArtificialStress(Sim sim, PetscReal tau);    // Monaghan 2000 / Gray et al. 2001
 PetscErrorCode StageXSPH(Sim sim, PetscReal tau);                // scratch.vpos: the velocity that moves x
 PetscErrorCode StageConvUpdate(Sim sim, PetscReal tau);          // q = q(t) + tau f, Jaumann Eq. 27
+PetscErrorCode StageConvHold(Sim sim, PetscReal tau);            // held bodies: v = v_hold, x = x(t) + tau v_hold
 } // namespace mcsph

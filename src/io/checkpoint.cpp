@@ -2,7 +2,8 @@
 // particles are gathered to it in rank order, with their ids and the per-rank counts: a restart at the same rank
 // count gives every rank its particles back in the same order, so the pair list rebuilt from the stored build
 // positions is the same list and every sum runs in the same order (a bit-identical continuation); at another rank
-// count rank 0 inserts them all and the migration distributes them.
+// count rank 0 inserts them all, the migration distributes them and the last step's per-particle arrays (rates,
+// the conventional viscosity's |phi_ij|) follow them by particle id.
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
@@ -118,7 +119,8 @@ struct CheckpointData {
   Domain                         dom;
   StateList                      state;
   std::vector<PetscInt64>        rank_counts;
-  std::vector<std::vector<char>> fields; // rank 0: kFields, then x_build, then rate (if valid)
+  std::vector<std::vector<char>> fields; // rank 0: kFields, then x_build, rate, h_build and av_phimax (if stored)
+  PetscInt64                     has_phimax = 0; // the file stores av_phimax
 };
 
 namespace {
@@ -422,14 +424,19 @@ static std::string ReadCheckpoint(const Sim sim, const std::string &path, const 
   d.rank_counts.resize(d.s.ranks);
   ok = d.s.ranks > 0 && ReadData(g, "rank_counts", H5T_NATIVE_INT64, d.s.ranks, 1, d.rank_counts.data(), 8);
   const bool variable_h = sim->scheme.smoothing_length == SmoothingLength::Density; // the setup keys match
-  for (size_t k = 0; ok && k < kNumFields + 3; k++) {
+  // av_phimax: the conventional viscosity's largest |phi_ij| of the last step (SchemeOps::viscous_step_limit), stored
+  // only by the runs whose step limit reads it.
+  d.has_phimax          = H5Lexists(g, "av_phimax", H5P_DEFAULT) > 0;
+  for (size_t k = 0; ok && k < kNumFields + 4; k++) {
     const char *name = k < kNumFields ? kFields[k].name
       : k == kNumFields               ? "x_build"
       : k == kNumFields + 1           ? "rate"
-                                      : "h_build";
+      : k == kNumFields + 2           ? "h_build"
+                                      : "av_phimax";
     const int   bs   = k < kNumFields ? kFields[k].bs : k == kNumFields ? 2 : 1;
     const Kind  kind = k < kNumFields ? kFields[k].kind : Kind::Real;
-    if ((k == kNumFields + 1 && !d.s.rate_valid) || (k == kNumFields + 2 && !variable_h)) {
+    if ((k == kNumFields + 1 && !d.s.rate_valid) || (k == kNumFields + 2 && !variable_h) ||
+        (k == kNumFields + 3 && !d.has_phimax)) {
       d.fields.emplace_back();
       continue;
     }
@@ -518,6 +525,7 @@ PetscErrorCode CheckpointSetUpScene(Sim sim, const Scene &scene)
   add("-mcsph_av_alpha", Num(sc.av_alpha));
   add("-mcsph_av_beta", Num(sc.av_beta));
   add("-mcsph_av_eta", Num(sc.av_eta));
+  add("-mcsph_xsph", Num(sc.xsph_eps));
   for (int k = 0; k < (int)Effect::Count; k++)
     add(std::string("-mcsph_effect_") + EffectNames[k], sim->pipeline.on[k] ? "on" : "off");
   add("-mcsph_gravity", Num(sc.g.x) + "," + Num(sc.g.y));
@@ -552,6 +560,7 @@ PetscErrorCode CheckpointSetUpScene(Sim sim, const Scene &scene)
   PetscCheck(msg.empty(), sim->comm, PETSC_ERR_FILE_UNEXPECTED, "Restart file %s %s", ck->restart.c_str(), msg.c_str());
   CheckpointData &d = *ck->data;
   PetscCallMPI(MPI_Bcast(&d.s, (int)sizeof(Scalars), MPI_BYTE, 0, sim->comm));
+  PetscCallMPI(MPI_Bcast(&d.has_phimax, 1, MPIU_INT64, 0, sim->comm));
   PetscCallMPI(MPI_Bcast(&d.dom, (int)sizeof(Domain), MPI_BYTE, 0, sim->comm));
   PetscCall(BcastVector(sim->comm, d.rank_counts));
   int nstate = (int)d.state.size();
@@ -568,6 +577,55 @@ PetscErrorCode CheckpointSetUpScene(Sim sim, const Scene &scene)
              sim->comm, PETSC_ERR_FILE_UNEXPECTED, "Restart file %s has another periodicity than this case",
              ck->restart.c_str());
   sim->particles->domain = d.dom;
+  PetscFunctionReturn(0);
+}
+
+// After a migration: a per-particle array a, which was indexed like the particles of the ids before it (rank 0 held
+// them all), indexed like this rank's particles now (collective).
+static PetscErrorCode FollowParticles(Sim sim, const std::vector<PetscInt64> &ids, std::vector<PetscReal> &a)
+{
+  PetscMPIInt             rank, size;
+  PetscInt                n;
+  int                     nn;
+  std::vector<int>        counts, displs;
+  std::vector<PetscInt64> mine, all;
+  std::vector<PetscReal>  out;
+
+  PetscFunctionBeginUser;
+  PetscCallMPI(MPI_Comm_rank(sim->comm, &rank));
+  PetscCallMPI(MPI_Comm_size(sim->comm, &size));
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  {
+    Field<PetscInt64> pid;
+    PetscCall(pid.Get(sim->particles->swarm, field::pid));
+    mine.assign(pid.data, pid.data + n);
+  }
+  nn = (int)n;
+  counts.resize(size);
+  displs.assign(size, 0);
+  PetscCallMPI(MPI_Gather(&nn, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, sim->comm));
+  for (PetscMPIInt r = 1; r < size; r++) displs[r] = displs[r - 1] + counts[r - 1];
+  if (!rank) all.resize(displs[size - 1] + counts[size - 1]);
+  PetscCallMPI(
+    MPI_Gatherv(mine.data(), nn, MPIU_INT64, all.data(), counts.data(), displs.data(), MPIU_INT64, 0, sim->comm));
+  if (!rank) {
+    PetscCheck(a.size() == ids.size(), PETSC_COMM_SELF, PETSC_ERR_PLIB, "A step array of %zu entries for %zu particles",
+               a.size(), ids.size());
+    std::vector<size_t> order(ids.size());
+    for (size_t k = 0; k < order.size(); k++) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](size_t p, size_t q) { return ids[p] < ids[q]; });
+    out.resize(all.size());
+    for (size_t k = 0; k < all.size(); k++) {
+      auto it = std::lower_bound(order.begin(), order.end(), all[k],
+                                 [&](size_t p, PetscInt64 id) { return ids[p] < id; });
+      PetscCheck(it != order.end() && ids[*it] == all[k], PETSC_COMM_SELF, PETSC_ERR_PLIB,
+                 "Particle %" PetscInt64_FMT " is not in the checkpoint", all[k]);
+      out[k] = a[*it];
+    }
+  }
+  a.resize(n);
+  PetscCallMPI(
+    MPI_Scatterv(out.data(), counts.data(), displs.data(), MPIU_REAL, a.data(), nn, MPIU_REAL, 0, sim->comm));
   PetscFunctionReturn(0);
 }
 
@@ -622,10 +680,17 @@ PetscErrorCode CheckpointLoadParticles(Sim sim)
     hb.resize(nlocal);
     PetscCall(Scatter(kNumFields + 2, sizeof(PetscReal), hb.data()));
   }
-  sim->scratch.step.rate.clear();
+  // The last step's per-particle arrays that limit the next step (SimComputeStableStep).
+  std::vector<PetscReal> &rate = sim->scratch.step.rate, &phimax = sim->scratch.step.av_phimax;
+  rate.clear();
+  phimax.clear();
   if (d.s.rate_valid) {
-    sim->scratch.step.rate.resize(nlocal);
-    PetscCall(Scatter(kNumFields + 1, sizeof(PetscReal), sim->scratch.step.rate.data()));
+    rate.resize(nlocal);
+    PetscCall(Scatter(kNumFields + 1, sizeof(PetscReal), rate.data()));
+  }
+  if (d.has_phimax) {
+    phimax.resize(nlocal);
+    PetscCall(Scatter(kNumFields + 3, sizeof(PetscReal), phimax.data()));
   }
   d.fields.clear();
   sim->N0                        = (PetscInt)d.s.particles_initial;
@@ -645,9 +710,18 @@ PetscErrorCode CheckpointLoadParticles(Sim sim)
     // order, and the same staleness for the next step.
     PetscCall(ParticlesBuildNeighbours(sim->particles, xb.data(), hb.empty() ? nullptr : hb.data()));
   } else {
-    PetscBool reordered;
+    // Rank 0 holds every particle in the file's order: the migration distributes them, and the step's arrays follow
+    // them by id.
+    PetscBool               reordered;
+    std::vector<PetscInt64> ids;
+    {
+      Field<PetscInt64> pid;
+      PetscCall(pid.Get(sim->particles->swarm, field::pid));
+      ids.assign(pid.data, pid.data + nlocal);
+    }
     PetscCall(ParticlesMigrate(sim->particles, &reordered));
-    sim->scratch.step.rate.clear(); // indexed by the old order
+    if (d.s.rate_valid) PetscCall(FollowParticles(sim, ids, rate));
+    if (d.has_phimax) PetscCall(FollowParticles(sim, ids, phimax));
     PetscCall(ParticlesBuildNeighbours(sim->particles));
   }
   PetscCall(PetscLogEventEnd(MCSPH_Checkpoint, 0, 0, 0, 0));
@@ -740,9 +814,9 @@ PetscErrorCode CheckpointWrite(Sim sim, TS ts)
   PetscMPIInt                    rank, size;
   PetscInt                       n, step;
   PetscReal                      t, dt;
-  PetscBool                      rate_valid;
+  PetscBool                      rate_valid, phimax_valid;
   std::vector<int>               counts, displs;
-  std::vector<std::vector<char>> all(kNumFields + 3);
+  std::vector<std::vector<char>> all(kNumFields + 4);
   Scalars                        s;
   StateList                      state;
   PetscLogDouble                 now;
@@ -796,6 +870,10 @@ PetscErrorCode CheckpointWrite(Sim sim, TS ts)
     PetscBool loc = (PetscBool)((PetscInt)sim->scratch.step.rate.size() == n);
     PetscCallMPI(MPI_Allreduce(&loc, &rate_valid, 1, MPIU_BOOL, MPI_LAND, sim->comm));
     if (rate_valid) PetscCall(Gather(kNumFields + 1, sizeof(PetscReal), sim->scratch.step.rate.data()));
+    // The conventional viscosity's largest |phi_ij| of the last step, where the step limit reads it.
+    loc = (PetscBool)(sim->ops.viscous_step_limit && (PetscInt)sim->scratch.step.av_phimax.size() == n);
+    PetscCallMPI(MPI_Allreduce(&loc, &phimax_valid, 1, MPIU_BOOL, MPI_LAND, sim->comm));
+    if (phimax_valid) PetscCall(Gather(kNumFields + 3, sizeof(PetscReal), sim->scratch.step.av_phimax.data()));
   }
   PetscCall(MonitorsSaveState(sim, state));
   PetscCall(PetscTime(&now));
@@ -864,6 +942,7 @@ PetscErrorCode CheckpointWrite(Sim sim, TS ts)
       if (rate_valid) ok = ok && w.Data(g, "rate", H5T_NATIVE_DOUBLE, N, 1, all[kNumFields + 1].data());
       if (sim->particles->variable_h)
         ok = ok && w.Data(g, "h_build", H5T_NATIVE_DOUBLE, N, 1, all[kNumFields + 2].data());
+      if (phimax_valid) ok = ok && w.Data(g, "av_phimax", H5T_NATIVE_DOUBLE, N, 1, all[kNumFields + 3].data());
       H5Gclose(g);
       g = H5Gcreate2(f, "monitors", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
       for (const auto &e : state)

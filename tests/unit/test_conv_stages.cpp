@@ -6,14 +6,16 @@
 // image). The fields are random within physical ranges, with v(t - dt) = v** = v; p comes from StageEOS (EOS first,
 // as the scheme's stage list runs it), with rho within +-2 % of rho0 so that both compression and tension occur.
 //
-// The stages accumulate into sim->scratch.conv (and scratch.step.av_phimax) on the pair geometry that
-// StageConvGeometry points sim->scratch.conv.geom at (pass 0: geom_n); the scratch arrays are sized to n as
-// ConventionalStep sizes them. Each rate stage is run on its own (acc and dedt zeroed before the artificial
-// viscosity and artificial stress, which add to them) and its output compared with the same quantity summed over
-// ALL ordered pairs (i, j != i) with |x_ij| < 2 h_ij, the kernel gradient dW/dr(r, h_ij) x_ij / r and W taken from
-// include/mcsph/kernels/ directly: the reference never sees the pair list, the cell list or the pair geometry. The
-// pure per-pair functions of conventional_terms.hpp (phi_ij, Pi_ij, the artificial-stress tensor and weight) and the
-// EOS sound speed are reused; they have their own tests (test_conventional, test_remedies, test_eos).
+// The stages read the particles through the halo's extended arrays (sim->particles->ghost, refreshed here as the
+// step's halo refreshes do: one rank has no ghosts, but the arrays get their owned part) and accumulate into
+// sim->scratch.conv (and scratch.step.av_phimax), which they size themselves, on the pair geometry that
+// StageConvGeometry points sim->scratch.conv.geom at (pass 0: geom_n). Each rate stage is run on its own (acc and
+// dedt zeroed before the artificial viscosity and artificial stress, which add to them) and its output compared with
+// the same quantity summed over ALL ordered pairs (i, j != i) with |x_ij| < 2 h_ij, the kernel gradient
+// dW/dr(r, h_ij) x_ij / r and W taken from include/mcsph/kernels/ directly: the reference never sees the pair list,
+// the cell list or the pair geometry. The pure per-pair functions of conventional_terms.hpp (phi_ij, Pi_ij, the
+// artificial-stress tensor and weight) and the EOS sound speed are reused; they have their own tests
+// (test_conventional, test_remedies, test_eos).
 //
 // Tolerance: |stage - reference| <= 1e-12 max |reference| over every component of the checked array. The reference
 // adds the same terms in another order (i's sum over all j instead of the half list's i-j pairs, and the stage's
@@ -117,15 +119,18 @@ int main(int argc, char **argv)
   const PetscInt n = c.n;
   PetscCall(PrintCloud(sim, c));
 
-  // The scratch as ConventionalStep sizes it.
+  // The values the stages read at a neighbour, as the step's halo refreshes leave them.
   {
-    auto &s = sim->scratch.conv;
-    for (auto *a : {&s.acc, &s.vpos, &s.xstart, &s.v_n}) a->resize(n);
-    for (auto *a : {&s.dedt, &s.drho, &s.vol, &s.pr, &s.cs, &s.rho_n, &s.e_n}) a->resize(n);
-    for (auto *a : {&s.Sr_n, &s.R, &s.S_n}) a->resize(n);
-    s.L.resize(n);
-    s.tension.resize(n);
-    sim->scratch.step.av_phimax.resize(n);
+    Ghosted &g = P->ghost;
+    PetscCall(HaloUpdateFields(P,
+                               {
+                                 {field::x,   g.x  },
+                                 {field::v,   g.v  },
+                                 {field::rho, g.rho},
+                                 {field::p,   g.p  },
+                                 {field::e,   g.e  },
+                                 {field::S,   g.S  }
+    }));
   }
 
   // Per-particle inputs of the references: sound speed (floored as the stage and the step limit do) and the

@@ -23,16 +23,18 @@ bool XSPHOn(const _p_Sim *sim)
 }
 
 using namespace field;
+using G         = Ghost;
 const int kCore = -1;
 
-// Each record: name, equations; log event, effect; swarm fields read and written, ghosts read (none: the scheme runs
-// on one rank); step products consumed and produced, own scratch; apply function and its condition; what it also
-// uses when an effect is on (pipeline.hpp).
+// Each record: name, equations; log event, effect; swarm fields read and written, ghosts read (the neighbours'
+// values, through the halo: in the corrector pass the predictor's x, v, rho, e and S are stale at the ghosts until a
+// stage that reads them refreshes them); step products consumed and produced, own scratch; apply function and its
+// condition; what it also uses when an effect is on (pipeline.hpp).
 // clang-format off
 const Stage ConvStages[] = {
   {"Geometry", "kernel gradients on the pass's positions (r(t), then r(t + dt/2))",
    &MCSPH_Geometry, kCore,
-   /* reads */ {x, h}, /* writes */ {}, /* ghost reads */ {},
+   /* reads */ {x, h}, /* writes */ {}, /* ghost reads */ {G::x},
    /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
    StageConvGeometry},
   {"EOS", "p = p(rho, e) (Eqs. 30-32 or the material's EOS)",
@@ -43,30 +45,30 @@ const Stage ConvStages[] = {
    /* with energy */ {{Effect::Energy, {e}, {}, {}}}},
   {"ConvContinuity", "Eq. 14: drho/dt = -rho tr L, L by Eqs. 7-8",
    &MCSPH_ConvContinuity, kCore,
-   /* reads */ {m, rho, v}, /* writes */ {}, /* ghost reads */ {},
+   /* reads */ {m, rho, v}, /* writes */ {}, /* ghost reads */ {G::v, G::rho},
    /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
    StageConvContinuity},
   {"ConvMomentum", "Eqs. 15-16: dv/dt and de/dt with sigma = S - p I (Eq. 26)",
    &MCSPH_ConvMomentum, kCore,
-   /* reads */ {m, p, rho, v}, /* writes */ {}, /* ghost reads */ {},
+   /* reads */ {m, p, rho, v}, /* writes */ {}, /* ghost reads */ {G::v, G::rho, G::p},
    /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
    StageConvMomentum, nullptr,
-   /* with strength */ {{Effect::Strength, {S}, {}, {}}}},
+   /* with strength */ {{Effect::Strength, {S}, {}, {G::S}}}},
   {"ArtViscosity", "Eqs. 20-21: Monaghan's Pi_ij in Eqs. 15-16",
    &MCSPH_ArtificialViscosity, kCore,
-   /* reads */ {x, v, m, h, rho, body}, /* writes */ {}, /* ghost reads */ {},
-   /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
+   /* reads */ {x, v, m, h, rho, body}, /* writes */ {}, /* ghost reads */ {G::x, G::v, G::rho},
+   /* consumes */ {}, /* produces */ {"av_phimax"}, /* own scratch */ "conv",
    StageArtificialViscosity, ViscosityOn,
-   /* with energy */ {{Effect::Energy, {e}, {}, {}}}},
+   /* with energy */ {{Effect::Energy, {e}, {}, {G::e}}}},
   {"ArtStress", "Monaghan 2000, Gray et al. 2001: artificial stress in Eqs. 15-16",
    &MCSPH_ArtificialStress, kCore,
-   /* reads */ {x, v, m, h, rho, p}, /* writes */ {}, /* ghost reads */ {},
+   /* reads */ {x, v, m, h, rho, p}, /* writes */ {}, /* ghost reads */ {G::x, G::v, G::rho, G::p},
    /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
    StageArtificialStress, ArtStressOn,
-   /* with strength */ {{Effect::Strength, {S}, {}, {}}}},
+   /* with strength */ {{Effect::Strength, {S}, {}, {G::S}}}},
   {"XSPH", "Monaghan 1989: the velocity that moves the particles",
    &MCSPH_XSPH, kCore,
-   /* reads */ {x, v, m, h, rho}, /* writes */ {}, /* ghost reads */ {},
+   /* reads */ {x, v, m, h, rho}, /* writes */ {}, /* ghost reads */ {G::x, G::v, G::rho},
    /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
    StageXSPH, XSPHOn},
   {"ConvUpdate", "q = q(t) + tau f (midpoint predictor-corrector), Jaumann rate Eqs. 27-29, body force",
@@ -75,6 +77,11 @@ const Stage ConvStages[] = {
    /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
    StageConvUpdate, nullptr,
    /* with strength, energy */ {{Effect::Strength, {S}, {S}, {}}, {Effect::Energy, {e}, {e}, {}}}},
+  {"Hold", "held bodies: v = v_hold, x = x(t) + tau v_hold",
+   &MCSPH_Hold, (int)Effect::Hold,
+   /* reads */ {body}, /* writes */ {x, v}, /* ghost reads */ {},
+   /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
+   StageConvHold},
   {"Plasticity", "Eqs. 33-35: von Mises limit S -> f S",
    &MCSPH_Plasticity, (int)Effect::Plasticity,
    /* reads */ {S, body}, /* writes */ {S}, /* ghost reads */ {},
@@ -86,9 +93,6 @@ const Stage ConvStages[] = {
 PetscErrorCode ConventionalStageList(Sim sim, std::vector<Stage> &stages)
 {
   PetscFunctionBeginUser;
-  PetscCheck(!sim->pipeline.on[(int)Effect::Hold], sim->comm, PETSC_ERR_SUP,
-             "-mcsph_scheme conventional does not support held bodies (the Hold effect) yet; release them with "
-             "-mcsph_<body>_hold 0 or use -mcsph_scheme mcsph");
   stages.clear();
   for (const Stage &s : ConvStages) {
     if (s.effect >= 0 && !sim->pipeline.on[s.effect]) continue;
@@ -100,31 +104,14 @@ PetscErrorCode ConventionalStageList(Sim sim, std::vector<Stage> &stages)
 
 PetscErrorCode ConventionalStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *ok)
 {
-  PetscInt    n;
-  auto       &s  = sim->scratch.conv;
-  auto       &st = sim->scratch.step;
-  PetscMPIInt size;
+  PetscInt n;
+  auto    &s  = sim->scratch.conv;
+  auto    &st = sim->scratch.step;
 
   PetscFunctionBeginUser;
-  PetscCallMPI(MPI_Comm_size(sim->comm, &size));
-  PetscCheck(size == 1, sim->comm, PETSC_ERR_SUP,
-             "-mcsph_scheme conventional runs on one rank: its stages do not read the particle halo yet (got %d ranks)",
-             (int)size);
   PetscCall(
     ParticlesUpdateNeighbours(sim->particles)); // migration and rebuild when the list is stale: indices may change here
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
-  s.acc.resize(n);
-  s.dedt.resize(n);
-  s.drho.resize(n);
-  s.L.resize(n);
-  s.vol.resize(n);
-  s.pr.resize(n);
-  s.Sr_n.resize(n);
-  s.cs.resize(n);
-  st.av_phimax.resize(n);
-  s.R.resize(n);
-  s.tension.resize(n);
-  s.vpos.resize(n);
   s.xstart.resize(n);
   s.v_n.resize(n);
   s.rho_n.resize(n);
@@ -132,12 +119,11 @@ PetscErrorCode ConventionalStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *o
   s.S_n.resize(n);
   {
     Field<Vec2>      x, v, vp;
-    Field<PetscReal> h, rho, e;
+    Field<PetscReal> rho, e;
     Field<Stress>    S;
     PetscCall(x.Get(sim->particles->swarm, field::x));
     PetscCall(v.Get(sim->particles->swarm, field::v));
     PetscCall(vp.Get(sim->particles->swarm, field::v_prev));
-    PetscCall(h.Get(sim->particles->swarm, field::h));
     PetscCall(rho.Get(sim->particles->swarm, field::rho));
     PetscCall(e.GetOptional(sim->particles->swarm, field::e, sim->pipeline.has_e));
     PetscCall(S.GetOptional(sim->particles->swarm, field::S, sim->pipeline.has_S));
@@ -149,6 +135,13 @@ PetscErrorCode ConventionalStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *o
       s.S_n[i]         = S.Value(i);
     }
   }
+  // The state at t that the predictor's stages read at a neighbour, in one exchange: r, v, rho, and S and e when the
+  // run has them (p follows the EOS stage, the corrector's state the predictor's update: the records refresh those).
+  if (sim->pipeline.has_S && sim->pipeline.has_e)
+    PetscCall(PipelineBeginStep(sim, {Ghost::x, Ghost::v, Ghost::rho, Ghost::S, Ghost::e}));
+  else if (sim->pipeline.has_S) PetscCall(PipelineBeginStep(sim, {Ghost::x, Ghost::v, Ghost::rho, Ghost::S}));
+  else if (sim->pipeline.has_e) PetscCall(PipelineBeginStep(sim, {Ghost::x, Ghost::v, Ghost::rho, Ghost::e}));
+  else PetscCall(PipelineBeginStep(sim, {Ghost::x, Ghost::v, Ghost::rho}));
   // Predictor to t + dt/2 on the geometry of r(t), corrector to t + dt on the geometry of r(t + dt/2).
   s.pass = 0;
   PetscCall(PipelineApply(sim, 0.5 * dt));
@@ -157,6 +150,7 @@ PetscErrorCode ConventionalStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *o
   PetscCall(PetscLogEventBegin(MCSPH_EOS, 0, 0, 0, 0));
   PetscCall(StageEOS(sim, dt)); // p of the new state, for the monitors and the next step's size
   PetscCall(PetscLogEventEnd(MCSPH_EOS, 0, 0, 0, 0));
+  st.av_phimax.resize(n); // the corrector's |phi_ij| (zero without the viscosity) limits the next step
   {
     // Rates of the step just taken for the next step's size, as in SimStep: |a| / h and (div v)^2.
     Field<PetscReal> h;
@@ -167,7 +161,16 @@ PetscErrorCode ConventionalStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *o
       st.rate[i]           = std::max(std::sqrt(Norm2(s.acc[i])) / h[i], divv * divv);
     }
   }
-  sim->counters.pair_evaluations += (PetscLogDouble)(sim->particles->geom_n.active + sim->particles->geom_star.active);
+  {
+    // Pair evaluations as one rank counts them: a pair with a ghost end is held by both ranks, half each.
+    PetscLogDouble count = 0.0;
+    for (const PairGeometry *g : {&sim->particles->geom_n, &sim->particles->geom_star}) {
+      PetscInt cross = 0;
+      for (size_t k = 0; k < g->j.size(); k++) cross += g->j[k] >= n || g->i[k] >= n;
+      count += (PetscLogDouble)g->active - 0.5 * (PetscLogDouble)cross;
+    }
+    sim->counters.pair_evaluations += count;
+  }
   PetscCall(StageCheckFinite(sim, t + dt, ok)); // also decides, for all ranks, whether the pair list is stale
   if (!*ok) PetscFunctionReturn(0);
   sim->counters.steps++;
@@ -200,11 +203,9 @@ PetscErrorCode SchemeCreate_Conventional(SchemeOps *ops)
   ops->own_options        = {
            {"-mcsph_xsph", "XSPH, the velocity that moves the particles"}
   };
-  // The step limit uses the last step's artificial-viscosity phi, which the checkpoint does not hold.
-  ops->no_restart = "its step-limit state (the last step's artificial-viscosity phi) is not checkpointed";
-  ops->stages     = ConventionalStageList;
-  ops->step       = ConventionalStep;
-  ops->view       = ConventionalView;
+  ops->stages = ConventionalStageList;
+  ops->step   = ConventionalStep;
+  ops->view   = ConventionalView;
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

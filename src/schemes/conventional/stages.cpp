@@ -17,6 +17,11 @@
 // predictor (tau = dt/2) and the corrector (tau = dt). Each stage has the StageFn signature with tau as its step; the
 // rate stages accumulate into the scheme's own state (Scratch::conv) on the pair geometry of the current pass
 // (sim->scratch.conv.geom, set by StageConvGeometry).
+//
+// Neighbours are read through the halo (sim->particles->ghost, owned then ghost particles; the pipeline refreshes
+// the ghosts each record names), and the scratch arrays of the pair loops span owned and ghost particles (what
+// accumulates at a ghost is discarded). The pair list is in particle-id order (PairListOrder), so each particle's
+// sums run in the same order on any number of ranks and N ranks reproduce one rank's arithmetic.
 #include <algorithm>
 #include <cmath>
 #include "mcsph/eos.hpp"
@@ -29,21 +34,21 @@
 namespace mcsph {
 PetscErrorCode StageConvContinuity(Sim sim, PetscReal)
 {
-  const PairGeometry     &g = *sim->scratch.conv.geom;
+  const PairGeometry     &g  = *sim->scratch.conv.geom;
+  const Ghosted          &gh = sim->particles->ghost; // m, rho and v of owned and ghost particles (halo.hpp)
+  const auto             &v  = gh.v;
   PetscInt                n;
-  Field<Vec2>             v;
-  Field<PetscReal>        m, rho;
   std::vector<Grad2>     &L    = sim->scratch.conv.L;
   std::vector<PetscReal> &drho = sim->scratch.conv.drho;
   std::vector<PetscReal> &V    = sim->scratch.conv.vol;
 
   PetscFunctionBeginUser;
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
-  PetscCall(v.Get(sim->particles->swarm, field::v));
-  PetscCall(m.Get(sim->particles->swarm, field::m));
-  PetscCall(rho.Get(sim->particles->swarm, field::rho));
-  std::fill(L.begin(), L.begin() + n, Grad2{0.0, 0.0, 0.0, 0.0});
-  for (PetscInt i = 0; i < n; i++) V[i] = m[i] / rho[i];
+  const PetscInt nx = n + sim->particles->halo.ng;
+  L.assign(nx, Grad2{0.0, 0.0, 0.0, 0.0});
+  drho.resize(nx);
+  V.resize(nx);
+  for (PetscInt i = 0; i < nx; i++) V[i] = gh.m[i] / gh.rho[i];
   // Velocity gradient of Eqs. 7-8; Eq. 14 is drho_i/dt = rho_i sum_j V_j (v_i - v_j) . grad_i W_ij = -rho_i tr L_i.
   for (size_t k = 0; k < g.i.size(); k++) {
     const PetscInt i = g.i[k], j = g.j[k];
@@ -51,17 +56,18 @@ PetscErrorCode StageConvContinuity(Sim sim, PetscReal)
     pair::AddGradient(L[i], V[j], dv, g.gradW[k]);
     pair::AddGradient(L[j], V[i], dv, g.gradW[k]);
   }
-  for (PetscInt i = 0; i < n; i++) drho[i] = -rho[i] * (L[i].xx + L[i].yy);
+  for (PetscInt i = 0; i < n; i++) drho[i] = -gh.rho[i] * (L[i].xx + L[i].yy);
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode StageConvMomentum(Sim sim, PetscReal)
 {
-  const PairGeometry     &g = *sim->scratch.conv.geom;
+  const PairGeometry     &g     = *sim->scratch.conv.geom;
+  const Ghosted          &gh    = sim->particles->ghost; // m, rho, p, v and S of owned and ghost particles (halo.hpp)
+  const auto             &v     = gh.v;
+  const auto             &m     = gh.m;
+  const bool              has_S = sim->pipeline.has_S;
   PetscInt                n;
-  Field<Vec2>             v;
-  Field<PetscReal>        m, rho, p;
-  Field<Stress>           S;
   std::vector<Vec2>      &acc  = sim->scratch.conv.acc;
   std::vector<PetscReal> &dedt = sim->scratch.conv.dedt;
   std::vector<PetscReal> &pr   = sim->scratch.conv.pr;
@@ -69,16 +75,14 @@ PetscErrorCode StageConvMomentum(Sim sim, PetscReal)
 
   PetscFunctionBeginUser;
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
-  PetscCall(v.Get(sim->particles->swarm, field::v));
-  PetscCall(m.Get(sim->particles->swarm, field::m));
-  PetscCall(rho.Get(sim->particles->swarm, field::rho));
-  PetscCall(p.Get(sim->particles->swarm, field::p));
-  PetscCall(S.GetOptional(sim->particles->swarm, field::S, sim->pipeline.has_S));
-  std::fill(acc.begin(), acc.begin() + n, Vec2{0.0, 0.0});
-  std::fill(dedt.begin(), dedt.begin() + n, 0.0);
-  for (PetscInt i = 0; i < n; i++) {
-    A[i]  = pair::ScaledStress(S.Value(i), rho[i]); // S = 0 for fluids and without the strength effect
-    pr[i] = p[i] / (rho[i] * rho[i]);
+  const PetscInt nx = n + sim->particles->halo.ng;
+  acc.assign(nx, Vec2{0.0, 0.0});
+  dedt.assign(nx, 0.0);
+  A.resize(nx);
+  pr.resize(nx);
+  for (PetscInt i = 0; i < nx; i++) {
+    A[i]  = pair::ScaledStress(has_S ? gh.S[i] : Stress{}, gh.rho[i]); // S = 0 for fluids and without strength
+    pr[i] = gh.p[i] / (gh.rho[i] * gh.rho[i]);
   }
   for (size_t k = 0; k < g.i.size(); k++) {
     const PetscInt  i = g.i[k], j = g.j[k];
@@ -94,11 +98,12 @@ PetscErrorCode StageConvMomentum(Sim sim, PetscReal)
 
 PetscErrorCode StageArtificialViscosity(Sim sim, PetscReal)
 {
-  const PairGeometry     &g = *sim->scratch.conv.geom;
+  const PairGeometry     &g  = *sim->scratch.conv.geom;
+  const Ghosted          &gh = sim->particles->ghost; // x, v, m, h, rho, e and body of owned and ghost particles
+  const auto             &x = gh.x, &v = gh.v;
+  const auto             &m = gh.m, &h = gh.h, &rho = gh.rho;
+  const bool              has_e = sim->pipeline.has_e;
   PetscInt                n;
-  Field<Vec2>             x, v;
-  Field<PetscReal>        m, rho, e, h;
-  Field<PetscInt>         body;
   std::vector<Vec2>      &acc    = sim->scratch.conv.acc;
   std::vector<PetscReal> &dedt   = sim->scratch.conv.dedt;
   std::vector<PetscReal> &cs     = sim->scratch.conv.cs;
@@ -107,19 +112,14 @@ PetscErrorCode StageArtificialViscosity(Sim sim, PetscReal)
 
   PetscFunctionBeginUser;
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
-  PetscCall(x.Get(sim->particles->swarm, field::x));
-  PetscCall(v.Get(sim->particles->swarm, field::v));
-  PetscCall(m.Get(sim->particles->swarm, field::m));
-  PetscCall(rho.Get(sim->particles->swarm, field::rho));
-  PetscCall(e.GetOptional(sim->particles->swarm, field::e, sim->pipeline.has_e));
-  PetscCall(h.Get(sim->particles->swarm, field::h));
-  PetscCall(body.Get(sim->particles->swarm, field::body));
+  const PetscInt nx = n + sim->particles->halo.ng;
+  cs.resize(nx);
   // Bulk sound speed of the EOS, floored as in the step-size limit (a state in deep tension keeps some viscosity).
-  std::fill(phimax.begin(), phimax.begin() + n, 0.0);
-  for (PetscInt i = 0; i < n; i++) {
-    const Material &mat = sim->bodies[body[i]].material;
-    cs[i]               = std::sqrt(
-                    std::max(eos::SoundSpeed2(mat.eos, rho[i], e.Value(i)), 0.01 * eos::ReferenceSoundSpeed2(mat.eos)));
+  phimax.assign(nx, 0.0);
+  for (PetscInt i = 0; i < nx; i++) {
+    const Material &mat = sim->bodies[gh.body[i]].material;
+    const PetscReal c2  = eos::SoundSpeed2(mat.eos, rho[i], has_e ? gh.e[i] : 0.0);
+    cs[i]               = std::sqrt(std::max(c2, 0.01 * eos::ReferenceSoundSpeed2(mat.eos)));
   }
   for (size_t k = 0; k < g.i.size(); k++) {
     const PetscInt  i = g.i[k], j = g.j[k];
@@ -137,33 +137,31 @@ PetscErrorCode StageArtificialViscosity(Sim sim, PetscReal)
     dedt[i] += m[j] * w;
     dedt[j] += m[i] * w;
   }
+  phimax.resize(n); // the step limit reads the owned particles' (SimComputeStableStep)
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode StageArtificialStress(Sim sim, PetscReal)
 {
-  const PairGeometry     &g = *sim->scratch.conv.geom;
+  const PairGeometry     &g  = *sim->scratch.conv.geom;
+  const Ghosted          &gh = sim->particles->ghost; // x, v, m, h, rho, p and S of owned and ghost particles
+  const auto             &x = gh.x, &v = gh.v;
+  const auto             &m = gh.m, &h = gh.h;
+  const bool              has_S = sim->pipeline.has_S;
   PetscInt                n;
-  Field<Vec2>             x, v;
-  Field<PetscReal>        m, rho, p, h;
-  Field<Stress>           S;
   std::vector<Vec2>      &acc  = sim->scratch.conv.acc;
   std::vector<PetscReal> &dedt = sim->scratch.conv.dedt;
   std::vector<Stress>    &R    = sim->scratch.conv.R;
+  std::vector<char>      &tens = sim->scratch.conv.tension;
   const Scheme           &sc   = sim->scheme;
 
   PetscFunctionBeginUser;
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
-  PetscCall(x.Get(sim->particles->swarm, field::x));
-  PetscCall(v.Get(sim->particles->swarm, field::v));
-  PetscCall(m.Get(sim->particles->swarm, field::m));
-  PetscCall(rho.Get(sim->particles->swarm, field::rho));
-  PetscCall(p.Get(sim->particles->swarm, field::p));
-  PetscCall(h.Get(sim->particles->swarm, field::h));
-  PetscCall(S.GetOptional(sim->particles->swarm, field::S, sim->pipeline.has_S));
-  std::vector<char> &tens = sim->scratch.conv.tension;
-  for (PetscInt i = 0; i < n; i++) {
-    R[i]    = pair::ArtificialStressTensor(S.Value(i), p[i], rho[i], sc.art_stress_eps);
+  const PetscInt nx = n + sim->particles->halo.ng;
+  R.resize(nx);
+  tens.resize(nx);
+  for (PetscInt i = 0; i < nx; i++) {
+    R[i]    = pair::ArtificialStressTensor(has_S ? gh.S[i] : Stress{}, gh.p[i], gh.rho[i], sc.art_stress_eps);
     tens[i] = R[i].xx != 0.0 || R[i].yy != 0.0 || R[i].xy != 0.0;
   }
   for (size_t k = 0; k < g.i.size(); k++) {
@@ -186,21 +184,17 @@ PetscErrorCode StageArtificialStress(Sim sim, PetscReal)
 
 PetscErrorCode StageXSPH(Sim sim, PetscReal)
 {
-  const PairGeometry &g = *sim->scratch.conv.geom;
+  const PairGeometry &g  = *sim->scratch.conv.geom;
+  const Ghosted      &gh = sim->particles->ghost; // x, v, m, h and rho of owned and ghost particles (halo.hpp)
+  const auto         &x = gh.x, &v = gh.v;
+  const auto         &m = gh.m, &h = gh.h, &rho = gh.rho;
   PetscInt            n;
-  Field<Vec2>         x, v;
-  Field<PetscReal>    m, rho, h;
   std::vector<Vec2>  &vpos = sim->scratch.conv.vpos;
   const Scheme       &sc   = sim->scheme;
 
   PetscFunctionBeginUser;
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
-  PetscCall(x.Get(sim->particles->swarm, field::x));
-  PetscCall(v.Get(sim->particles->swarm, field::v));
-  PetscCall(m.Get(sim->particles->swarm, field::m));
-  PetscCall(rho.Get(sim->particles->swarm, field::rho));
-  PetscCall(h.Get(sim->particles->swarm, field::h));
-  std::fill(vpos.begin(), vpos.begin() + n, Vec2{0.0, 0.0});
+  vpos.assign(n + sim->particles->halo.ng, Vec2{0.0, 0.0});
   for (size_t k = 0; k < g.i.size(); k++) {
     const PetscInt  i = g.i[k], j = g.j[k];
     const PetscReal r  = std::sqrt(Norm2(sim->particles->domain.Separation(x[i], x[j])));
@@ -247,18 +241,35 @@ PetscErrorCode StageConvUpdate(Sim sim, PetscReal tau)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode StageConvGeometry(Sim sim, PetscReal)
+PetscErrorCode StageConvHold(Sim sim, PetscReal tau)
 {
-  PetscInt         n;
-  Field<Vec2>      x;
-  Field<PetscReal> h;
-  PairGeometry    &g = sim->scratch.conv.pass == 0 ? sim->particles->geom_n : sim->particles->geom_star;
+  PetscInt        n;
+  Field<Vec2>     x, v;
+  Field<PetscInt> body;
+  auto           &s = sim->scratch.conv;
 
   PetscFunctionBeginUser;
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   PetscCall(x.Get(sim->particles->swarm, field::x));
-  PetscCall(h.Get(sim->particles->swarm, field::h));
-  PetscCall(PairGeometryCompute(sim->particles->domain, sim->particles->pairs, x.data, h.data, g));
+  PetscCall(v.Get(sim->particles->swarm, field::v));
+  PetscCall(body.Get(sim->particles->swarm, field::body));
+  for (PetscInt i = 0; i < n; i++) {
+    const Body &b = sim->bodies[body[i]];
+    if (!b.hold) continue;
+    v[i]     = b.v0;
+    x[i]     = s.xstart[i] + tau * b.v0;
+    s.acc[i] = {0.0, 0.0}; // it does not accelerate: no rate of its own for the step limit
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode StageConvGeometry(Sim sim, PetscReal)
+{
+  const Ghosted &gh = sim->particles->ghost; // x and h of owned and ghost particles (halo.hpp)
+  PairGeometry  &g  = sim->scratch.conv.pass == 0 ? sim->particles->geom_n : sim->particles->geom_star;
+
+  PetscFunctionBeginUser;
+  PetscCall(PairGeometryCompute(sim->particles->domain, sim->particles->pairs, gh.x.data(), gh.h.data(), g));
   sim->scratch.conv.geom = &g;
   PetscFunctionReturn(0);
 }
