@@ -110,6 +110,8 @@ set_tests_properties(output_hdf5_xdmf PROPERTIES SKIP_RETURN_CODE 77 LABELS cli)
 # A checkpoint written on 3 ranks restarts on 1, 3 and 4 ranks to the uninterrupted run's metrics.
 add_test(NAME restart_other_rank_counts COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_restart_ranks.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/restart_ranks_check)
 set_tests_properties(restart_other_rank_counts PROPERTIES LABELS cli PROCESSORS 4 TIMEOUT 180)
+add_test(NAME restart_other_rank_counts_conventional COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_restart_ranks.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/restart_ranks_conventional_check -mcsph_scheme conventional)
+set_tests_properties(restart_other_rank_counts_conventional PROPERTIES LABELS cli PROCESSORS 4 TIMEOUT 180)
 # One HDF5 file written collectively on 3 ranks holds what one rank writes (read in particle-id order).
 add_test(NAME output_parallel_hdf5 COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_parallel_output.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/output_parallel_check)
 set_tests_properties(output_parallel_hdf5 PROPERTIES SKIP_RETURN_CODE 77 LABELS cli PROCESSORS 3 TIMEOUT 120)
@@ -138,9 +140,9 @@ add_test(NAME scene_high_velocity_same_as_case COMMAND ${Python3_EXECUTABLE} ${C
   -mcsph_case high_velocity -mcsph_dx 0.4e-3 -ts_max_time 0.5e-6 -- -options_file ${CMAKE_SOURCE_DIR}/options/scenes/high_velocity_as_scene.opts -mcsph_projectile_dx 0.4e-3 -mcsph_target_dx 0.4e-3 -mcsph_scene_end_time 0.5e-6)
 set_tests_properties(scene_high_velocity_same_as_case PROPERTIES LABELS cli TIMEOUT 120)
 
-# Checkpoint and restart: bit-identical continuation, SIGINT/SIGTERM, a killed run, bad restart files
-# (tests/cli/check_restart.py says what each mode checks and why).
-foreach(mode identical signal killed bad)
+# Checkpoint and restart: bit-identical continuation (MCSPH, the conventional scheme), SIGINT/SIGTERM, a killed run,
+# bad restart files (tests/cli/check_restart.py says what each mode checks and why).
+foreach(mode identical conventional signal killed bad)
   add_test(NAME restart_${mode} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_restart.py $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/restart_check ${mode})
   set_tests_properties(restart_${mode} PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT 180)
 endforeach()

@@ -8,6 +8,9 @@ identical: N steps in one go and k steps + restart + N - k steps give bit-identi
   following the density. Guards every piece of state the step and the monitors carry (a pair
   list rebuilt from the current positions instead of the stored build positions changes v, e, p and S here). Also:
   the wall-clock checkpoint interval.
+conventional: the same for -mcsph_scheme conventional, on plate_impact at 3.1 km/s (strength, plasticity, energy) and
+  the Sod scene (held walls); its checkpoint also holds av_phimax, the viscosity's largest |phi_ij| per particle of
+  the last step, which limits the next step (without it the restarted run takes other steps).
 signal: SIGTERM while the run steps writes a checkpoint at the end of the step, the run exits 4 (interrupted, the
   checkpoint whole: a job script can tell it from a finished run) with
   CONVERGED_USER and prints the command that resumes it; that command completes the run with the same frames,
@@ -76,16 +79,8 @@ def same_frames(a, b, all_frames=False):
     return all(np.array_equal(fa["frames"][n][k][()], fb["frames"][n][k][()]) for n in names for k in fa["frames"][n])
 
 
-def identical():
-    cases = [
-        ("plate_impact_3100", ["-mcsph_case", "plate_impact", "-mcsph_dx", "0.2e-3", "-mcsph_velocity", "3100", "-ts_max_steps", "100"], 40, ["cons", "stab"]),
-        ("low_velocity", ["-mcsph_case", "low_velocity", "-mcsph_dx", "1e-3", "-ts_max_time", "1.3e-6"], 120, ["gauges", "stab"]),
-        ("high_velocity", ["-mcsph_case", "high_velocity", "-mcsph_dx", "0.5e-3", "-ts_max_time", "1.2e-6"], 370, ["stab"]),
-        # A fluid scene: no S field (the pipeline leaves it out), held walls.
-        ("sod", ["-options_file", os.path.join(SRCDIR, "options", "scenes", "sod.opts"), "-ts_max_steps", "120"], 50, ["cons", "stab"]),
-        # h following the density: the checkpoint holds the build's h; by step 500 the expanded gas's h needs two cells.
-        ("sod_variable_h", ["-options_file", os.path.join(SRCDIR, "options", "scenes", "sod.opts"), "-mcsph_smoothing_length", "density", "-ts_max_steps", "700"], 500, ["cons", "stab"]),
-    ]
+def continue_exactly(cases, extra_fields=()):
+    """For each case: the run in one go against k steps, a checkpoint and a restart."""
     opt = {"cons": "-mcsph_monitor_conservation", "stab": "-mcsph_monitor_stability", "gauges": "-mcsph_monitor_gauges"}
     for name, args, k, tables in cases:
         args = args + ["-mcsph_strict"]
@@ -100,7 +95,7 @@ def identical():
         with h5py.File(f"{name}_ck.h5", "r") as f:
             check(f"{name}: the checkpoint is complete, at step {k}", int(f.attrs["complete"]) == 1 and int(f.attrs["step"]) == k)
             p = f["particles"]
-            fields = ["x", "v", "v_prev", "m", "rho", "p", "h", "body", "pid", "x_build"]
+            fields = ["x", "v", "v_prev", "m", "rho", "p", "h", "body", "pid", "x_build"] + list(extra_fields)
             fields += [d for d in ("e", "S") if d in last_frame(f"{name}_full.h5")[1]]  # registered only when needed
             check(f"{name}: the checkpoint has every field the step reads ({' '.join(fields)})", all(d in p for d in fields))
             check(f"{name}: the checkpoint stores the particle ids", len(set(p["pid"][()])) == p["pid"].shape[0])
@@ -112,6 +107,18 @@ def identical():
         check(f"{name}: the same metrics ({len(m1)} names)", m1 == m2)
         for t in tables:
             check(f"{name}: the {t} table continued to the same rows", open(f"{name}_full_{t}.txt").read() == open(f"{name}_part_{t}.txt").read())
+
+
+def identical():
+    continue_exactly([
+        ("plate_impact_3100", ["-mcsph_case", "plate_impact", "-mcsph_dx", "0.2e-3", "-mcsph_velocity", "3100", "-ts_max_steps", "100"], 40, ["cons", "stab"]),
+        ("low_velocity", ["-mcsph_case", "low_velocity", "-mcsph_dx", "1e-3", "-ts_max_time", "1.3e-6"], 120, ["gauges", "stab"]),
+        ("high_velocity", ["-mcsph_case", "high_velocity", "-mcsph_dx", "0.5e-3", "-ts_max_time", "1.2e-6"], 370, ["stab"]),
+        # A fluid scene: no S field (the pipeline leaves it out), held walls.
+        ("sod", ["-options_file", os.path.join(SRCDIR, "options", "scenes", "sod.opts"), "-ts_max_steps", "120"], 50, ["cons", "stab"]),
+        # h following the density: the checkpoint holds the build's h; by step 500 the expanded gas's h needs two cells.
+        ("sod_variable_h", ["-options_file", os.path.join(SRCDIR, "options", "scenes", "sod.opts"), "-mcsph_smoothing_length", "density", "-ts_max_steps", "700"], 500, ["cons", "stab"]),
+    ])
     # The wall-clock interval, without timing anything: every step takes more than a microsecond, none a day.
     base = ["-mcsph_case", "plate_impact", "-mcsph_dx", "0.2e-3", "-ts_max_steps", "30", "-mcsph_checkpoint", "wall.h5", "-mcsph_strict"]
     rc, out = run(base + ["-mcsph_checkpoint_wall", "1e-6"])
@@ -221,5 +228,13 @@ def bad():
         check(f"{what}: non-zero exit, no crash, the message /{regex}/", rc > 0 and rc < 128 and re.search(regex, out) is not None and "Segmentation" not in out)
 
 
-{"identical": identical, "signal": interrupted, "killed": killed, "bad": bad}[mode]()
+def conventional():
+    conv = ["-mcsph_scheme", "conventional"]
+    continue_exactly([
+        ("plate_impact_3100_conventional", ["-mcsph_case", "plate_impact", "-mcsph_dx", "0.2e-3", "-mcsph_velocity", "3100", "-ts_max_steps", "100"] + conv, 40, ["cons", "stab"]),
+        ("sod_conventional", ["-options_file", os.path.join(SRCDIR, "options", "scenes", "sod.opts"), "-ts_max_steps", "120"] + conv, 50, ["cons", "stab"]),
+    ], extra_fields=["av_phimax"])
+
+
+{"identical": identical, "conventional": conventional, "signal": interrupted, "killed": killed, "bad": bad}[mode]()
 sys.exit(1 if fail else 0)

@@ -1,8 +1,10 @@
 #!/usr/bin/python3
-"""check_restart_ranks.py MPIEXEC MCSPH WORKDIR: a run checkpointed on 3 ranks and restarted on 1, 3 and 4 ranks (4 in
-a row, so that most particles go beyond a neighbouring rank when they are distributed) must end with the metrics of
-the uninterrupted 3-rank run, to the last digit. Guards the restart of the pair list and halo (same rank count) and
-the redistribution of the particles on another rank count (a particle lost or a halo missing changes the metrics)."""
+"""check_restart_ranks.py MPIEXEC MCSPH WORKDIR [OPTION...]: a run checkpointed on 3 ranks and restarted on 1, 3 and 4
+ranks (4 in a row, so that most particles go beyond a neighbouring rank when they are distributed) must end with the
+metrics of the uninterrupted 3-rank run, to the last digit. Guards the restart of the pair list and halo (same rank
+count) and the redistribution of the particles on another rank count (a particle lost, a halo missing, or the last
+step's per-particle arrays that limit the next step not following their particles changes the metrics). The options
+after WORKDIR are added to every run (-mcsph_scheme conventional: the conventional scheme's restart)."""
 import os
 import subprocess
 import sys
@@ -10,7 +12,7 @@ import sys
 mpiexec, exe, work = sys.argv[1], sys.argv[2], sys.argv[3]
 os.makedirs(work, exist_ok=True)
 os.chdir(work)
-args = ["-mcsph_case", "plate_impact", "-mcsph_plate_impact_flyer_length", "2e-3", "-mcsph_plate_impact_target_length", "2e-3", "-mcsph_dx", "0.2e-3", "-mcsph_strict"]
+args = ["-mcsph_case", "plate_impact", "-mcsph_plate_impact_flyer_length", "2e-3", "-mcsph_plate_impact_target_length", "2e-3", "-mcsph_dx", "0.2e-3", "-mcsph_strict"] + sys.argv[4:]
 fail = []
 
 

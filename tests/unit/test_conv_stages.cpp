@@ -15,7 +15,8 @@
 // dW/dr(r, h_ij) x_ij / r and W taken from include/mcsph/kernels/ directly: the reference never sees the pair list,
 // the cell list or the pair geometry. The pure per-pair functions of conventional_terms.hpp (phi_ij, Pi_ij, the
 // artificial-stress tensor and weight) and the EOS sound speed are reused; they have their own tests
-// (test_conventional, test_remedies, test_eos).
+// (test_conventional, test_remedies, test_eos). Last, the Hold stage (no pairs): with the copper body held, its
+// particles must take v0 and x(t) + tau v0 exactly and a zero rate, and the others keep their values.
 //
 // Tolerance: |stage - reference| <= 1e-12 max |reference| over every component of the checked array. The reference
 // adds the same terms in another order (i's sum over all j instead of the half list's i-j pairs, and the stage's
@@ -259,6 +260,38 @@ int main(int argc, char **argv)
     for (PetscInt i = 0; i < n; i++) out[i] = s.vpos[i] - c.v[i];
     ok = Compare(out, corr, &err);
     PetscCall(Verdict("conv XSPH (vpos) matches brute force", ok, err, verbose));
+  }
+  // The Hold stage after a pass's update: the particles of a held body take v = v0 and x = x(t) + tau v0 exactly, and
+  // no rate of their own (acc = 0); the others keep what the update gave them.
+  {
+    const PetscReal tau = 1.0e-9;
+    const Vec2      v0{3.0, -2.0};
+    sim->bodies[1].hold = true;
+    sim->bodies[1].v0   = v0;
+    s.xstart.resize(n);
+    s.acc.resize(n);
+    for (PetscInt i = 0; i < n; i++) {
+      s.xstart[i] = c.x[i] - Vec2{1.0e-7, 2.0e-7}; // as if the pass had moved every particle
+      s.acc[i]    = {1.0e6, -1.0e6};
+    }
+    PetscCall(StageConvHold(sim, tau));
+    Field<Vec2> x, v;
+    PetscCall(x.Get(P->swarm, field::x));
+    PetscCall(v.Get(P->swarm, field::v));
+    PetscInt nheld = 0;
+    ok             = true;
+    for (PetscInt i = 0; i < n; i++) {
+      const bool held = c.body[i] == 1;
+      const Vec2 xh = s.xstart[i] + tau * v0, a = held ? Vec2{0.0, 0.0} : Vec2{1.0e6, -1.0e6};
+      nheld += held;
+      ok = ok &&
+        (held ? x[i].x == xh.x && x[i].y == xh.y && v[i].x == v0.x && v[i].y == v0.y
+              : x[i].x == c.x[i].x && x[i].y == c.x[i].y && v[i].x == c.v[i].x && v[i].y == c.v[i].y);
+      ok = ok && s.acc[i].x == a.x && s.acc[i].y == a.y;
+    }
+    ok = ok && nheld > 0 && nheld < n;
+    PetscCall(
+      Verdict("conv hold: held particles at v0, moved by tau v0, no rate; the others untouched", ok, 0.0, PETSC_FALSE));
   }
   PetscCall(SimDestroy(&sim));
   PetscCall(PetscFinalize());
