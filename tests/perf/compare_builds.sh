@@ -3,7 +3,8 @@
 # and 2 ranks with each build and compares the metrics files with the timing lines masked: "same" or "DIFF" per
 # case and rank count, and the differing lines.
 #   bash tests/perf/compare_builds.sh OLD_BUILD NEW_BUILD [WORK_DIR]
-# Exit status 1 when some case differs. The conventional scheme runs on one rank only.
+# Exit status 1 when some case differs. The conventional case runs on one rank, so that a build from before the
+# conventional scheme read the halo (it refuses more) can be compared.
 set -uo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 old="$1" new="$2" work="${3:-$(mktemp -d)}"
