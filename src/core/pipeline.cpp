@@ -101,6 +101,12 @@ PetscErrorCode PipelineSetUp(Sim sim)
       pl.has_e = pl.has_e || g == Ghost::e;
     }
   }
+  // -mcsph_smoothing_length density needs a stage of the scheme that updates h.
+  bool writes_h = false;
+  for (const Stage &s : pl.stages)
+    for (const char *f : s.writes) writes_h = writes_h || !strcmp(f, field::h);
+  PetscCheck(sim->scheme.smoothing_length == SmoothingLength::Fixed || writes_h, sim->comm, PETSC_ERR_SUP,
+             "-mcsph_smoothing_length density: no stage of -mcsph_scheme %s updates h", SchemeName(sim->ops));
   // An effect that is on has a stage that keeps its field: forcing an effect on must not leave it without one.
   PetscCheck(!pl.on[(int)Effect::Strength] || pl.has_S, sim->comm, PETSC_ERR_PLIB,
              "The strength effect is on but no stage of scheme %s names S", SchemeName(sim->ops));
@@ -172,6 +178,8 @@ PetscErrorCode PipelineBeginStep(Sim sim, const Ghost *refresh, size_t nrefresh)
 {
   PetscFunctionBeginUser;
   for (bool &f : sim->pipeline.fresh) f = false;
+  // A fixed h is refreshed at each halo build and written by no stage.
+  if (!sim->particles->variable_h) sim->pipeline.fresh[(int)Ghost::h] = true;
   PetscCall(PipelineRefreshGhosts(sim, refresh, nrefresh));
   PetscFunctionReturn(0);
 }

@@ -233,6 +233,7 @@ def conventional():
     continue_exactly([
         ("plate_impact_3100_conventional", ["-mcsph_case", "plate_impact", "-mcsph_dx", "0.2e-3", "-mcsph_velocity", "3100", "-ts_max_steps", "100"] + conv, 40, ["cons", "stab"]),
         ("sod_conventional", ["-options_file", os.path.join(SRCDIR, "options", "scenes", "sod.opts"), "-ts_max_steps", "120"] + conv, 50, ["cons", "stab"]),
+        ("sod_conventional_variable_h", ["-options_file", os.path.join(SRCDIR, "options", "scenes", "sod.opts"), "-mcsph_smoothing_length", "density", "-ts_max_steps", "300"] + conv, 200, ["cons", "stab"]),
     ], extra_fields=["av_phimax"])
 
 

@@ -17,6 +17,10 @@ bool ArtStressOn(const _p_Sim *sim)
 {
   return sim->scheme.art_stress_eps > 0.0;
 }
+bool VariableHOn(const _p_Sim *sim)
+{
+  return sim->scheme.smoothing_length == SmoothingLength::Density;
+}
 bool XSPHOn(const _p_Sim *sim)
 {
   return sim->scheme.xsph_eps > 0.0;
@@ -34,7 +38,7 @@ const int kCore = -1;
 const Stage ConvStages[] = {
   {"Geometry", "kernel gradients on the pass's positions (r(t), then r(t + dt/2))",
    &MCSPH_Geometry, kCore,
-   /* reads */ {x, h}, /* writes */ {}, /* ghost reads */ {G::x},
+   /* reads */ {x, h}, /* writes */ {}, /* ghost reads */ {G::x, G::h},
    /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
    StageConvGeometry},
   {"EOS", "p = p(rho, e) (Eqs. 30-32 or the material's EOS)",
@@ -87,6 +91,11 @@ const Stage ConvStages[] = {
    /* reads */ {S, body}, /* writes */ {S}, /* ghost reads */ {},
    /* consumes */ {}, /* produces */ {}, /* own scratch */ nullptr,
    StagePlasticity},
+  {"SmoothLen", "h = hdx (m/rho)^(1/2) of the pass's density (Monaghan 2005 section 2.5)",
+   &MCSPH_SmoothingLength, kCore,
+   /* reads */ {m, rho}, /* writes */ {h}, /* ghost reads */ {},
+   /* consumes */ {}, /* produces */ {}, /* own scratch */ nullptr,
+   StageSmoothingLength, VariableHOn},
 };
 // clang-format on
 
