@@ -3,6 +3,7 @@
 // the end of a run (-mcsph_metrics_view) and their optional checks against stated bounds (-mcsph_metrics_expect).
 #include <cmath>
 #include <initializer_list>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,15 +24,18 @@ PetscErrorCode StateGetScalars(MPI_Comm comm, const StateList &in, const char na
 
 // Case-specific measurements, observed after every step and reported at the end.
 struct Metrics {
-  virtual ~Metrics()                                                            = default;
-  virtual PetscErrorCode          Observe(Sim sim, PetscReal t)                 = 0;
-  virtual PetscErrorCode          Report(Sim sim, PetscReal t, MetricList &out) = 0;
+  virtual ~Metrics()                                                               = default;
+  virtual PetscErrorCode             Observe(Sim sim, PetscReal t)                 = 0;
+  virtual PetscErrorCode             Report(Sim sim, PetscReal t, MetricList &out) = 0;
   // What Observe has accumulated (extremes, samples), so that a restarted run reports what one run would.
-  virtual PetscErrorCode          Save(StateList &out) const                    = 0;
-  virtual PetscErrorCode          Load(MPI_Comm comm, const StateList &in)      = 0;
+  virtual PetscErrorCode             Save(StateList &out) const                    = 0;
+  virtual PetscErrorCode             Load(MPI_Comm comm, const StateList &in)      = 0;
   // Overshoot of the stress behind the front over the post-shock plateau, (peak - plateau)/plateau, for a case with
   // a plateau (plate_impact), from the last observed state; NaN otherwise or before a plateau has formed.
-  [[nodiscard]] virtual PetscReal PlateauOvershoot() const { return NAN; }
+  [[nodiscard]] virtual PetscReal    PlateauOvershoot() const { return NAN; }
+  // A metric Report gives as NaN could not be measured in this run: the metrics table prints it as "n/a" with the
+  // reason given here for its name (Report fills it), or a general one.
+  std::map<std::string, std::string> not_measured;
 };
 PetscErrorCode MetricsCreate(Sim sim, const Scene &scene, Metrics **m);
 PetscErrorCode MetricsDestroy(Metrics **m);

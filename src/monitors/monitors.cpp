@@ -258,6 +258,17 @@ PetscErrorCode MetricsFinish(Sim sim, TS ts, PetscReal setup, PetscReal solve, P
     if (std::isfinite(mon->worst.overshoot_rel)) ml.push_back({"overshoot_rel_max", mon->worst.overshoot_rel});
   }
   PetscCall(sim->metrics->Report(sim, t, ml));
+  // What the case could not measure in this run (its NaN) reads n/a, with the case's reason.
+  for (auto it = ml.begin(); it != ml.end();) {
+    if (!std::isnan(it->second)) {
+      ++it;
+      continue;
+    }
+    const auto why = sim->metrics->not_measured.find(it->first);
+    na.push_back(
+      {it->first, why != sim->metrics->not_measured.end() ? why->second : "could not be measured in this run"});
+    it = ml.erase(it);
+  }
   PetscCall(PetscPrintf(sim->comm, "mcsph metrics (%s):\n", sim->case_name.c_str()));
   for (const auto &m : ml) PetscCall(PetscPrintf(sim->comm, "  %-26s %.6g\n", m.first.c_str(), (double)m.second));
   for (const auto &m : na) PetscCall(PetscPrintf(sim->comm, "  %-26s n/a: %s\n", m.first.c_str(), m.second.c_str()));

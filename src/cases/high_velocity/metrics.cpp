@@ -135,6 +135,9 @@ struct HighVelocityMetrics final : Metrics {
     PetscCall(sum.Reduce(sim->comm, glob));
     PetscCall(MPIU_Allreduce(loc + 4, glob + 4, 6, MPIU_REAL, MPI_MAX, sim->comm));
     PetscCall(MPIU_Allreduce(loc + 10, glob + 10, 2, MPIU_REAL, MPI_MIN, sim->comm));
+    for (const char *k : {"P1_GPa"}) not_measured[k] = "the run ended before 1 us after contact";
+    for (const char *k : {"P2_GPa", "P2_all_particles_GPa"})
+      not_measured[k] = "the run ended before 1.5 us after contact (P2 is the lowest pressure from 1.5 to 3.5 us)";
     out.push_back({"P1_GPa", P1 * 1e-9});
     out.push_back({"P2_GPa", P2 < PETSC_MAX_REAL ? P2 * 1e-9 : NAN});
     out.push_back({"P2_all_particles_GPa", P2_all < PETSC_MAX_REAL ? P2_all * 1e-9 : NAN});

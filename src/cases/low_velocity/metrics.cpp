@@ -67,6 +67,9 @@ struct LowVelocityMetrics final : Metrics {
   PetscErrorCode Report(Sim, PetscReal, MetricList &out) override
   {
     PetscFunctionBeginUser;
+    for (const char *k :
+         {"peak_tension_sigma_xx_GPa", "peak_tension_time_us", "peak_tension_x_mm", "peak_tension_particle_GPa"})
+      not_measured[k] = "no tension in the target after 1 us yet";
     out.push_back({"peak_tension_sigma_xx_GPa", peak > PETSC_MIN_REAL ? peak * 1e-9 : NAN});
     out.push_back({"peak_tension_time_us", t_peak * 1e6});
     out.push_back({"peak_tension_x_mm", x_peak * 1e3});

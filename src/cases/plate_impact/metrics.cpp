@@ -150,7 +150,11 @@ struct PlateImpactMetrics final : Metrics {
   {
     PetscFunctionBeginUser;
     if (sig.empty()) PetscCall(Profile(sim)); // a run that took no step after contact
-    const Plateaus m = Measure();
+    const Plateaus m                     = Measure();
+    not_measured["elastic_sigma_xx_GPa"] = "no elastic precursor apart from the plastic front (one wave: the shock "
+                                           "overdrives it)";
+    for (const char *k : {"elastic_speed_m_s", "plastic_speed_m_s"})
+      not_measured[k] = "fewer than three samples of the front's position";
     out.push_back({"elastic_speed_m_s", Speed(xe_s)});
     out.push_back({"elastic_sigma_xx_GPa", m.elastic * 1e-9});
     out.push_back({"plastic_speed_m_s", Speed(xp_s)});

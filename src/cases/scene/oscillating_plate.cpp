@@ -57,6 +57,8 @@ struct OscillatingPlateMetrics final : Metrics {
   {
     PetscFunctionBeginUser;
     const PetscReal T = crossings.empty() ? NAN : 2.0 * crossings.back() / (PetscReal)crossings.size();
+    for (const char *k : {"plate_period_s", "plate_period_error_rel"})
+      not_measured[k] = "the tip has not crossed its rest position yet (no half period)";
     out.push_back({"plate_half_periods", (PetscReal)crossings.size()});
     out.push_back({"plate_period_s", T});
     out.push_back({"plate_period_thin_plate_s", T_ref});

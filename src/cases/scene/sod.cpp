@@ -146,6 +146,13 @@ struct SodMetrics final : Metrics {
     const PetscReal u = (L.count + R.count) > 0
       ? ((std::isnan(L.u) ? 0.0 : L.u * L.count) + (std::isnan(R.u) ? 0.0 : R.u * R.count)) / (L.count + R.count)
       : NAN;
+    for (const char *k : {"sod_p_left", "sod_p_left_error_rel", "sod_rho_left", "sod_rho_left_error_rel", "sod_u_left",
+                          "sod_oscillation_left_rel", "sod_contact_p_jump_rel", "sod_u_star", "sod_u_star_error_rel"})
+      not_measured[k] = "the rarefaction tail and the contact are not six smoothing lengths apart yet";
+    for (const char *k : {"sod_p_right", "sod_p_right_error_rel", "sod_rho_right", "sod_rho_right_error_rel",
+                          "sod_u_right", "sod_oscillation_right_rel"})
+      not_measured[k] = "the contact and the shock are not six smoothing lengths apart yet";
+    not_measured["sod_shock_x"] = "no shocked bin ahead of the contact";
     out.push_back({"sod_p_star_exact", ps});
     out.push_back({"sod_u_star_exact", us});
     out.push_back({"sod_p_left", L.p});
