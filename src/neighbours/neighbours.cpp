@@ -61,8 +61,8 @@ PetscErrorCode PairListBuild(const Domain &dom, const CellList &cl, PetscInt n, 
       for (PetscInt oy = -k; oy <= k; oy++) {
         for (PetscInt ox = -k; ox <= k; ox++) {
           PetscInt ix = cx + ox, iy = cy + oy;
-          if (dom.periodic[0]) ix = (ix + dom.ncell[0]) % dom.ncell[0];
-          if (dom.periodic[1]) iy = (iy + dom.ncell[1]) % dom.ncell[1];
+          if (dom.periodic[0]) ix = ((ix % dom.ncell[0]) + dom.ncell[0]) % dom.ncell[0];
+          if (dom.periodic[1]) iy = ((iy % dom.ncell[1]) + dom.ncell[1]) % dom.ncell[1];
           if (ix < 0 || iy < 0 || ix >= dom.ncell[0] || iy >= dom.ncell[1]) continue;
           const PetscInt d = iy * dom.ncell[0] + ix;
           if (d < c) continue; // each unordered cell pair once

@@ -54,21 +54,22 @@ struct SodMetrics final : Metrics {
   PetscErrorCode Save(StateList &) const override { return 0; } // measured at the end only
   PetscErrorCode Load(MPI_Comm, const StateList &) override { return 0; }
 
-  // Bin sums (p, rho, u, count) of the particles of body b with a <= x < b_end; empty bins are skipped.
   struct Plateau {
     PetscReal p = NAN, rho = NAN, u = NAN, osc = NAN, count = 0;
   };
-  static PetscErrorCode Measure(Sim sim, PetscInt body_id, PetscReal a, PetscReal b, PetscReal w, PetscReal ps,
-                                Plateau *out)
+  // Bin sums (p, rho, u, count; four per bin, bins w wide from a) of the particles of body body_id with a <= x < b,
+  // over all ranks.
+  static PetscErrorCode Bins(Sim sim, PetscInt body_id, PetscReal a, PetscReal b, PetscReal w,
+                             std::vector<PetscReal> &glob)
   {
-    const PetscInt         nbin = std::max((PetscInt)1, (PetscInt)std::ceil((b - a) / w));
-    std::vector<PetscReal> glob(4 * nbin);
-    ExactSum               bins(4 * nbin); // the same on any number of ranks (reduce.hpp)
-    PetscInt               n;
-    Field<Vec2>            x, v;
-    Field<PetscReal>       p, rho;
-    Field<PetscInt>        body;
+    const PetscInt   nbin = std::max((PetscInt)1, (PetscInt)std::ceil((b - a) / w));
+    ExactSum         bins(4 * nbin); // the same on any number of ranks (reduce.hpp)
+    PetscInt         n;
+    Field<Vec2>      x, v;
+    Field<PetscReal> p, rho;
+    Field<PetscInt>  body;
     PetscFunctionBeginUser;
+    glob.assign(4 * nbin, 0.0);
     PetscCall(ParticlesGetLocalSize(sim->particles, &n));
     PetscCall(x.Get(sim->particles->swarm, field::x));
     PetscCall(v.Get(sim->particles->swarm, field::v));
@@ -84,8 +85,13 @@ struct SodMetrics final : Metrics {
       bins.Add(4 * k + 3, 1.0);
     }
     PetscCall(bins.Reduce(sim->comm, glob.data()));
+    PetscFunctionReturn(0);
+  }
+  // The plateau of those bins: means over their particles, and the largest deviation of a bin's mean p from ps.
+  static Plateau PlateauOf(const std::vector<PetscReal> &glob, PetscReal ps)
+  {
     PetscReal sp = 0, sr = 0, su = 0, cnt = 0, osc = 0;
-    for (PetscInt k = 0; k < nbin; k++) {
+    for (size_t k = 0; 4 * k < glob.size(); k++) {
       if (glob[4 * k + 3] == 0) continue;
       sp += glob[4 * k];
       sr += glob[4 * k + 1];
@@ -93,8 +99,9 @@ struct SodMetrics final : Metrics {
       cnt += glob[4 * k + 3];
       osc = std::max(osc, std::abs(glob[4 * k] / glob[4 * k + 3] - ps) / ps);
     }
-    if (cnt > 0) *out = {sp / cnt, sr / cnt, su / cnt, osc, cnt};
-    PetscFunctionReturn(0);
+    Plateau out;
+    if (cnt > 0) out = {sp / cnt, sr / cnt, su / cnt, osc, cnt};
+    return out;
   }
 
   PetscErrorCode Report(Sim sim, PetscReal t, MetricList &out) override
@@ -107,11 +114,13 @@ struct SodMetrics final : Metrics {
                     S  = Rs.u + cr * std::sqrt((g + 1.0) / (2.0 * g) * ps / Rs.p + (g - 1.0) / (2.0 * g));
     // Exact star densities: the left gas isentropic, the right across the shock (Toro, section 4.2).
     const PetscReal rl = Ls.rho * std::pow(ps / Ls.p, 1.0 / g), q = (g - 1.0) / (g + 1.0),
-                    rr = Rs.rho * (ps / Rs.p + q) / (q * ps / Rs.p + 1.0);
-    const PetscReal xt = x0 + (us - csl) * t, xc = x0 + us * t, xs = x0 + S * t, w = 2.0 * dx;
-    Plateau         L, R;
-    PetscCall(Measure(sim, 0, xt + 3.0 * h, xc - 3.0 * h, w, ps, &L));
-    PetscCall(Measure(sim, 1, xc + 3.0 * h, xs - 3.0 * h, w, ps, &R));
+                    rr        = Rs.rho * (ps / Rs.p + q) / (q * ps / Rs.p + 1.0);
+    const PetscReal        xt = x0 + (us - csl) * t, xc = x0 + us * t, xs = x0 + S * t, w = 2.0 * dx;
+    std::vector<PetscReal> bins;
+    PetscCall(Bins(sim, 0, xt + 3.0 * h, xc - 3.0 * h, w, bins));
+    const Plateau L = PlateauOf(bins, ps);
+    PetscCall(Bins(sim, 1, xc + 3.0 * h, xs - 3.0 * h, w, bins));
+    const Plateau R = PlateauOf(bins, ps);
 
     // The contact: between the rightmost particle of the left gas and the leftmost of the right gas.
     PetscInt        n;
@@ -133,15 +142,12 @@ struct SodMetrics final : Metrics {
     PetscReal       shock   = NAN;
     {
       const PetscReal lo = contact, hi = x0 + 2.0 * S * t + 6.0 * h, half = 0.5 * (ps + Rs.p);
-      const PetscInt  nb = std::max((PetscInt)1, (PetscInt)std::ceil((hi - lo) / w));
-      for (PetscInt k = 0; k < nb; k++) {
-        Plateau bin;
-        PetscCall(Measure(sim, 1, lo + k * w, lo + (k + 1) * w, w, ps, &bin));
-        if (bin.count > 0 && bin.p < half) {
+      PetscCall(Bins(sim, 1, lo, hi, w, bins));
+      for (size_t k = 0; 4 * k < bins.size(); k++)
+        if (bins[4 * k + 3] > 0 && bins[4 * k] / bins[4 * k + 3] < half) {
           shock = lo + k * w;
           break;
         }
-      }
     }
     const PetscReal u = (L.count + R.count) > 0
       ? ((std::isnan(L.u) ? 0.0 : L.u * L.count) + (std::isnan(R.u) ? 0.0 : R.u * R.count)) / (L.count + R.count)
