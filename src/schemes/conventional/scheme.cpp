@@ -146,11 +146,13 @@ PetscErrorCode ConventionalStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *o
   }
   // The state at t that the predictor's stages read at a neighbour, in one exchange: r, v, rho, and S and e when the
   // run has them (p follows the EOS stage, the corrector's state the predictor's update: the records refresh those).
-  if (sim->pipeline.has_S && sim->pipeline.has_e)
-    PetscCall(PipelineBeginStep(sim, {Ghost::x, Ghost::v, Ghost::rho, Ghost::S, Ghost::e}));
-  else if (sim->pipeline.has_S) PetscCall(PipelineBeginStep(sim, {Ghost::x, Ghost::v, Ghost::rho, Ghost::S}));
-  else if (sim->pipeline.has_e) PetscCall(PipelineBeginStep(sim, {Ghost::x, Ghost::v, Ghost::rho, Ghost::e}));
-  else PetscCall(PipelineBeginStep(sim, {Ghost::x, Ghost::v, Ghost::rho}));
+  {
+    Ghost  refresh[5] = {Ghost::x, Ghost::v, Ghost::rho};
+    size_t nrefresh   = 3;
+    if (sim->pipeline.has_S) refresh[nrefresh++] = Ghost::S;
+    if (sim->pipeline.has_e) refresh[nrefresh++] = Ghost::e;
+    PetscCall(PipelineBeginStep(sim, refresh, nrefresh));
+  }
   // Predictor to t + dt/2 on the geometry of r(t), corrector to t + dt on the geometry of r(t + dt/2).
   s.pass = 0;
   PetscCall(PipelineApply(sim, 0.5 * dt));
