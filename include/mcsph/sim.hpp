@@ -172,6 +172,7 @@ struct _p_Sim {
   std::vector<Material>  materials; // the table read from share/
   Scheme                 scheme;
   SchemeOps              ops; // the scheme's stage list and step (-mcsph_scheme; scheme.hpp)
+  SchemeSettings         scheme_settings; // what -mcsph_for_<scheme> added (scheme.hpp)
   Pipeline               pipeline;
   Scratch                scratch;
   Counters               counters;

@@ -224,6 +224,14 @@ PetscErrorCode PipelineView(Sim sim, PetscViewer viewer)
   for (int e = 0; e < (int)Effect::Count; e++)
     PetscCall(PetscViewerASCIIPrintf(viewer, "effect %-10s %-3s  %s\n", EffectNames[e], pl.on[e] ? "on" : "off",
                                      pl.why[e].c_str()));
+  if (!sim->scheme_settings.key.empty()) {
+    std::string added, over;
+    for (const std::string &a : sim->scheme_settings.added) added += " " + a;
+    for (const std::string &o : sim->scheme_settings.overridden) over += " " + o;
+    PetscCall(PetscViewerASCIIPrintf(viewer, "scheme %s, settings of %s:%s%s%s\n", SchemeName(sim->ops),
+                                     sim->scheme_settings.key.c_str(), added.empty() ? " none added" : added.c_str(),
+                                     over.empty() ? "" : "; given otherwise:", over.c_str()));
+  }
   if (sim->ops.passes == 2)
     PetscCall(PetscViewerASCIIPrintf(viewer, "scheme %s: stages, in order, run twice per step (%s):\n",
                                      SchemeName(sim->ops), sim->ops.passes_view));

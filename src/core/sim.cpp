@@ -74,6 +74,7 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   PetscCall(schemes->Set("mcsph", "", &sim->ops));
   PetscCall(schemes->Options(PetscOptionsObject, "-mcsph_scheme", schemes->Help("Scheme").c_str(), "SimSetFromOptions",
                              &sim->ops));
+  PetscCall(SchemeInsertSettings(PetscOptionsObject, sim->comm, sim->ops, &sim->scheme_settings));
   sim->scheme.cfl      = sim->ops.default_cfl;
   sim->scheme.av_alpha = sim->ops.default_av_alpha;
   sim->scheme.av_beta  = sim->ops.default_av_beta;

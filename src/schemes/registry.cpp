@@ -1,5 +1,7 @@
 // The scheme registry (scheme.hpp): one line per scheme.
 #include <cstring>
+#include <sstream>
+#include <string>
 #include "mcsph/scheme.hpp"
 
 namespace mcsph {
@@ -64,6 +66,75 @@ PetscErrorCode SchemeCheckOptions(MPI_Comm comm, const SchemeOps &ops)
                  SchemeName(ops));
     }
   }
+  PetscFunctionReturn(0);
+}
+
+// The options of one -mcsph_for_<scheme> string, "name=value name ..." (each name an -mcsph_ option without its
+// -mcsph_ prefix; a bare name is a flag), in order.
+static PetscErrorCode ParseSettings(MPI_Comm comm, const char key[], const char str[],
+                                    std::vector<std::pair<std::string, std::string>> &out)
+{
+  std::istringstream in(str);
+  std::string        item;
+  PetscFunctionBeginUser;
+  while (in >> item) {
+    const size_t      eq   = item.find('=');
+    const std::string name = item.substr(0, eq);
+    PetscCheck(!name.empty() && name[0] != '-', comm, PETSC_ERR_ARG_WRONG,
+               "%s \"%s\": \"%s\" is not name=value (the name without -mcsph_, e.g. density_update=motion)", key,
+               str, item.c_str());
+    PetscCheck(name != "scheme" && name.rfind("for_", 0) != 0, comm, PETSC_ERR_ARG_WRONG,
+               "%s \"%s\": -mcsph_%s cannot be a scheme setting", key, str, name.c_str());
+    out.emplace_back("-mcsph_" + name, eq == std::string::npos ? "" : item.substr(eq + 1));
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SchemeInsertSettings(PetscOptionItems *PetscOptionsObject, MPI_Comm comm, const SchemeOps &ops,
+                                    SchemeSettings *applied)
+{
+  const SchemeRegistry *reg;
+  PetscInt              n;
+  char                **names, **values;
+  PetscFunctionBeginUser;
+  PetscCall(SchemeGetRegistry(&reg));
+  for (const std::string &name : reg->List()) {
+    const std::string key  = "-mcsph_for_" + name;
+    const bool        mine = name == SchemeName(ops);
+    char              str[PETSC_MAX_PATH_LEN * 4] = "";
+    PetscBool         set;
+    std::vector<std::pair<std::string, std::string>> opts;
+    PetscCall(PetscOptionsString(key.c_str(),
+                                 ("Settings a scene file gives for -mcsph_scheme " + name +
+                                  " (\"name=value ...\", each name an -mcsph_ option without -mcsph_): used when that scheme runs, each unless given otherwise")
+                                   .c_str(),
+                                 "SchemeInsertSettings", str, str, sizeof(str), &set));
+    if (!set) continue;
+    PetscCheck(str[0], comm, PETSC_ERR_ARG_WRONG, "%s needs its settings, \"name=value ...\"", key.c_str());
+    PetscCall(ParseSettings(comm, key.c_str(), str, opts)); // every scheme's string is checked, not only the run's
+    if (!mine) continue;
+    for (const auto &o : opts) {
+      PetscBool given;
+      PetscCall(PetscOptionsHasName(NULL, NULL, o.first.c_str(), &given));
+      if (given) {
+        applied->overridden.push_back(o.first);
+        continue;
+      }
+      PetscCall(PetscOptionsSetValue(NULL, o.first.c_str(), o.second.empty() ? NULL : o.second.c_str()));
+      applied->added.push_back(o.first + (o.second.empty() ? "" : " " + o.second));
+    }
+    applied->key = key;
+  }
+  // A -mcsph_for_ naming no scheme: nothing above read it.
+  PetscCall(PetscOptionsLeftGet(NULL, &n, &names, &values));
+  std::string unknown, known;
+  for (const std::string &name : reg->List()) known += (known.empty() ? "" : ", ") + name;
+  for (PetscInt k = 0; k < n; k++)
+    if (!strncmp(names[k], "mcsph_for_", 10)) unknown += std::string(unknown.empty() ? "" : ", ") + "-" + names[k];
+  PetscCall(PetscOptionsLeftRestore(NULL, &n, &names, &values));
+  PetscCheck(unknown.empty(), comm, PETSC_ERR_ARG_UNKNOWN_TYPE,
+             "%s: no such scheme (schemes: %s; -mcsph_for_<scheme> gives a scheme's settings)", unknown.c_str(),
+             known.c_str());
   PetscFunctionReturn(0);
 }
 } // namespace mcsph
