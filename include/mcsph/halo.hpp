@@ -43,6 +43,7 @@ struct Halo {
 struct Ghosted {
   std::vector<Vec2>       x, x_star, v, v_prev, v_star;
   std::vector<PetscReal>  m, h, rho, p, e; // e: read at a neighbour only by the artificial viscosity remedy
+  std::vector<PetscReal>  alpha;           // the Morris & Monaghan switch's alpha_i
   std::vector<Stress>     S;
   std::vector<PetscInt>   body;
   std::vector<PetscInt64> pid;

@@ -12,6 +12,6 @@ extern PetscLogEvent MCSPH_Neighbours, MCSPH_Geometry, MCSPH_GradientCorrection,
 extern PetscLogEvent MCSPH_HaloBuild, MCSPH_HaloUpdate; // particle halo (src/parallel/halo.cpp)
 // The conventional SPH baseline (src/schemes/conventional/): one event per term.
 extern PetscLogEvent MCSPH_ConvContinuity, MCSPH_ConvMomentum, MCSPH_ArtificialViscosity, MCSPH_ArtificialStress,
-  MCSPH_XSPH, MCSPH_ConvUpdate;
+  MCSPH_XSPH, MCSPH_ConvUpdate, MCSPH_Balsara, MCSPH_MorrisMonaghan;
 PetscErrorCode LogRegisterAll();
 } // namespace mcsph

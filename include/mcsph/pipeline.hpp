@@ -44,7 +44,8 @@ enum class Ghost {
   e      = 6,
   S      = 7,
   h      = 8, // refreshed at each build; a stage refreshes it when h varies (-mcsph_smoothing_length density)
-  Count  = 9
+  alpha  = 9, // alpha_i of the Morris & Monaghan switch (-mcsph_av_switch morris_monaghan)
+  Count  = 10
 };
 
 // What a stage also reads and writes when an effect is on: the field of that effect (S of Strength, e of Energy) in
@@ -77,6 +78,7 @@ struct Stage {
 struct Pipeline {
   bool                     on[(int)Effect::Count] = {false, false, false, false, false};
   bool                     has_S = false, has_e = false;  // registered swarm fields: named by a stage of the run
+  bool                     has_alpha = false;             // av_alpha, likewise
   std::vector<Stage>       stages;                        // in the order they run
   std::vector<std::string> why;                           // per effect: what in the scene called for it
   bool                     fresh[(int)Ghost::Count] = {}; // ghost copies equal to their owners' values

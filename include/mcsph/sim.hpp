@@ -43,6 +43,16 @@ enum class SmoothingLength {
   Density = 1
 };
 
+// The conventional scheme's viscosity switch (-mcsph_av_switch; docs/method.md, "Viscosity switches"). None: Pi_ij
+// with the constant alpha, beta. Balsara: Pi_ij times (f_i + f_j)/2, f the share of compression in the velocity
+// gradient (Balsara 1995). MorrisMonaghan: a per-particle alpha_i evolved in time, beta_i = 2 alpha_i (Morris &
+// Monaghan 1997), with the source of Rosswog et al. (2000).
+enum class AvSwitch {
+  None           = 0,
+  Balsara        = 1,
+  MorrisMonaghan = 2
+};
+
 // Kernel gradient. None: grad_i W_ij as in every equation of the paper. Linear: the corrected gradient of Bonet & Lok
 // (CMAME 180 (1999) 97), B_i^-T grad_i W_ij with B_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij, which makes every SPH
 // gradient exact for a linear field, also at a free surface where the kernel support is cut off. Each particle's
@@ -91,7 +101,11 @@ struct Scheme {
   // (docs/stability.md, "Remedies"): alpha = beta = 0 unless -mcsph_av_alpha / -mcsph_av_beta are given.
   PetscReal          av_alpha = 1.0, av_beta = 1.0, av_eta = 0.1; // eta^2 = (av_eta h)^2 in Eq. 21
   PetscReal          art_stress_eps = 0.0, art_stress_n = 4.0;
-  PetscReal          xsph_eps = 0.0;
+  PetscReal          xsph_eps     = 0.0;
+  // -mcsph_av_switch and the constants of the Morris & Monaghan switch: alpha in [av_alpha_min, av_alpha_max], decay
+  // time h / (av_decay c).
+  AvSwitch           av_switch    = AvSwitch::None;
+  PetscReal          av_alpha_min = 0.1, av_alpha_max = 1.5, av_decay = 0.2;
 };
 
 // Per-particle quantities that live only within one step (not migrated). Arrays read at a neighbour span owned plus
@@ -145,6 +159,7 @@ struct Scratch {
   struct {
     std::vector<Vec2>      xstart, v_n, vpos, acc;
     std::vector<PetscReal> rho_n, e_n, drho, dedt, vol, pr, cs;
+    std::vector<PetscReal> av_f, alpha_n; // Balsara's f_i (owned and ghost); alpha_i at the start of the step (owned)
     std::vector<Stress>    S_n, Sr_n, R;
     std::vector<Grad2>     L;
     std::vector<char>      tension; // R != 0 (artificial stress)
@@ -171,7 +186,7 @@ struct _p_Sim {
   std::vector<Body>      bodies;
   std::vector<Material>  materials; // the table read from share/
   Scheme                 scheme;
-  SchemeOps              ops; // the scheme's stage list and step (-mcsph_scheme; scheme.hpp)
+  SchemeOps              ops;             // the scheme's stage list and step (-mcsph_scheme; scheme.hpp)
   SchemeSettings         scheme_settings; // what -mcsph_for_<scheme> added (scheme.hpp)
   Pipeline               pipeline;
   Scratch                scratch;

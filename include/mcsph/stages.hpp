@@ -53,6 +53,8 @@ PetscErrorCode StageConvMomentum(Sim sim, PetscReal tau);        // Eqs. 15-16 w
 PetscErrorCode StageArtificialViscosity(Sim sim, PetscReal tau); // Eqs. 20-21 into Eqs. 15-16
 PetscErrorCode StageArtificialStress(Sim sim, PetscReal tau);    // Monaghan 2000 / Gray et al. 2001
 PetscErrorCode StageXSPH(Sim sim, PetscReal tau);                // scratch.vpos: the velocity that moves x
+PetscErrorCode StageBalsara(Sim sim, PetscReal tau);             // -mcsph_av_switch balsara: f_i (Balsara 1995)
+PetscErrorCode StageMorrisMonaghan(Sim sim, PetscReal tau);      // -mcsph_av_switch morris_monaghan: alpha_i update
 PetscErrorCode StageConvUpdate(Sim sim, PetscReal tau);          // q = q(t) + tau f, Jaumann Eq. 27
 PetscErrorCode StageConvHold(Sim sim, PetscReal tau);            // held bodies: v = v_hold, x = x(t) + tau v_hold
 } // namespace mcsph

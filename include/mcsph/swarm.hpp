@@ -7,19 +7,20 @@
 namespace mcsph {
 namespace field {
 // Names of the swarm fields. Positions are DMSwarm's own PIC coordinate field; pid is DMSwarm's persistent id.
-inline constexpr const char *x      = "DMSwarmPIC_coor"; // Vec2, positions r
-inline constexpr const char *pid    = "DMSwarm_pid";     // PetscInt64, set at creation, never reused
-inline constexpr const char *v      = "v";               // Vec2, velocity at t
-inline constexpr const char *v_prev = "v_prev";          // Vec2, velocity at t - dt (Eq. 25.3)
-inline constexpr const char *v_star = "v_star";          // Vec2, v** of Eq. 23.2
-inline constexpr const char *x_star = "x_star";          // Vec2, r* of Eq. 23.3
-inline constexpr const char *m      = "m";               // mass (per unit depth)
-inline constexpr const char *rho    = "rho";
-inline constexpr const char *e      = "e"; // specific internal energy
-inline constexpr const char *p      = "p";
-inline constexpr const char *S      = "S";    // Stress: Sxx, Sxy, Syy, Szz
-inline constexpr const char *h      = "h";    // smoothing length
-inline constexpr const char *body   = "body"; // PetscInt body (material) index
+inline constexpr const char *x        = "DMSwarmPIC_coor"; // Vec2, positions r
+inline constexpr const char *pid      = "DMSwarm_pid";     // PetscInt64, set at creation, never reused
+inline constexpr const char *v        = "v";               // Vec2, velocity at t
+inline constexpr const char *v_prev   = "v_prev";          // Vec2, velocity at t - dt (Eq. 25.3)
+inline constexpr const char *v_star   = "v_star";          // Vec2, v** of Eq. 23.2
+inline constexpr const char *x_star   = "x_star";          // Vec2, r* of Eq. 23.3
+inline constexpr const char *m        = "m";               // mass (per unit depth)
+inline constexpr const char *rho      = "rho";
+inline constexpr const char *e        = "e"; // specific internal energy
+inline constexpr const char *p        = "p";
+inline constexpr const char *S        = "S";        // Stress: Sxx, Sxy, Syy, Szz
+inline constexpr const char *h        = "h";        // smoothing length
+inline constexpr const char *body     = "body";     // PetscInt body (material) index
+inline constexpr const char *av_alpha = "av_alpha"; // alpha_i of the Morris & Monaghan viscosity switch
 } // namespace field
 
 // Typed, scoped access to one swarm field: Get takes the field, the destructor gives it back (Restore may do so

@@ -8,7 +8,7 @@ PetscLogEvent MCSPH_Neighbours, MCSPH_Geometry, MCSPH_GradientCorrection, MCSPH_
   MCSPH_FiniteCheck, MCSPH_Monitor, MCSPH_Output, MCSPH_Checkpoint;
 PetscLogEvent MCSPH_HaloBuild, MCSPH_HaloUpdate;
 PetscLogEvent MCSPH_ConvContinuity, MCSPH_ConvMomentum, MCSPH_ArtificialViscosity, MCSPH_ArtificialStress, MCSPH_XSPH,
-  MCSPH_ConvUpdate;
+  MCSPH_ConvUpdate, MCSPH_Balsara, MCSPH_MorrisMonaghan;
 
 PetscErrorCode LogRegisterAll()
 {
@@ -46,6 +46,8 @@ PetscErrorCode LogRegisterAll()
   PetscCall(PetscLogEventRegister("MCSPHArtStress", MCSPH_CLASSID, &MCSPH_ArtificialStress));
   PetscCall(PetscLogEventRegister("MCSPHXSPH", MCSPH_CLASSID, &MCSPH_XSPH));
   PetscCall(PetscLogEventRegister("MCSPHConvUpdate", MCSPH_CLASSID, &MCSPH_ConvUpdate));
+  PetscCall(PetscLogEventRegister("MCSPHBalsara", MCSPH_CLASSID, &MCSPH_Balsara));
+  PetscCall(PetscLogEventRegister("MCSPHMorrisMonaghan", MCSPH_CLASSID, &MCSPH_MorrisMonaghan));
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

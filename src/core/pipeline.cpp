@@ -89,16 +89,18 @@ PetscErrorCode PipelineSetUp(Sim sim)
     }
     s.uses.clear();
   }
-  pl.has_S = pl.has_e = false;
+  pl.has_S = pl.has_e = pl.has_alpha = false;
   for (const Stage &s : pl.stages) {
     for (const auto *list : {&s.reads, &s.writes})
       for (const char *f : *list) {
-        pl.has_S = pl.has_S || !strcmp(f, field::S);
-        pl.has_e = pl.has_e || !strcmp(f, field::e);
+        pl.has_S     = pl.has_S || !strcmp(f, field::S);
+        pl.has_e     = pl.has_e || !strcmp(f, field::e);
+        pl.has_alpha = pl.has_alpha || !strcmp(f, field::av_alpha);
       }
     for (Ghost g : s.ghost_reads) {
-      pl.has_S = pl.has_S || g == Ghost::S;
-      pl.has_e = pl.has_e || g == Ghost::e;
+      pl.has_S     = pl.has_S || g == Ghost::S;
+      pl.has_e     = pl.has_e || g == Ghost::e;
+      pl.has_alpha = pl.has_alpha || g == Ghost::alpha;
     }
   }
   // -mcsph_smoothing_length density needs a stage of the scheme that updates h.
@@ -128,6 +130,7 @@ static HaloItem GhostItem(Sim sim, Ghost gf)
   case Ghost::p: return {field::p, g.p};
   case Ghost::e: return {field::e, g.e};
   case Ghost::h: return {field::h, g.h};
+  case Ghost::alpha: return {field::av_alpha, g.alpha};
   default: return {field::S, g.S};
   }
 }
@@ -138,15 +141,16 @@ static Ghost GhostOfField(const char *f, bool *found)
     const char *name;
     Ghost       g;
   } map[] = {
-    {field::x,      Ghost::x     },
-    {field::v_prev, Ghost::v_prev},
-    {field::v_star, Ghost::v_star},
-    {field::v,      Ghost::v     },
-    {field::rho,    Ghost::rho   },
-    {field::p,      Ghost::p     },
-    {field::e,      Ghost::e     },
-    {field::S,      Ghost::S     },
-    {field::h,      Ghost::h     },
+    {field::x,        Ghost::x     },
+    {field::v_prev,   Ghost::v_prev},
+    {field::v_star,   Ghost::v_star},
+    {field::v,        Ghost::v     },
+    {field::rho,      Ghost::rho   },
+    {field::p,        Ghost::p     },
+    {field::e,        Ghost::e     },
+    {field::S,        Ghost::S     },
+    {field::h,        Ghost::h     },
+    {field::av_alpha, Ghost::alpha },
   };
   for (const auto &m : map)
     if (!strcmp(m.name, f)) {

@@ -21,6 +21,7 @@ static const char *const GradientCorrectionTypes[] = {"none", "linear", "Gradien
                                                       "MCSPH_GRADIENT_CORRECTION_", NULL};
 static const char *const SmoothingLengthTypes[]    = {"fixed", "density", "SmoothingLength", "MCSPH_SMOOTHING_LENGTH_",
                                                       NULL};
+static const char *const AvSwitchTypes[] = {"none", "balsara", "morris_monaghan", "AvSwitch", "MCSPH_AV_SWITCH_", NULL};
 
 PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
 {
@@ -51,7 +52,7 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   std::string cases;
   PetscInt    gf = 0, ev = (PetscInt)sim->scheme.energy_velocity, jv = (PetscInt)sim->scheme.jaumann_velocity,
            du = (PetscInt)sim->scheme.density_update, gc = (PetscInt)sim->scheme.gradient_correction, ng = 2,
-           sl = (PetscInt)sim->scheme.smoothing_length;
+           sl = (PetscInt)sim->scheme.smoothing_length, avs = (PetscInt)sim->scheme.av_switch;
   const SchemeRegistry *schemes;
   PetscReal             g[2] = {0.0, 0.0};
 
@@ -102,6 +103,23 @@ PetscErrorCode SimSetFromOptions(Sim sim)
                              "SimSetFromOptions", sim->scheme.art_stress_n, &sim->scheme.art_stress_n, NULL));
   PetscCall(PetscOptionsReal("-mcsph_xsph", "Conventional scheme: XSPH epsilon (0 off; 0.5 usual)", "SimSetFromOptions",
                              sim->scheme.xsph_eps, &sim->scheme.xsph_eps, NULL));
+  PetscCall(PetscOptionsEList("-mcsph_av_switch",
+                              "Conventional scheme: viscosity switch, none (constant alpha, beta), balsara (Balsara "
+                              "1995: Pi_ij times (f_i + f_j)/2) or morris_monaghan (Morris & Monaghan 1997: alpha_i "
+                              "evolved in time, beta_i = 2 alpha_i)",
+                              "SimSetFromOptions", AvSwitchTypes, 3, AvSwitchTypes[avs], &avs, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_av_alpha_min",
+                             "Conventional scheme, -mcsph_av_switch morris_monaghan: alpha_min, the value alpha decays "
+                             "to and starts at",
+                             "SimSetFromOptions", sim->scheme.av_alpha_min, &sim->scheme.av_alpha_min, NULL));
+  PetscCall(
+    PetscOptionsReal("-mcsph_av_alpha_max",
+                     "Conventional scheme, -mcsph_av_switch morris_monaghan: alpha_max, the bound of the source "
+                     "max(-div v, 0) (alpha_max - alpha)",
+                     "SimSetFromOptions", sim->scheme.av_alpha_max, &sim->scheme.av_alpha_max, NULL));
+  PetscCall(PetscOptionsReal("-mcsph_av_decay",
+                             "Conventional scheme, -mcsph_av_switch morris_monaghan: l of the decay time tau = h/(l c)",
+                             "SimSetFromOptions", sim->scheme.av_decay, &sim->scheme.av_decay, NULL));
   PetscCall(PetscOptionsReal("-mcsph_skin", "Pair-list skin in units of the largest h", "SimSetFromOptions",
                              sim->scheme.skin, &sim->scheme.skin, NULL));
   PetscCall(limiters->Options(PetscOptionsObject, "-mcsph_yield_limiter", limiters->Help("von Mises limiter").c_str(),
@@ -190,6 +208,36 @@ PetscErrorCode SimSetFromOptions(Sim sim)
              "-mcsph_artificial_stress_n must be at least 1, got %g", (double)sim->scheme.art_stress_n);
   PetscCheck(sim->scheme.xsph_eps >= 0.0 && sim->scheme.xsph_eps <= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
              "-mcsph_xsph must lie in [0, 1], got %g", (double)sim->scheme.xsph_eps);
+  {
+    // The switch's constants only with the switch that reads them; its per-particle alpha_i, beta_i replace the
+    // constant ones.
+    PetscBool given[5];
+    PetscCall(PetscOptionsHasName(NULL, NULL, "-mcsph_av_alpha_min", &given[0]));
+    PetscCall(PetscOptionsHasName(NULL, NULL, "-mcsph_av_alpha_max", &given[1]));
+    PetscCall(PetscOptionsHasName(NULL, NULL, "-mcsph_av_decay", &given[2]));
+    PetscCall(PetscOptionsHasName(NULL, NULL, "-mcsph_av_alpha", &given[3]));
+    PetscCall(PetscOptionsHasName(NULL, NULL, "-mcsph_av_beta", &given[4]));
+    const bool mm = avs == (PetscInt)AvSwitch::MorrisMonaghan;
+    PetscCheck(mm || !(given[0] || given[1] || given[2]), sim->comm, PETSC_ERR_ARG_INCOMP,
+               "-mcsph_av_alpha_min, -mcsph_av_alpha_max and -mcsph_av_decay set the Morris & Monaghan switch: they "
+               "need -mcsph_av_switch morris_monaghan (this run has %s)",
+               AvSwitchTypes[avs]);
+    PetscCheck(!mm || !(given[3] || given[4]), sim->comm, PETSC_ERR_ARG_INCOMP,
+               "-mcsph_av_switch morris_monaghan evolves alpha_i per particle with beta_i = 2 alpha_i: set "
+               "-mcsph_av_alpha_min and -mcsph_av_alpha_max, not -mcsph_av_alpha or -mcsph_av_beta");
+    PetscCheck(sim->scheme.av_alpha_min >= 0.0 && sim->scheme.av_alpha_min <= sim->scheme.av_alpha_max, sim->comm,
+               PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_av_alpha_min (%g) must lie in [0, -mcsph_av_alpha_max (%g)]",
+               (double)sim->scheme.av_alpha_min, (double)sim->scheme.av_alpha_max);
+    PetscCheck(sim->scheme.av_decay > 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "-mcsph_av_decay (l of the decay time h/(l c)) must be positive, got %g", (double)sim->scheme.av_decay);
+    PetscCheck(avs == (PetscInt)AvSwitch::None || sim->scheme.av_alpha > 0.0 || sim->scheme.av_beta > 0.0 || mm,
+               sim->comm, PETSC_ERR_ARG_INCOMP,
+               "-mcsph_av_switch %s switches the artificial viscosity, which is off (-mcsph_av_alpha and "
+               "-mcsph_av_beta "
+               "are 0)",
+               AvSwitchTypes[avs]);
+    sim->scheme.av_switch = (AvSwitch)avs;
+  }
   PetscCheck(!(du == (PetscInt)DensityUpdate::Motion && jv != (PetscInt)JaumannVelocity::New), sim->comm,
              PETSC_ERR_ARG_INCOMP,
              "-mcsph_density_update motion needs -mcsph_jaumann_velocity new: with v** in the Jaumann update the "
@@ -234,7 +282,7 @@ static PetscErrorCode AddBodyParticles(Sim sim, PetscInt b, PetscInt n, const Ve
   DM                swarm = sim->particles->swarm;
   PetscInt          n0;
   Field<Vec2>       x, v, vp, vs, xs;
-  Field<PetscReal>  m, rho, e, p, h;
+  Field<PetscReal>  m, rho, e, p, h, alpha;
   Field<Stress>     S;
   Field<PetscInt>   body;
   Field<PetscInt64> pid;
@@ -254,6 +302,7 @@ static PetscErrorCode AddBodyParticles(Sim sim, PetscInt b, PetscInt n, const Ve
   PetscCall(p.Get(swarm, field::p));
   PetscCall(h.Get(swarm, field::h));
   PetscCall(S.GetOptional(swarm, field::S, sim->pipeline.has_S));
+  PetscCall(alpha.GetOptional(swarm, field::av_alpha, sim->pipeline.has_alpha));
   PetscCall(body.Get(swarm, field::body));
   PetscCall(pid.Get(swarm, field::pid));
   for (PetscInt k = 0; k < n; k++) {
@@ -267,6 +316,8 @@ static PetscErrorCode AddBodyParticles(Sim sim, PetscInt b, PetscInt n, const Ve
     p[q] = eos::Pressure(mat.eos, mat.rho0(), bd.e_init);
     h[q] = sim->scheme.hdx * dx[k];
     if (S.Present()) S[q] = {0.0, 0.0, 0.0, 0.0};
+    // The bodies start unshocked, where the decay of the Morris & Monaghan switch holds alpha at alpha_min.
+    if (alpha.Present()) alpha[q] = sim->scheme.av_alpha_min;
     body[q] = b;
     pid[q]  = ids[k];
   }
@@ -341,7 +392,7 @@ PetscErrorCode SimSetUpParticles(Sim sim)
 {
   PetscFunctionBeginUser;
   PetscCheck(sim->reach > 0.0, sim->comm, PETSC_ERR_ORDER, "SimSetUpDomain() must come before SimSetUpParticles()");
-  PetscCall(ParticlesSetFields(sim->particles, sim->pipeline.has_S, sim->pipeline.has_e));
+  PetscCall(ParticlesSetFields(sim->particles, sim->pipeline.has_S, sim->pipeline.has_e, sim->pipeline.has_alpha));
   PetscCall(ParticlesSetUp(sim->particles, sim->particles->domain, sim->reach, sim->skin));
   sim->particles->variable_h = sim->scheme.smoothing_length == SmoothingLength::Density;
   sim->particles->on_escape  = BookEscapes;

@@ -88,7 +88,11 @@ PetscErrorCode SimComputeStableStep(Sim sim, PetscReal *dt)
     // (the MCSPH remedy's enters through the rates below).
     const bool      av  = sim->ops.viscous_step_limit;
     const PetscReal phm = (PetscInt)sim->scratch.step.av_phimax.size() == n ? sim->scratch.step.av_phimax[i] : 0.0;
-    const PetscReal cav = av ? pair::ViscositySignalSpeed(c, phm, sim->scheme.av_alpha, sim->scheme.av_beta) : 0.0;
+    // With the Morris & Monaghan switch alpha_i <= alpha_max and beta_i = 2 alpha_i: the signal speed of the bound.
+    const bool      mm  = sim->scheme.av_switch == AvSwitch::MorrisMonaghan;
+    const PetscReal a   = mm ? sim->scheme.av_alpha_max : sim->scheme.av_alpha;
+    const PetscReal b   = mm ? 2.0 * sim->scheme.av_alpha_max : sim->scheme.av_beta;
+    const PetscReal cav = av ? pair::ViscositySignalSpeed(c, phm, a, b) : 0.0;
     dtmin               = std::min(dtmin, h[i] / (c + cav + std::sqrt(Norm2(v[i]))));
     // Acceleration and compression limits (Monaghan's sqrt(h/|a|); |div v| dt bounds the density change per step)
     // from the last step's rates: the sound-speed limit alone misses a particle whose state stiffens within a step.

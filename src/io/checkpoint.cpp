@@ -39,7 +39,7 @@ enum class Kind {
   Int64
 };
 // need: 0 always registered; 1 S (the strength effect), 2 e (the energy effect): the pipeline registers those two
-// only when the scene needs them.
+// only when the scene needs them; 3 av_alpha (the conventional scheme's Morris & Monaghan switch).
 struct FieldSpec {
   const char *name, *swarm;
   int         bs;
@@ -61,13 +61,15 @@ const FieldSpec kFields[] = {
   {"h",      field::h,       1, Kind::Real  },
   {"body",   field::body,    1, Kind::Int   },
   {"pid",    field::pid,     1, Kind::Int64 },
+  {"av_alpha", field::av_alpha, 1, Kind::Real, 3},
   // clang-format on
 };
 constexpr size_t kNumFields = sizeof(kFields) / sizeof(kFields[0]);
 
 bool Present(const Sim sim, const FieldSpec &f)
 {
-  return f.need == 0 || (f.need == 1 && sim->pipeline.has_S) || (f.need == 2 && sim->pipeline.has_e);
+  return f.need == 0 || (f.need == 1 && sim->pipeline.has_S) || (f.need == 2 && sim->pipeline.has_e) ||
+    (f.need == 3 && sim->pipeline.has_alpha);
 }
 
 size_t ElemSize(Kind k)
@@ -526,6 +528,10 @@ PetscErrorCode CheckpointSetUpScene(Sim sim, const Scene &scene)
   add("-mcsph_av_beta", Num(sc.av_beta));
   add("-mcsph_av_eta", Num(sc.av_eta));
   add("-mcsph_xsph", Num(sc.xsph_eps));
+  add("-mcsph_av_switch", std::to_string((int)sc.av_switch));
+  add("-mcsph_av_alpha_min", Num(sc.av_alpha_min));
+  add("-mcsph_av_alpha_max", Num(sc.av_alpha_max));
+  add("-mcsph_av_decay", Num(sc.av_decay));
   for (int k = 0; k < (int)Effect::Count; k++)
     add(std::string("-mcsph_effect_") + EffectNames[k], sim->pipeline.on[k] ? "on" : "off");
   add("-mcsph_gravity", Num(sc.g.x) + "," + Num(sc.g.y));

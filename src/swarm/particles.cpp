@@ -30,12 +30,13 @@ PetscErrorCode ParticlesDestroy(Particles *P)
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode ParticlesSetFields(Particles P, bool has_S, bool has_e)
+PetscErrorCode ParticlesSetFields(Particles P, bool has_S, bool has_e, bool has_alpha)
 {
   PetscFunctionBeginUser;
   PetscCheck(!P->swarm, P->comm, PETSC_ERR_ORDER, "ParticlesSetFields() must come before ParticlesSetUp()");
-  P->has_S = has_S;
-  P->has_e = has_e;
+  P->has_S     = has_S;
+  P->has_e     = has_e;
+  P->has_alpha = has_alpha;
   PetscFunctionReturn(0);
 }
 
@@ -92,6 +93,7 @@ PetscErrorCode ParticlesSetUp(Particles P, const Domain &domain, PetscReal reach
   if (P->has_S) PetscCall(add(field::S, 4, PETSC_REAL));
   PetscCall(add(field::h, 1, PETSC_REAL));
   PetscCall(add(field::body, 1, PETSC_INT));
+  if (P->has_alpha) PetscCall(add(field::av_alpha, 1, PETSC_REAL)); // last: the other fields keep their order
   PetscCall(DMSwarmFinalizeFieldRegister(P->swarm));
   PetscCall(DMSwarmSetLocalSizes(P->swarm, 0, 1024));
   PetscCall(HaloSetUp(P, reach));

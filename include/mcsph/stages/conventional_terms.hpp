@@ -1,9 +1,11 @@
 #pragma once
 // Pure pair physics of the conventional SPH baseline (-mcsph_scheme conventional, src/schemes/conventional/):
 // Monaghan's artificial viscosity (paper Eqs. 20-21), Monaghan's artificial stress (Monaghan, JCP 159 (2000) 290;
-// Gray, Monaghan & Swift, CMAME 190 (2001) 6641) and XSPH (Monaghan, JCP 82 (1989) 1). The momentum and energy
+// Gray, Monaghan & Swift, CMAME 190 (2001) 6641), XSPH (Monaghan, JCP 82 (1989) 1) and the viscosity switches of
+// Balsara (JCP 121 (1995) 357) and Morris & Monaghan (JCP 136 (1997) 41). The momentum and energy
 // brackets of Eqs. 15-16 reuse pair::StressBracket and pair::EnergyTerm (pair_terms.hpp). No PETSc objects, no
 // allocation.
+#include <algorithm>
 #include <cmath>
 #include "mcsph/vec2.hpp"
 
@@ -63,5 +65,35 @@ namespace mcsph::pair {
 [[nodiscard]] inline PetscReal XSPHWeight(PetscReal mj, PetscReal rhoi, PetscReal rhoj, PetscReal W) noexcept
 {
   return 2.0 * mj * W / (rhoi + rhoj);
+}
+
+// div v and the (z component of the) curl of a velocity gradient L^{ab} = dv^a/dx^b (AddGradient's layout, Eqs. 7-8):
+// div v = L^xx + L^yy, curl v = dv_y/dx - dv_x/dy = L^yx - L^xy.
+[[nodiscard]] inline PetscReal VelocityDivergence(const Grad2 &L) noexcept
+{
+  return L.xx + L.yy;
+}
+[[nodiscard]] inline PetscReal VelocityCurl(const Grad2 &L) noexcept
+{
+  return L.yx - L.xy;
+}
+
+// Balsara's (1995) switch: f_i = |div v_i| / (|div v_i| + |curl v_i| + 1e-4 c_i / h_i), near 1 in compression and 0
+// in pure shear (the 1e-4 c/h keeps it finite where v is uniform, there f = 0). The pair's Pi_ij is multiplied by
+// (f_i + f_j)/2, so the viscosity stays symmetric in i and j.
+[[nodiscard]] inline PetscReal BalsaraFactor(PetscReal divv, PetscReal curlv, PetscReal c, PetscReal h) noexcept
+{
+  const PetscReal d = std::abs(divv);
+  return d / (d + std::abs(curlv) + 1e-4 * c / h);
+}
+
+// The time-dependent viscosity coefficient of Morris & Monaghan (1997): d alpha/dt = -(alpha - alpha_min)/tau + S with
+// the decay time tau = h / (l c), and the source as Rosswog et al. (A&A 360 (2000) 171) write it,
+// S = max(-div v, 0) (alpha_max - alpha): it grows alpha in compression and never past alpha_max (M&M's own
+// S = max(-div v, 0) has no such bound). The rate at alpha.
+[[nodiscard]] inline PetscReal MorrisMonaghanRate(PetscReal alpha, PetscReal divv, PetscReal c, PetscReal h,
+                                                  PetscReal alpha_min, PetscReal alpha_max, PetscReal l) noexcept
+{
+  return -(alpha - alpha_min) * l * c / h + std::max(-divv, 0.0) * (alpha_max - alpha);
 }
 } // namespace mcsph::pair

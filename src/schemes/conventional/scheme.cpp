@@ -13,6 +13,19 @@ bool ViscosityOn(const _p_Sim *sim)
 {
   return sim->scheme.av_alpha > 0.0 || sim->scheme.av_beta > 0.0;
 }
+// The viscosity with constant alpha, beta; with Balsara's factor; with the Morris & Monaghan alpha_i (always on).
+bool ViscosityPlain(const _p_Sim *sim)
+{
+  return sim->scheme.av_switch == AvSwitch::None && ViscosityOn(sim);
+}
+bool ViscosityBalsara(const _p_Sim *sim)
+{
+  return sim->scheme.av_switch == AvSwitch::Balsara && ViscosityOn(sim);
+}
+bool ViscosityMorrisMonaghan(const _p_Sim *sim)
+{
+  return sim->scheme.av_switch == AvSwitch::MorrisMonaghan;
+}
 bool ArtStressOn(const _p_Sim *sim)
 {
   return sim->scheme.art_stress_eps > 0.0;
@@ -62,7 +75,26 @@ const Stage ConvStages[] = {
    &MCSPH_ArtificialViscosity, kCore,
    /* reads */ {x, v, m, h, rho, body}, /* writes */ {}, /* ghost reads */ {G::x, G::v, G::rho},
    /* consumes */ {}, /* produces */ {"av_phimax"}, /* own scratch */ "conv",
-   StageArtificialViscosity, ViscosityOn,
+   StageArtificialViscosity, ViscosityPlain,
+   /* with energy */ {{Effect::Energy, {e}, {}, {G::e}}}},
+  {"Balsara", "Balsara 1995: f_i = |div v| / (|div v| + |curl v| + 1e-4 c/h) from L of ConvContinuity",
+   &MCSPH_Balsara, kCore,
+   /* reads */ {rho, h, body}, /* writes */ {}, /* ghost reads */ {},
+   /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
+   StageBalsara, ViscosityBalsara,
+   /* with energy */ {{Effect::Energy, {e}, {}, {}}}},
+  {"ArtViscosity", "Eqs. 20-21: Monaghan's Pi_ij times Balsara's (f_i + f_j)/2 in Eqs. 15-16",
+   &MCSPH_ArtificialViscosity, kCore,
+   /* reads */ {x, v, m, h, rho, body}, /* writes */ {}, /* ghost reads */ {G::x, G::v, G::rho},
+   /* consumes */ {}, /* produces */ {"av_phimax"}, /* own scratch */ "conv",
+   StageArtificialViscosity, ViscosityBalsara,
+   /* with energy */ {{Effect::Energy, {e}, {}, {G::e}}}},
+  {"ArtViscosity", "Eqs. 20-21 with the pair means of alpha_i and beta_i = 2 alpha_i (Morris & Monaghan 1997)",
+   &MCSPH_ArtificialViscosity, kCore,
+   /* reads */ {x, v, m, h, rho, body, av_alpha}, /* writes */ {},
+   /* ghost reads */ {G::x, G::v, G::rho, G::alpha},
+   /* consumes */ {}, /* produces */ {"av_phimax"}, /* own scratch */ "conv",
+   StageArtificialViscosity, ViscosityMorrisMonaghan,
    /* with energy */ {{Effect::Energy, {e}, {}, {G::e}}}},
   {"ArtStress", "Monaghan 2000, Gray et al. 2001: artificial stress in Eqs. 15-16",
    &MCSPH_ArtificialStress, kCore,
@@ -75,6 +107,13 @@ const Stage ConvStages[] = {
    /* reads */ {x, v, m, h, rho}, /* writes */ {}, /* ghost reads */ {G::x, G::v, G::rho},
    /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
    StageXSPH, XSPHOn},
+  {"MorrisMonaghan", "Morris & Monaghan 1997: alpha = alpha(t) + tau (-(alpha - alpha_min) l c/h + S), S of Rosswog "
+   "et al. 2000",
+   &MCSPH_MorrisMonaghan, kCore,
+   /* reads */ {rho, h, body, av_alpha}, /* writes */ {av_alpha}, /* ghost reads */ {},
+   /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
+   StageMorrisMonaghan, ViscosityMorrisMonaghan,
+   /* with energy */ {{Effect::Energy, {e}, {}, {}}}},
   {"ConvUpdate", "q = q(t) + tau f (midpoint predictor-corrector), Jaumann rate Eqs. 27-29, body force",
    &MCSPH_ConvUpdate, kCore,
    /* reads */ {x, v, rho, body}, /* writes */ {x, v, rho}, /* ghost reads */ {},
@@ -126,9 +165,10 @@ PetscErrorCode ConventionalStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *o
   s.rho_n.resize(n);
   s.e_n.resize(n);
   s.S_n.resize(n);
+  s.alpha_n.resize(sim->pipeline.has_alpha ? n : 0);
   {
     Field<Vec2>      x, v, vp;
-    Field<PetscReal> rho, e;
+    Field<PetscReal> rho, e, alpha;
     Field<Stress>    S;
     PetscCall(x.Get(sim->particles->swarm, field::x));
     PetscCall(v.Get(sim->particles->swarm, field::v));
@@ -136,7 +176,9 @@ PetscErrorCode ConventionalStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *o
     PetscCall(rho.Get(sim->particles->swarm, field::rho));
     PetscCall(e.GetOptional(sim->particles->swarm, field::e, sim->pipeline.has_e));
     PetscCall(S.GetOptional(sim->particles->swarm, field::S, sim->pipeline.has_S));
+    PetscCall(alpha.GetOptional(sim->particles->swarm, field::av_alpha, sim->pipeline.has_alpha));
     for (PetscInt i = 0; i < n; i++) {
+      if (alpha.Present()) s.alpha_n[i] = alpha[i];
       s.xstart[i] = x[i];
       s.v_n[i] = vp[i] = v[i];
       s.rho_n[i]       = rho[i];
@@ -145,12 +187,14 @@ PetscErrorCode ConventionalStep(Sim sim, PetscReal t, PetscReal dt, PetscBool *o
     }
   }
   // The state at t that the predictor's stages read at a neighbour, in one exchange: r, v, rho, and S and e when the
-  // run has them (p follows the EOS stage, the corrector's state the predictor's update: the records refresh those).
+  // run has them, and alpha with the Morris & Monaghan switch (p follows the EOS stage, the corrector's state the
+  // predictor's update: the records refresh those).
   {
-    Ghost  refresh[5] = {Ghost::x, Ghost::v, Ghost::rho};
+    Ghost  refresh[6] = {Ghost::x, Ghost::v, Ghost::rho};
     size_t nrefresh   = 3;
     if (sim->pipeline.has_S) refresh[nrefresh++] = Ghost::S;
     if (sim->pipeline.has_e) refresh[nrefresh++] = Ghost::e;
+    if (sim->pipeline.has_alpha) refresh[nrefresh++] = Ghost::alpha;
     PetscCall(PipelineBeginStep(sim, refresh, nrefresh));
   }
   // Predictor to t + dt/2 on the geometry of r(t), corrector to t + dt on the geometry of r(t + dt/2).
@@ -196,6 +240,19 @@ PetscErrorCode ConventionalView(Sim sim, PetscViewer viewer)
                                    "viscosity alpha %g beta %g, artificial stress eps %g, XSPH eps %g\n",
                                    (double)sim->scheme.av_alpha, (double)sim->scheme.av_beta,
                                    (double)sim->scheme.art_stress_eps, (double)sim->scheme.xsph_eps));
+  const Scheme &sc = sim->scheme;
+  if (sc.av_switch == AvSwitch::Balsara)
+    PetscCall(
+      PetscViewerASCIIPrintf(viewer,
+                             "  viscosity switch balsara (Balsara 1995): Pi_ij times (f_i + f_j)/2, f = |div v| "
+                             "/ (|div v| + |curl v| + 1e-4 c/h)\n"));
+  else if (sc.av_switch == AvSwitch::MorrisMonaghan)
+    PetscCall(PetscViewerASCIIPrintf(viewer,
+                                     "  viscosity switch morris_monaghan (Morris & Monaghan 1997; source of Rosswog et "
+                                     "al. 2000): alpha_i in [%g, %g] from %g, decay l %g, beta_i = 2 alpha_i (the "
+                                     "constant alpha, beta above unused)\n",
+                                     (double)sc.av_alpha_min, (double)sc.av_alpha_max, (double)sc.av_alpha_min,
+                                     (double)sc.av_decay));
   PetscFunctionReturn(0);
 }
 } // namespace
@@ -212,7 +269,11 @@ PetscErrorCode SchemeCreate_Conventional(SchemeOps *ops)
   ops->default_av_alpha   = 1.0;  // Monaghan's viscosity is part of the scheme (Eqs. 20-21)
   ops->default_av_beta    = 1.0;
   ops->own_options        = {
-           {"-mcsph_xsph", "XSPH, the velocity that moves the particles"}
+           {"-mcsph_xsph",         "XSPH, the velocity that moves the particles"           },
+           {"-mcsph_av_switch",    "the viscosity switch, none, balsara or morris_monaghan"},
+           {"-mcsph_av_alpha_min", "alpha_min of the Morris & Monaghan switch"             },
+           {"-mcsph_av_alpha_max", "alpha_max of the Morris & Monaghan switch"             },
+           {"-mcsph_av_decay",     "l of the Morris & Monaghan switch's decay time h/(l c)"},
   };
   ops->stages = ConventionalStageList;
   ops->step   = ConventionalStep;

@@ -32,6 +32,15 @@
 #include "mcsph/stages/conventional_terms.hpp"
 
 namespace mcsph {
+namespace {
+// Bulk sound speed of the EOS, floored as in the step-size limit (a state in deep tension keeps some viscosity).
+PetscReal ViscositySoundSpeed(const Material &mat, PetscReal rho, PetscReal e)
+{
+  const PetscReal c2 = eos::SoundSpeed2(mat.eos, rho, e);
+  return std::sqrt(std::max(c2, 0.01 * eos::ReferenceSoundSpeed2(mat.eos)));
+}
+} // namespace
+
 PetscErrorCode StageConvContinuity(Sim sim, PetscReal)
 {
   const PairGeometry     &g  = *sim->scratch.conv.geom;
@@ -114,30 +123,84 @@ PetscErrorCode StageArtificialViscosity(Sim sim, PetscReal)
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   const PetscInt nx = n + sim->particles->halo.ng;
   cs.resize(nx);
-  // Bulk sound speed of the EOS, floored as in the step-size limit (a state in deep tension keeps some viscosity).
   phimax.assign(nx, 0.0);
-  for (PetscInt i = 0; i < nx; i++) {
-    const Material &mat = sim->bodies[gh.body[i]].material;
-    const PetscReal c2  = eos::SoundSpeed2(mat.eos, rho[i], has_e ? gh.e[i] : 0.0);
-    cs[i]               = std::sqrt(std::max(c2, 0.01 * eos::ReferenceSoundSpeed2(mat.eos)));
-  }
+  for (PetscInt i = 0; i < nx; i++)
+    cs[i] = ViscositySoundSpeed(sim->bodies[gh.body[i]].material, rho[i], has_e ? gh.e[i] : 0.0);
+  const bool                    balsara = sc.av_switch == AvSwitch::Balsara;
+  const bool                    mm      = sc.av_switch == AvSwitch::MorrisMonaghan;
+  const std::vector<PetscReal> &f = sim->scratch.conv.av_f, &alpha = gh.alpha; // Balsara's f_i; M&M's alpha_i
   for (size_t k = 0; k < g.i.size(); k++) {
     const PetscInt  i = g.i[k], j = g.j[k];
     const PetscReal phi = pair::ViscosityPhi(v[i] - v[j], sim->particles->domain.Separation(x[i], x[j]),
                                              0.5 * (h[i] + h[j]), sc.av_eta);
     if (phi == 0.0) continue;
-    const PetscReal Pi = pair::ArtificialViscosity(phi, 0.5 * (cs[i] + cs[j]), 0.5 * (rho[i] + rho[j]), sc.av_alpha,
-                                                   sc.av_beta);
-    phimax[i]          = std::max(phimax[i], -phi);
-    phimax[j]          = std::max(phimax[j], -phi);
-    const Vec2      b  = -Pi * g.gradW[k]; // the -Pi_ij I of Eqs. 15-16
-    const PetscReal w  = pair::EnergyTerm(v[i], v[j], b);
-    acc[i]             = acc[i] + m[j] * b;
-    acc[j]             = acc[j] - m[i] * b;
+    // Morris & Monaghan: the pair means of alpha_i and beta_i = 2 alpha_i.
+    const PetscReal a  = mm ? 0.5 * (alpha[i] + alpha[j]) : sc.av_alpha;
+    const PetscReal bt = mm ? 2.0 * a : sc.av_beta;
+    PetscReal       Pi = pair::ArtificialViscosity(phi, 0.5 * (cs[i] + cs[j]), 0.5 * (rho[i] + rho[j]), a, bt);
+    if (balsara) Pi *= 0.5 * (f[i] + f[j]);
+    phimax[i]         = std::max(phimax[i], -phi);
+    phimax[j]         = std::max(phimax[j], -phi);
+    const Vec2      b = -Pi * g.gradW[k]; // the -Pi_ij I of Eqs. 15-16
+    const PetscReal w = pair::EnergyTerm(v[i], v[j], b);
+    acc[i]            = acc[i] + m[j] * b;
+    acc[j]            = acc[j] - m[i] * b;
     dedt[i] += m[j] * w;
     dedt[j] += m[i] * w;
   }
   phimax.resize(n); // the step limit reads the owned particles' (SimComputeStableStep)
+  PetscFunctionReturn(0);
+}
+
+// Balsara's switch (Balsara 1995): f_i of each owned particle from div v and curl v of the velocity gradient the
+// continuity stage took on this pass's state, then at the ghosts from their owners (the ghost slots of L hold only
+// partial sums).
+PetscErrorCode StageBalsara(Sim sim, PetscReal)
+{
+  PetscInt                n;
+  Field<PetscReal>        rho, e, h;
+  Field<PetscInt>         body;
+  const auto             &L = sim->scratch.conv.L;
+  std::vector<PetscReal> &f = sim->scratch.conv.av_f;
+
+  PetscFunctionBeginUser;
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  PetscCall(rho.Get(sim->particles->swarm, field::rho));
+  PetscCall(e.GetOptional(sim->particles->swarm, field::e, sim->pipeline.has_e));
+  PetscCall(h.Get(sim->particles->swarm, field::h));
+  PetscCall(body.Get(sim->particles->swarm, field::body));
+  f.resize(n + sim->particles->halo.ng);
+  for (PetscInt i = 0; i < n; i++) {
+    const PetscReal c = ViscositySoundSpeed(sim->bodies[body[i]].material, rho[i], e.Value(i));
+    f[i]              = pair::BalsaraFactor(pair::VelocityDivergence(L[i]), pair::VelocityCurl(L[i]), c, h[i]);
+  }
+  PetscCall(HaloBcast(sim->particles->halo, MPIU_REAL, sizeof(PetscReal), f.data()));
+  PetscFunctionReturn(0);
+}
+
+// The Morris & Monaghan (1997) switch: alpha(t + tau) = alpha(t) + tau d alpha/dt, the rate on this pass's state
+// (alpha, div v of the continuity stage, c, h), as the other state of the midpoint predictor-corrector.
+PetscErrorCode StageMorrisMonaghan(Sim sim, PetscReal tau)
+{
+  PetscInt         n;
+  Field<PetscReal> rho, e, h, alpha;
+  Field<PetscInt>  body;
+  const auto      &s  = sim->scratch.conv;
+  const Scheme    &sc = sim->scheme;
+
+  PetscFunctionBeginUser;
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  PetscCall(rho.Get(sim->particles->swarm, field::rho));
+  PetscCall(e.GetOptional(sim->particles->swarm, field::e, sim->pipeline.has_e));
+  PetscCall(h.Get(sim->particles->swarm, field::h));
+  PetscCall(body.Get(sim->particles->swarm, field::body));
+  PetscCall(alpha.Get(sim->particles->swarm, field::av_alpha));
+  for (PetscInt i = 0; i < n; i++) {
+    const PetscReal c = ViscositySoundSpeed(sim->bodies[body[i]].material, rho[i], e.Value(i));
+    const PetscReal r = pair::MorrisMonaghanRate(alpha[i], pair::VelocityDivergence(s.L[i]), c, h[i], sc.av_alpha_min,
+                                                 sc.av_alpha_max, sc.av_decay);
+    alpha[i]          = s.alpha_n[i] + tau * r;
+  }
   PetscFunctionReturn(0);
 }
 
