@@ -228,8 +228,11 @@ PetscErrorCode SimSetFromOptions(Sim sim)
     PetscCheck(sim->scheme.av_alpha_min >= 0.0 && sim->scheme.av_alpha_min <= sim->scheme.av_alpha_max, sim->comm,
                PETSC_ERR_ARG_OUTOFRANGE, "-mcsph_av_alpha_min (%g) must lie in [0, -mcsph_av_alpha_max (%g)]",
                (double)sim->scheme.av_alpha_min, (double)sim->scheme.av_alpha_max);
-    PetscCheck(sim->scheme.av_decay > 0.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
-               "-mcsph_av_decay (l of the decay time h/(l c)) must be positive, got %g", (double)sim->scheme.av_decay);
+    // The explicit midpoint update of the decay is stable for dt l c/h <= 2, and the step keeps dt c/h <= cfl <= 1.
+    PetscCheck(sim->scheme.av_decay > 0.0 && sim->scheme.av_decay <= 1.0, sim->comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "-mcsph_av_decay (l of the decay time h/(l c)) must lie in (0, 1] (the explicit update of alpha is "
+               "stable for dt l c/h <= 2), got %g",
+               (double)sim->scheme.av_decay);
     PetscCheck(avs == (PetscInt)AvSwitch::None || sim->scheme.av_alpha > 0.0 || sim->scheme.av_beta > 0.0 || mm,
                sim->comm, PETSC_ERR_ARG_INCOMP,
                "-mcsph_av_switch %s switches the artificial viscosity, which is off (-mcsph_av_alpha and "

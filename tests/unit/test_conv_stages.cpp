@@ -16,7 +16,8 @@
 // the cell list or the pair geometry. The pure per-pair functions of conventional_terms.hpp (phi_ij, Pi_ij, the
 // artificial-stress tensor and weight) and the EOS sound speed are reused; they have their own tests
 // (test_conventional, test_remedies, test_eos). Last, the Hold stage (no pairs): with the copper body held, its
-// particles must take v0 and x(t) + tau v0 exactly and a zero rate, and the others keep their values.
+// particles must take v0 and x(t) + tau v0 exactly and a zero rate, and the others keep their values. Balsara's switch
+// (-mcsph_av_switch balsara) is checked the same way: its f_i from the continuity stage's L, and the viscosity with it.
 //
 // Tolerance: |stage - reference| <= 1e-12 max |reference| over every component of the checked array. The reference
 // adds the same terms in another order (i's sum over all j instead of the half list's i-j pairs, and the stage's
@@ -39,6 +40,7 @@
 #include "mcsph/sim.hpp"
 #include "mcsph/stages.hpp"
 #include "mcsph/stages/conventional_terms.hpp"
+#include "mcsph/stages/pair_terms.hpp"
 #include "mcsph/swarm.hpp"
 #include "stage_cloud.hpp"
 
@@ -227,6 +229,39 @@ int main(int argc, char **argv)
     PetscCall(Verdict("conv artificial viscosity: heating matches brute force", ok, err, verbose));
     ok = Compare(sim->scratch.step.av_phimax, phimax, &err);
     PetscCall(Verdict("conv artificial viscosity: av_phimax matches brute force", ok, err, verbose));
+  }
+  // Balsara's switch: f_i from div v and curl v of the brute-force L, and the viscosity with Pi_ij (f_i + f_j)/2.
+  {
+    std::vector<Grad2>     L(n, Grad2{0.0, 0.0, 0.0, 0.0});
+    std::vector<PetscReal> f(n);
+    ref.ForPairs([&](PetscInt i, PetscInt j, Vec2, PetscReal, PetscReal, PetscReal, Vec2 g) {
+      pair::AddGradient(L[i], c.m[j] / c.rho[j], c.v[j] - c.v[i], g);
+    });
+    for (PetscInt i = 0; i < n; i++) f[i] = pair::BalsaraFactor(L[i].xx + L[i].yy, L[i].yx - L[i].xy, cs[i], c.h[i]);
+    std::vector<Vec2>      acc(n, Vec2{0.0, 0.0});
+    std::vector<PetscReal> dedt(n, 0.0);
+    ref.ForPairs([&](PetscInt i, PetscInt j, Vec2 d, PetscReal hij, PetscReal, PetscReal, Vec2 g) {
+      const PetscReal phi = pair::ViscosityPhi(c.v[i] - c.v[j], d, hij, sc.av_eta);
+      if (phi == 0.0) return;
+      const PetscReal Pi = 0.5 * (f[i] + f[j]) *
+        pair::ArtificialViscosity(phi, 0.5 * (cs[i] + cs[j]), 0.5 * (c.rho[i] + c.rho[j]), sc.av_alpha, sc.av_beta);
+      acc[i] = acc[i] - (c.m[j] * Pi) * g;
+      dedt[i] += 0.5 * c.m[j] * Pi * Dot(c.v[i] - c.v[j], g);
+    });
+    sc.av_switch = AvSwitch::Balsara;
+    PetscCall(StageBalsara(sim, 0.0));
+    ok = Compare(s.av_f, f, &err);
+    PetscCall(Verdict("conv Balsara switch: f_i matches brute force", ok, err, verbose));
+    std::fill(s.acc.begin(), s.acc.end(), Vec2{0.0, 0.0});
+    std::fill(s.dedt.begin(), s.dedt.end(), 0.0);
+    PetscCall(StageArtificialViscosity(sim, 0.0));
+    sc.av_switch = AvSwitch::None;
+    ok           = Compare(s.acc, acc, &err);
+    PetscCall(
+      Verdict("conv artificial viscosity with Balsara's switch: acceleration matches brute force", ok, err, verbose));
+    ok = Compare(s.dedt, dedt, &err);
+    PetscCall(
+      Verdict("conv artificial viscosity with Balsara's switch: heating matches brute force", ok, err, verbose));
   }
   // Artificial stress: f_ij^n (R_i + R_j) . g with f_ij = W(r_ij, h_ij) / W(h_ij / hdx, h_ij).
   {
