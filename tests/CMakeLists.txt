@@ -112,6 +112,9 @@ add_test(NAME restart_other_rank_counts COMMAND /usr/bin/python3 ${CMAKE_CURRENT
 set_tests_properties(restart_other_rank_counts PROPERTIES LABELS cli PROCESSORS 4 TIMEOUT 180)
 add_test(NAME restart_other_rank_counts_conventional COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_restart_ranks.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/restart_ranks_conventional_check -mcsph_scheme conventional)
 set_tests_properties(restart_other_rank_counts_conventional PROPERTIES LABELS cli PROCESSORS 4 TIMEOUT 180)
+# With Morris & Monaghan's alpha_i (options/schemes/mon.opts): a swarm field that must follow its particle.
+add_test(NAME restart_other_rank_counts_mon COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_restart_ranks.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/restart_ranks_mon_check -options_file ${CMAKE_SOURCE_DIR}/options/schemes/mon.opts)
+set_tests_properties(restart_other_rank_counts_mon PROPERTIES LABELS cli PROCESSORS 4 TIMEOUT 180)
 # One HDF5 file written collectively on 3 ranks holds what one rank writes (read in particle-id order).
 add_test(NAME output_parallel_hdf5 COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_parallel_output.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/output_parallel_check)
 set_tests_properties(output_parallel_hdf5 PROPERTIES SKIP_RETURN_CODE 77 LABELS cli PROCESSORS 3 TIMEOUT 120)

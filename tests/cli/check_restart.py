@@ -10,7 +10,8 @@ identical: N steps in one go and k steps + restart + N - k steps give bit-identi
   the wall-clock checkpoint interval.
 conventional: the same for -mcsph_scheme conventional, on plate_impact at 3.1 km/s (strength, plasticity, energy) and
   the Sod scene (held walls); its checkpoint also holds av_phimax, the viscosity's largest |phi_ij| per particle of
-  the last step, which limits the next step (without it the restarted run takes other steps).
+  the last step, which limits the next step (without it the restarted run takes other steps). Also with the viscosity
+  switches: Balsara's (Sod) and Morris & Monaghan's (plate_impact, Sod), whose alpha_i the checkpoint holds.
 signal: SIGTERM while the run steps writes a checkpoint at the end of the step, the run exits 4 (interrupted, the
   checkpoint whole: a job script can tell it from a finished run) with
   CONVERGED_USER and prints the command that resumes it; that command completes the run with the same frames,
@@ -235,6 +236,16 @@ def conventional():
         ("sod_conventional", ["-options_file", os.path.join(SRCDIR, "options", "scenes", "sod.opts"), "-ts_max_steps", "120"] + conv, 50, ["cons", "stab"]),
         ("sod_conventional_variable_h", ["-options_file", os.path.join(SRCDIR, "options", "scenes", "sod.opts"), "-mcsph_smoothing_length", "density", "-ts_max_steps", "300"] + conv, 200, ["cons", "stab"]),
     ], extra_fields=["av_phimax"])
+    # The viscosity switches of options/schemes/: Balsara's f is recomputed each pass; Morris & Monaghan's alpha_i is
+    # state, checkpointed (av_alpha) and restored bit for bit (without it the restarted run starts from alpha_min).
+    schemes = os.path.join(SRCDIR, "options", "schemes")
+    continue_exactly([
+        ("sod_conventional_bal", ["-options_file", os.path.join(SRCDIR, "options", "scenes", "sod.opts"), "-options_file", os.path.join(schemes, "bal.opts"), "-ts_max_steps", "120"], 50, ["cons", "stab"]),
+    ], extra_fields=["av_phimax"])
+    continue_exactly([
+        ("plate_impact_3100_mon", ["-mcsph_case", "plate_impact", "-mcsph_dx", "0.2e-3", "-mcsph_velocity", "3100", "-ts_max_steps", "100", "-options_file", os.path.join(schemes, "mon.opts")], 40, ["cons", "stab"]),
+        ("sod_conventional_mon", ["-options_file", os.path.join(SRCDIR, "options", "scenes", "sod.opts"), "-options_file", os.path.join(schemes, "mon.opts"), "-ts_max_steps", "120"], 50, ["cons", "stab"]),
+    ], extra_fields=["av_phimax", "av_alpha"])
 
 
 {"identical": identical, "conventional": conventional, "signal": interrupted, "killed": killed, "bad": bad}[mode]()

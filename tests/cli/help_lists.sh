@@ -8,7 +8,7 @@ for o in case cfl hdx skin dx velocity gap yield_limiter energy_velocity eos_gru
   projectile_material projectile_eos projectile_strength target_eos projectile_rho0 projectile_c0 projectile_s projectile_gamma projectile_mu projectile_Y0 target_material target_mu \
   low_velocity_graded low_velocity_fine_depth monitor_conservation monitor_gauges monitor_interval view_swarm view_interval \
   metrics_expect material_file strict gravity monitor_stability stability_interval kernel stability_neighbour_fraction \
-  stability_max_energy_error scheme av_alpha av_beta av_eta artificial_stress artificial_stress_n xsph density_update jaumann_velocity gradient_correction; do
+  stability_max_energy_error scheme av_alpha av_beta av_eta av_switch av_alpha_min av_alpha_max av_decay artificial_stress artificial_stress_n xsph density_update jaumann_velocity gradient_correction; do
   printf '%s\n' "$help" | grep -q -- "^ *-mcsph_$o[ :]" || missing="$missing -mcsph_$o"
 done
 [ -z "$missing" ] && { echo "all documented"; exit 0; }
