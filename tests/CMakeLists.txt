@@ -4,7 +4,7 @@ include(${CMAKE_SOURCE_DIR}/tests/harness/PetscTests.cmake)
 
 set(unit_targets)
 set(unit_tests)
-foreach(t kernel eos strength neighbours migrate halo conventional remedies registry stages conv_stages particles)
+foreach(t kernel eos strength neighbours migrate halo conventional riemann remedies registry stages conv_stages particles)
   add_executable(test_${t} unit/test_${t}.cpp)
   target_link_libraries(test_${t} PRIVATE mcsph_core)
   mcsph_add_petsc_tests(EXE test_${t} FILES unit/test_${t}.cpp LABELS unit TIMEOUT 120 TESTS_VARIABLE names)
@@ -112,6 +112,8 @@ add_test(NAME restart_other_rank_counts COMMAND /usr/bin/python3 ${CMAKE_CURRENT
 set_tests_properties(restart_other_rank_counts PROPERTIES LABELS cli PROCESSORS 4 TIMEOUT 180)
 add_test(NAME restart_other_rank_counts_conventional COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_restart_ranks.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/restart_ranks_conventional_check -mcsph_scheme conventional)
 set_tests_properties(restart_other_rank_counts_conventional PROPERTIES LABELS cli PROCESSORS 4 TIMEOUT 180)
+add_test(NAME restart_other_rank_counts_contact COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_restart_ranks.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/restart_ranks_contact_check -mcsph_scheme contact)
+set_tests_properties(restart_other_rank_counts_contact PROPERTIES LABELS cli PROCESSORS 4 TIMEOUT 180)
 # One HDF5 file written collectively on 3 ranks holds what one rank writes (read in particle-id order).
 add_test(NAME output_parallel_hdf5 COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_parallel_output.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/output_parallel_check)
 set_tests_properties(output_parallel_hdf5 PROPERTIES SKIP_RETURN_CODE 77 LABELS cli PROCESSORS 3 TIMEOUT 120)
@@ -142,7 +144,7 @@ set_tests_properties(scene_high_velocity_same_as_case PROPERTIES LABELS cli TIME
 
 # Checkpoint and restart: bit-identical continuation (MCSPH, the conventional scheme), SIGINT/SIGTERM, a killed run,
 # bad restart files (tests/cli/check_restart.py says what each mode checks and why).
-foreach(mode identical conventional signal killed bad)
+foreach(mode identical conventional contact signal killed bad)
   add_test(NAME restart_${mode} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_restart.py $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/restart_check ${mode})
   set_tests_properties(restart_${mode} PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT 180)
 endforeach()

@@ -13,5 +13,7 @@ extern PetscLogEvent MCSPH_HaloBuild, MCSPH_HaloUpdate; // particle halo (src/pa
 // The conventional SPH baseline (src/schemes/conventional/): one event per term.
 extern PetscLogEvent MCSPH_ConvContinuity, MCSPH_ConvMomentum, MCSPH_ArtificialViscosity, MCSPH_ArtificialStress,
   MCSPH_XSPH, MCSPH_ConvUpdate;
+// The contact SPH scheme (src/schemes/contact/).
+extern PetscLogEvent MCSPH_ContactSlopes, MCSPH_ContactRates;
 PetscErrorCode LogRegisterAll();
 } // namespace mcsph

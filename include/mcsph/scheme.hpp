@@ -62,4 +62,5 @@ PetscErrorCode SchemeInsertSettings(PetscOptionItems *PetscOptionsObject, MPI_Co
 // Each scheme's setter (its folder's scheme.cpp).
 PetscErrorCode SchemeCreate_MCSPH(SchemeOps *ops);
 PetscErrorCode SchemeCreate_Conventional(SchemeOps *ops);
+PetscErrorCode SchemeCreate_Contact(SchemeOps *ops);
 } // namespace mcsph

@@ -42,6 +42,13 @@ enum class SmoothingLength {
   Fixed   = 0,
   Density = 1
 };
+// The contact scheme's states on a pair axis (-mcsph_contact_reconstruction): none, the particles' own (first order,
+// Parshikov & Medin 2002's basic scheme), or linear, the normal velocity extrapolated to the contact with a minmod
+// limited slope (second order where the flow is smooth; riemann_terms.hpp).
+enum class ContactReconstruction {
+  None   = 0,
+  Linear = 1
+};
 
 // Kernel gradient. None: grad_i W_ij as in every equation of the paper. Linear: the corrected gradient of Bonet & Lok
 // (CMAME 180 (1999) 97), B_i^-T grad_i W_ij with B_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij, which makes every SPH
@@ -82,6 +89,7 @@ struct Scheme {
   DensityUpdate      density_update      = DensityUpdate::Star;
   GradientCorrection gradient_correction = GradientCorrection::None;
   SmoothingLength    smoothing_length    = SmoothingLength::Fixed; // -mcsph_smoothing_length
+  ContactReconstruction contact_reconstruction = ContactReconstruction::Linear; // -mcsph_contact_reconstruction
   PetscBool          predicted_geometry  = PETSC_TRUE;             // Eq. 24-25.1 evaluated on r* of Eq. 23.3
   PetscBool          keep_szz            = PETSC_TRUE;
   Vec2               g{0.0, 0.0};
@@ -151,6 +159,13 @@ struct Scratch {
     PetscInt               pass = 0;
     const PairGeometry    *geom = nullptr;
   } conv;
+  // The contact scheme's per-particle inputs of its pair loop, owned and ghost: the standard velocity gradient (the
+  // slopes of the reconstruction) and the impedance rho c.
+  struct {
+    std::vector<Grad2>     slope;            // standard velocity gradient
+    std::vector<Vec2>      dsxx, dsxy, dsyy; // standard gradient of sigma_xx, sigma_xy, sigma_yy
+    std::vector<PetscReal> Z;
+  } contact;
 };
 
 struct Metrics;    // case-specific measurements (monitor.hpp)

@@ -55,4 +55,7 @@ PetscErrorCode StageArtificialStress(Sim sim, PetscReal tau);    // Monaghan 200
 PetscErrorCode StageXSPH(Sim sim, PetscReal tau);                // scratch.vpos: the velocity that moves x
 PetscErrorCode StageConvUpdate(Sim sim, PetscReal tau);          // q = q(t) + tau f, Jaumann Eq. 27
 PetscErrorCode StageConvHold(Sim sim, PetscReal tau);            // held bodies: v = v_hold, x = x(t) + tau v_hold
+// The contact SPH scheme (src/schemes/contact/stages.cpp).
+PetscErrorCode StageContactSlopes(Sim sim, PetscReal tau); // standard velocity gradient, owned and ghost
+PetscErrorCode StageContactRates(Sim sim, PetscReal tau);  // the pair contacts: L, drho, dv/dt, de/dt
 } // namespace mcsph

@@ -9,6 +9,7 @@ PetscLogEvent MCSPH_Neighbours, MCSPH_Geometry, MCSPH_GradientCorrection, MCSPH_
 PetscLogEvent MCSPH_HaloBuild, MCSPH_HaloUpdate;
 PetscLogEvent MCSPH_ConvContinuity, MCSPH_ConvMomentum, MCSPH_ArtificialViscosity, MCSPH_ArtificialStress, MCSPH_XSPH,
   MCSPH_ConvUpdate;
+PetscLogEvent MCSPH_ContactSlopes, MCSPH_ContactRates;
 
 PetscErrorCode LogRegisterAll()
 {
@@ -46,6 +47,8 @@ PetscErrorCode LogRegisterAll()
   PetscCall(PetscLogEventRegister("MCSPHArtStress", MCSPH_CLASSID, &MCSPH_ArtificialStress));
   PetscCall(PetscLogEventRegister("MCSPHXSPH", MCSPH_CLASSID, &MCSPH_XSPH));
   PetscCall(PetscLogEventRegister("MCSPHConvUpdate", MCSPH_CLASSID, &MCSPH_ConvUpdate));
+  PetscCall(PetscLogEventRegister("MCSPHContactSlope", MCSPH_CLASSID, &MCSPH_ContactSlopes));
+  PetscCall(PetscLogEventRegister("MCSPHContactRates", MCSPH_CLASSID, &MCSPH_ContactRates));
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

@@ -19,6 +19,8 @@ static const char *const JaumannVelocityTypes[] = {"star", "new", "JaumannVeloci
 static const char *const DensityUpdateTypes[]   = {"star", "motion", "DensityUpdate", "MCSPH_DENSITY_UPDATE_", NULL};
 static const char *const GradientCorrectionTypes[] = {"none", "linear", "GradientCorrection",
                                                       "MCSPH_GRADIENT_CORRECTION_", NULL};
+static const char *const ContactReconstructionTypes[] = {"none", "linear", "ContactReconstruction",
+                                                        "MCSPH_CONTACT_RECONSTRUCTION_", NULL};
 static const char *const SmoothingLengthTypes[]    = {"fixed", "density", "SmoothingLength", "MCSPH_SMOOTHING_LENGTH_",
                                                       NULL};
 
@@ -51,7 +53,7 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   std::string cases;
   PetscInt    gf = 0, ev = (PetscInt)sim->scheme.energy_velocity, jv = (PetscInt)sim->scheme.jaumann_velocity,
            du = (PetscInt)sim->scheme.density_update, gc = (PetscInt)sim->scheme.gradient_correction, ng = 2,
-           sl = (PetscInt)sim->scheme.smoothing_length;
+           sl = (PetscInt)sim->scheme.smoothing_length, cr = (PetscInt)sim->scheme.contact_reconstruction;
   const SchemeRegistry *schemes;
   PetscReal             g[2] = {0.0, 0.0};
 
@@ -102,6 +104,11 @@ PetscErrorCode SimSetFromOptions(Sim sim)
                              "SimSetFromOptions", sim->scheme.art_stress_n, &sim->scheme.art_stress_n, NULL));
   PetscCall(PetscOptionsReal("-mcsph_xsph", "Conventional scheme: XSPH epsilon (0 off; 0.5 usual)", "SimSetFromOptions",
                              sim->scheme.xsph_eps, &sim->scheme.xsph_eps, NULL));
+  PetscCall(PetscOptionsEList("-mcsph_contact_reconstruction",
+                              "Contact scheme: the pair's normal velocities at the contact, none (the particles', first "
+                              "order) or linear (minmod-limited slopes, second order where smooth)",
+                              "SimSetFromOptions", ContactReconstructionTypes, 2, ContactReconstructionTypes[cr], &cr,
+                              NULL));
   PetscCall(PetscOptionsReal("-mcsph_skin", "Pair-list skin in units of the largest h", "SimSetFromOptions",
                              sim->scheme.skin, &sim->scheme.skin, NULL));
   PetscCall(limiters->Options(PetscOptionsObject, "-mcsph_yield_limiter", limiters->Help("von Mises limiter").c_str(),
@@ -201,6 +208,7 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   sim->scheme.density_update                                       = (DensityUpdate)du;
   sim->scheme.gradient_correction                                  = (GradientCorrection)gc;
   sim->scheme.smoothing_length                                     = (SmoothingLength)sl;
+  sim->scheme.contact_reconstruction = (ContactReconstruction)cr;
   sim->scheme.g                                                    = {g[0], g[1]};
   sim->case_name                                                   = casename;
   PetscCall(MaterialTableLoad(sim->comm, matfile, sim->materials));

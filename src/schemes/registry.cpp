@@ -29,6 +29,8 @@ PetscErrorCode SchemeRegisterAll(void)
   PetscCall(SchemeRegister("mcsph", SchemeCreate_MCSPH, "the paper's three-step split, section 5"));
   PetscCall(SchemeRegister("conventional", SchemeCreate_Conventional,
                            "Eqs. 14-16 with artificial viscosity, midpoint predictor-corrector"));
+  PetscCall(SchemeRegister("contact", SchemeCreate_Contact,
+                           "Parshikov & Medin 2002: each pair through a Riemann problem on its axis, no viscosity"));
   PetscFunctionReturn(0);
 }
 

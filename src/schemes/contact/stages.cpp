@@ -1,0 +1,121 @@
+// The contact SPH scheme's stages (-mcsph_scheme contact; Parshikov & Medin, J. Comput. Phys. 180 (2002) 358): the
+// pair loop that replaces the conventional scheme's continuity, momentum, energy and viscosity with the contact
+// values of a Riemann problem on each pair's axis (riemann_terms.hpp), and the slopes of its reconstruction. The
+// rates go into the conventional scheme's arrays (Scratch::conv: L, drho, acc, dedt), whose update, hold,
+// plasticity and midpoint predictor-corrector step the scheme shares (src/schemes/conventional/).
+//
+// As there, neighbours are read through the halo (owned then ghost particles), the pair list is in particle-id
+// order, and N ranks reproduce one rank's arithmetic.
+#include <algorithm>
+#include <cmath>
+#include "mcsph/eos.hpp"
+#include "mcsph/halo.hpp"
+#include "mcsph/stages.hpp"
+#include "mcsph/swarm.hpp"
+#include "mcsph/stages/pair_terms.hpp"
+#include "mcsph/stages/riemann_terms.hpp"
+
+namespace mcsph {
+// The standard SPH velocity gradient (Eqs. 7-8) of owned particles, then of the ghosts from their owners: the slopes
+// of the linear reconstruction.
+PetscErrorCode StageContactSlopes(Sim sim, PetscReal)
+{
+  const PairGeometry &g  = *sim->scratch.conv.geom;
+  const Ghosted      &gh = sim->particles->ghost; // m, rho and v of owned and ghost particles (halo.hpp)
+  auto               &c  = sim->scratch.contact;
+  std::vector<Grad2> &L  = c.slope;
+  const bool          has_S = sim->pipeline.has_S;
+  PetscInt            n;
+
+  PetscFunctionBeginUser;
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  const PetscInt nx = n + sim->particles->halo.ng;
+  L.assign(nx, Grad2{0.0, 0.0, 0.0, 0.0});
+  for (auto *d : {&c.dsxx, &c.dsxy, &c.dsyy}) d->assign(nx, Vec2{0.0, 0.0});
+  for (size_t k = 0; k < g.i.size(); k++) {
+    const PetscInt  i = g.i[k], j = g.j[k];
+    const Vec2      dv = gh.v[j] - gh.v[i], G = g.gradW[k];
+    const PetscReal Vi = gh.m[i] / gh.rho[i], Vj = gh.m[j] / gh.rho[j];
+    const Stress    Si = has_S ? gh.S[i] : Stress{}, Sj = has_S ? gh.S[j] : Stress{};
+    // sigma_j - sigma_i, component by component (sigma = S - p I).
+    const PetscReal dp = gh.p[j] - gh.p[i];
+    const PetscReal dxx = Sj.xx - Si.xx - dp, dxy = Sj.xy - Si.xy, dyy = Sj.yy - Si.yy - dp;
+    pair::AddGradient(L[i], Vj, dv, G);
+    pair::AddGradient(L[j], Vi, dv, G);
+    c.dsxx[i] = c.dsxx[i] + (Vj * dxx) * G;
+    c.dsxx[j] = c.dsxx[j] + (Vi * dxx) * G;
+    c.dsxy[i] = c.dsxy[i] + (Vj * dxy) * G;
+    c.dsxy[j] = c.dsxy[j] + (Vi * dxy) * G;
+    c.dsyy[i] = c.dsyy[i] + (Vj * dyy) * G;
+    c.dsyy[j] = c.dsyy[j] + (Vi * dyy) * G;
+  }
+  // A ghost's sums above are partial: its owner's replace them.
+  PetscCall(HaloUpdateArray(sim->particles->halo, L));
+  for (auto *d : {&c.dsxx, &c.dsxy, &c.dsyy}) PetscCall(HaloUpdateArray(sim->particles->halo, *d));
+  PetscFunctionReturn(0);
+}
+
+// Every pair through its contact: the Riemann solution on the axis, the means across it, and the rates of
+// riemann_terms.hpp into L, drho, acc and dedt.
+PetscErrorCode StageContactRates(Sim sim, PetscReal)
+{
+  const PairGeometry     &g     = *sim->scratch.conv.geom;
+  const Ghosted          &gh    = sim->particles->ghost; // x, v, m, rho, p, e, S and body of owned and ghost particles
+  const auto             &v     = gh.v;
+  const auto             &m     = gh.m;
+  const auto             &rho   = gh.rho;
+  const bool              has_S = sim->pipeline.has_S, has_e = sim->pipeline.has_e;
+  const bool              recon = sim->scheme.contact_reconstruction == ContactReconstruction::Linear;
+  auto                   &s     = sim->scratch.conv;
+  std::vector<PetscReal> &Z     = sim->scratch.contact.Z;
+  const auto             &slope = sim->scratch.contact.slope;
+  PetscInt                n;
+
+  PetscFunctionBeginUser;
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  const PetscInt nx = n + sim->particles->halo.ng;
+  s.L.assign(nx, Grad2{0.0, 0.0, 0.0, 0.0});
+  s.acc.assign(nx, Vec2{0.0, 0.0});
+  s.dedt.assign(nx, 0.0);
+  s.drho.resize(nx);
+  s.vol.resize(nx);
+  Z.resize(nx);
+  // Impedance rho c with the EOS's bulk sound speed, floored as in the step-size limit (a state in deep tension
+  // keeps an impedance).
+  for (PetscInt i = 0; i < nx; i++) {
+    const Material &mat = sim->bodies[gh.body[i]].material;
+    const PetscReal c2  = eos::SoundSpeed2(mat.eos, rho[i], has_e ? gh.e[i] : 0.0);
+    Z[i]                = rho[i] * std::sqrt(std::max(c2, 0.01 * eos::ReferenceSoundSpeed2(mat.eos)));
+    s.vol[i]            = m[i] / rho[i];
+  }
+  for (size_t k = 0; k < g.i.size(); k++) {
+    const PetscInt  i = g.i[k], j = g.j[k];
+    const Vec2      G  = g.gradW[k];
+    const PetscReal gn = std::sqrt(Norm2(G));
+    if (gn == 0.0) continue; // beyond the support (a pair of the skin)
+    const Vec2   e  = (1.0 / gn) * G;
+    const Stress Si = has_S ? gh.S[i] : Stress{}, Sj = has_S ? gh.S[j] : Stress{};
+    const Vec2   ti = pair::StressDot(Si, e) - gh.p[i] * e, tj = pair::StressDot(Sj, e) - gh.p[j] * e; // sigma . e
+    pair::AxisState L{Dot(v[i], e), -Dot(ti, e), Z[i]}, R{Dot(v[j], e), -Dot(tj, e), Z[j]};
+    if (recon) {
+      const PetscReal r = std::sqrt(Norm2(sim->particles->domain.Separation(gh.x[i], gh.x[j])));
+      const auto     &cc = sim->scratch.contact;
+      pair::ReconstructAxisVelocity(L, R, pair::AxisSlope(slope[i], e), pair::AxisSlope(slope[j], e), r);
+      pair::Reconstruct(L.P, R.P, pair::AxisPressureSlope({cc.dsxx[i], cc.dsxy[i], cc.dsyy[i]}, e),
+                        pair::AxisPressureSlope({cc.dsxx[j], cc.dsxy[j], cc.dsyy[j]}, e), r);
+    }
+    const pair::ContactState c     = pair::AcousticRiemann(L, R);
+    const Vec2               vstar = pair::ContactVelocity(c, 0.5 * (v[i] + v[j]), e);
+    const Vec2               tstar = pair::ContactTraction(c, 0.5 * (ti + tj), e);
+    const PetscReal          coef  = 2.0 * gn / (rho[i] * rho[j]);
+    pair::AddGradient(s.L[i], 2.0 * s.vol[j], vstar - v[i], G);
+    pair::AddGradient(s.L[j], 2.0 * s.vol[i], v[j] - vstar, G);
+    s.acc[i] = s.acc[i] + (m[j] * coef) * tstar;
+    s.acc[j] = s.acc[j] - (m[i] * coef) * tstar;
+    s.dedt[i] -= m[j] * coef * pair::ContactWork(v[i], vstar, tstar);
+    s.dedt[j] += m[i] * coef * pair::ContactWork(v[j], vstar, tstar);
+  }
+  for (PetscInt i = 0; i < n; i++) s.drho[i] = -rho[i] * (s.L[i].xx + s.L[i].yy);
+  PetscFunctionReturn(0);
+}
+} // namespace mcsph
