@@ -57,4 +57,7 @@ PetscErrorCode StageBalsara(Sim sim, PetscReal tau);             // -mcsph_av_sw
 PetscErrorCode StageMorrisMonaghan(Sim sim, PetscReal tau);      // -mcsph_av_switch morris_monaghan: alpha_i update
 PetscErrorCode StageConvUpdate(Sim sim, PetscReal tau);          // q = q(t) + tau f, Jaumann Eq. 27
 PetscErrorCode StageConvHold(Sim sim, PetscReal tau);            // held bodies: v = v_hold, x = x(t) + tau v_hold
+// The contact SPH scheme (src/schemes/contact/stages.cpp).
+PetscErrorCode StageContactSlopes(Sim sim, PetscReal tau); // standard velocity gradient, owned and ghost
+PetscErrorCode StageContactRates(Sim sim, PetscReal tau);  // the pair contacts: L, drho, dv/dt, de/dt
 } // namespace mcsph

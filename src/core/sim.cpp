@@ -17,10 +17,12 @@ static const char *const GruneisenForms[] = {"gamma_rho_constant", "paper_eq30",
 static const char *const EnergyVelocityTypes[]  = {"new", "centred", "EnergyVelocity", "MCSPH_ENERGY_VELOCITY_", NULL};
 static const char *const JaumannVelocityTypes[] = {"star", "new", "JaumannVelocity", "MCSPH_JAUMANN_VELOCITY_", NULL};
 static const char *const DensityUpdateTypes[]   = {"star", "motion", "DensityUpdate", "MCSPH_DENSITY_UPDATE_", NULL};
-static const char *const GradientCorrectionTypes[] = {"none", "linear", "GradientCorrection",
-                                                      "MCSPH_GRADIENT_CORRECTION_", NULL};
-static const char *const SmoothingLengthTypes[]    = {"fixed", "density", "SmoothingLength", "MCSPH_SMOOTHING_LENGTH_",
-                                                      NULL};
+static const char *const GradientCorrectionTypes[]    = {"none", "linear", "GradientCorrection",
+                                                         "MCSPH_GRADIENT_CORRECTION_", NULL};
+static const char *const ContactReconstructionTypes[] = {"none", "linear", "ContactReconstruction",
+                                                         "MCSPH_CONTACT_RECONSTRUCTION_", NULL};
+static const char *const SmoothingLengthTypes[] = {"fixed", "density", "SmoothingLength", "MCSPH_SMOOTHING_LENGTH_",
+                                                   NULL};
 static const char *const AvSwitchTypes[] = {"none", "balsara", "morris_monaghan", "AvSwitch", "MCSPH_AV_SWITCH_", NULL};
 
 PetscErrorCode SimCreate(MPI_Comm comm, Sim *sim)
@@ -52,7 +54,8 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   std::string cases;
   PetscInt    gf = 0, ev = (PetscInt)sim->scheme.energy_velocity, jv = (PetscInt)sim->scheme.jaumann_velocity,
            du = (PetscInt)sim->scheme.density_update, gc = (PetscInt)sim->scheme.gradient_correction, ng = 2,
-           sl = (PetscInt)sim->scheme.smoothing_length, avs = (PetscInt)sim->scheme.av_switch;
+           sl = (PetscInt)sim->scheme.smoothing_length, avs = (PetscInt)sim->scheme.av_switch,
+           cr = (PetscInt)sim->scheme.contact_reconstruction;
   const SchemeRegistry *schemes;
   PetscReal             g[2] = {0.0, 0.0};
 
@@ -120,6 +123,11 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   PetscCall(PetscOptionsReal("-mcsph_av_decay",
                              "Conventional scheme, -mcsph_av_switch morris_monaghan: l of the decay time tau = h/(l c)",
                              "SimSetFromOptions", sim->scheme.av_decay, &sim->scheme.av_decay, NULL));
+  PetscCall(
+    PetscOptionsEList("-mcsph_contact_reconstruction",
+                      "Contact scheme: the pair's normal velocities at the contact, none (the particles', first "
+                      "order) or linear (minmod-limited slopes, second order where smooth)",
+                      "SimSetFromOptions", ContactReconstructionTypes, 2, ContactReconstructionTypes[cr], &cr, NULL));
   PetscCall(PetscOptionsReal("-mcsph_skin", "Pair-list skin in units of the largest h", "SimSetFromOptions",
                              sim->scheme.skin, &sim->scheme.skin, NULL));
   PetscCall(limiters->Options(PetscOptionsObject, "-mcsph_yield_limiter", limiters->Help("von Mises limiter").c_str(),
@@ -252,6 +260,7 @@ PetscErrorCode SimSetFromOptions(Sim sim)
   sim->scheme.density_update                                       = (DensityUpdate)du;
   sim->scheme.gradient_correction                                  = (GradientCorrection)gc;
   sim->scheme.smoothing_length                                     = (SmoothingLength)sl;
+  sim->scheme.contact_reconstruction                               = (ContactReconstruction)cr;
   sim->scheme.g                                                    = {g[0], g[1]};
   sim->case_name                                                   = casename;
   PetscCall(MaterialTableLoad(sim->comm, matfile, sim->materials));

@@ -1,4 +1,4 @@
-// Checks the pure formulas of the conventional scheme's viscosity switches (include/mcsph/stages/conventional_terms.hpp):
+// Checks the pure formulas of the viscosity switches (include/mcsph/stages/conventional_terms.hpp):
 // - div v and curl v from a velocity gradient L^{ab} = dv^a/dx^b: for the linear field v = (a x + b y, c x + d y)
 //   they are a + d and c - b (a swapped xy/yx shows as the wrong sign of the curl);
 // - Balsara's f (Balsara 1995) is 1 up to the 1e-4 c/h floor in pure compression or expansion, 0 in pure rotation,
