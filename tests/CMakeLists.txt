@@ -114,6 +114,8 @@ add_test(NAME restart_other_rank_counts_conventional COMMAND /usr/bin/python3 ${
 set_tests_properties(restart_other_rank_counts_conventional PROPERTIES LABELS cli PROCESSORS 4 TIMEOUT 180)
 add_test(NAME restart_other_rank_counts_contact COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_restart_ranks.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/restart_ranks_contact_check -mcsph_scheme contact)
 set_tests_properties(restart_other_rank_counts_contact PROPERTIES LABELS cli PROCESSORS 4 TIMEOUT 180)
+add_test(NAME restart_other_rank_counts_mcsph_r COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_restart_ranks.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/restart_ranks_mcsph_r_check -mcsph_scheme mcsph_r)
+set_tests_properties(restart_other_rank_counts_mcsph_r PROPERTIES LABELS cli PROCESSORS 4 TIMEOUT 180)
 # One HDF5 file written collectively on 3 ranks holds what one rank writes (read in particle-id order).
 add_test(NAME output_parallel_hdf5 COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_parallel_output.py ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/output_parallel_check)
 set_tests_properties(output_parallel_hdf5 PROPERTIES SKIP_RETURN_CODE 77 LABELS cli PROCESSORS 3 TIMEOUT 120)
@@ -144,7 +146,7 @@ set_tests_properties(scene_high_velocity_same_as_case PROPERTIES LABELS cli TIME
 
 # Checkpoint and restart: bit-identical continuation (MCSPH, the conventional scheme), SIGINT/SIGTERM, a killed run,
 # bad restart files (tests/cli/check_restart.py says what each mode checks and why).
-foreach(mode identical conventional contact signal killed bad)
+foreach(mode identical conventional riemann signal killed bad)
   add_test(NAME restart_${mode} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_restart.py $<TARGET_FILE:mcsph> ${CMAKE_CURRENT_BINARY_DIR}/restart_check ${mode})
   set_tests_properties(restart_${mode} PROPERTIES SKIP_RETURN_CODE 77 LABELS cli TIMEOUT 180)
 endforeach()

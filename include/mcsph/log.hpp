@@ -15,5 +15,7 @@ extern PetscLogEvent MCSPH_ConvContinuity, MCSPH_ConvMomentum, MCSPH_ArtificialV
   MCSPH_XSPH, MCSPH_ConvUpdate;
 // The contact SPH scheme (src/schemes/contact/).
 extern PetscLogEvent MCSPH_ContactSlopes, MCSPH_ContactRates;
+// MCSPH-R (src/schemes/mcsph_r/).
+extern PetscLogEvent MCSPH_RiemannContinuity, MCSPH_RiemannPressureCorrection;
 PetscErrorCode LogRegisterAll();
 } // namespace mcsph

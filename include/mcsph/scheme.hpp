@@ -63,4 +63,5 @@ PetscErrorCode SchemeInsertSettings(PetscOptionItems *PetscOptionsObject, MPI_Co
 PetscErrorCode SchemeCreate_MCSPH(SchemeOps *ops);
 PetscErrorCode SchemeCreate_Conventional(SchemeOps *ops);
 PetscErrorCode SchemeCreate_Contact(SchemeOps *ops);
+PetscErrorCode SchemeCreate_MCSPHR(SchemeOps *ops);
 } // namespace mcsph

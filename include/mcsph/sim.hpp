@@ -114,6 +114,7 @@ struct Scratch {
     std::vector<Stress>    Sr_n;      // S / rho^2 of the deviatoric force, owned and ghost (Deviatoric; Energy)
     std::vector<PetscReal> pr;        // p / rho^2 of the pressure correction, owned and ghost (PressCorr; Energy)
     std::vector<Vec2>      remedy_b;  // per pair: the remedies' brackets of this step (ArtStress, ArtVisc; Energy)
+    std::vector<Vec2>      press_b;   // per pair: the Riemann pressure correction's bracket (MCSPH-R PressCorr; Energy)
     std::vector<Grad2>     Binv;      // B_i^-1 of the gradient correction, owned and ghost (the geometry)
     std::vector<PetscReal> rate;      // max(|a|/h, (div v)^2) of the last step, for the next step's limit
     std::vector<PetscReal> av_signal; // the MCSPH artificial viscosity's signal speed (ArtVisc; the step limit)

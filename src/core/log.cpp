@@ -10,6 +10,7 @@ PetscLogEvent MCSPH_HaloBuild, MCSPH_HaloUpdate;
 PetscLogEvent MCSPH_ConvContinuity, MCSPH_ConvMomentum, MCSPH_ArtificialViscosity, MCSPH_ArtificialStress, MCSPH_XSPH,
   MCSPH_ConvUpdate;
 PetscLogEvent MCSPH_ContactSlopes, MCSPH_ContactRates;
+PetscLogEvent MCSPH_RiemannContinuity, MCSPH_RiemannPressureCorrection;
 
 PetscErrorCode LogRegisterAll()
 {
@@ -49,6 +50,8 @@ PetscErrorCode LogRegisterAll()
   PetscCall(PetscLogEventRegister("MCSPHConvUpdate", MCSPH_CLASSID, &MCSPH_ConvUpdate));
   PetscCall(PetscLogEventRegister("MCSPHContactSlope", MCSPH_CLASSID, &MCSPH_ContactSlopes));
   PetscCall(PetscLogEventRegister("MCSPHContactRates", MCSPH_CLASSID, &MCSPH_ContactRates));
+  PetscCall(PetscLogEventRegister("MCSPHRiemannCont", MCSPH_CLASSID, &MCSPH_RiemannContinuity));
+  PetscCall(PetscLogEventRegister("MCSPHRiemannPress", MCSPH_CLASSID, &MCSPH_RiemannPressureCorrection));
   PetscFunctionReturn(0);
 }
 } // namespace mcsph

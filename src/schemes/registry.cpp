@@ -31,6 +31,8 @@ PetscErrorCode SchemeRegisterAll(void)
                            "Eqs. 14-16 with artificial viscosity, midpoint predictor-corrector"));
   PetscCall(SchemeRegister("contact", SchemeCreate_Contact,
                            "Parshikov & Medin 2002: each pair through a Riemann problem on its axis, no viscosity"));
+  PetscCall(SchemeRegister("mcsph_r", SchemeCreate_MCSPHR,
+                           "the MCSPH split with continuity and pressure correction from pair Riemann problems"));
   PetscFunctionReturn(0);
 }
 

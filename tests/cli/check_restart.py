@@ -11,8 +11,9 @@ identical: N steps in one go and k steps + restart + N - k steps give bit-identi
 conventional: the same for -mcsph_scheme conventional, on plate_impact at 3.1 km/s (strength, plasticity, energy) and
   the Sod scene (held walls); its checkpoint also holds av_phimax, the viscosity's largest |phi_ij| per particle of
   the last step, which limits the next step (without it the restarted run takes other steps).
-contact: the same for -mcsph_scheme contact (its reconstruction's slopes are recomputed each pass, so nothing of
-  its own is stored), on plate_impact at 3.1 km/s and the Sod scene with the smoothing length following the density.
+riemann: the same for -mcsph_scheme contact and -mcsph_scheme mcsph_r (their reconstruction's slopes are recomputed
+  in each stage, so nothing of their own is stored), on plate_impact at 3.1 km/s and the Sod scene with the smoothing
+  length following the density.
 signal: SIGTERM while the run steps writes a checkpoint at the end of the step, the run exits 4 (interrupted, the
   checkpoint whole: a job script can tell it from a finished run) with
   CONVERGED_USER and prints the command that resumes it; that command completes the run with the same frames,
@@ -240,13 +241,16 @@ def conventional():
 
 
 
-def contact():
+def riemann():
     con = ["-mcsph_scheme", "contact"]
+    mr = ["-mcsph_scheme", "mcsph_r"]
     continue_exactly([
+        ("plate_impact_3100_mcsph_r", ["-mcsph_case", "plate_impact", "-mcsph_dx", "0.2e-3", "-mcsph_velocity", "3100", "-ts_max_steps", "200"] + mr, 80, ["cons", "stab"]),
+        ("sod_mcsph_r_variable_h", ["-options_file", os.path.join(SRCDIR, "options", "scenes", "sod.opts"), "-mcsph_smoothing_length", "density", "-ts_max_steps", "300"] + mr, 200, ["cons", "stab"]),
         ("plate_impact_3100_contact", ["-mcsph_case", "plate_impact", "-mcsph_dx", "0.2e-3", "-mcsph_velocity", "3100", "-ts_max_steps", "100"] + con, 40, ["cons", "stab"]),
         ("sod_contact_variable_h", ["-options_file", os.path.join(SRCDIR, "options", "scenes", "sod.opts"), "-mcsph_smoothing_length", "density", "-ts_max_steps", "300"] + con, 200, ["cons", "stab"]),
     ])
 
 
-{"identical": identical, "conventional": conventional, "contact": contact, "signal": interrupted, "killed": killed, "bad": bad}[mode]()
+{"identical": identical, "conventional": conventional, "riemann": riemann, "signal": interrupted, "killed": killed, "bad": bad}[mode]()
 sys.exit(1 if fail else 0)

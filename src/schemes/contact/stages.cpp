@@ -16,15 +16,15 @@
 #include "mcsph/stages/riemann_terms.hpp"
 
 namespace mcsph {
-// The standard SPH velocity gradient (Eqs. 7-8) of owned particles, then of the ghosts from their owners: the slopes
-// of the linear reconstruction.
-PetscErrorCode StageContactSlopes(Sim sim, PetscReal)
+// The standard SPH gradients (Eqs. 7-8) of a velocity v and of the total stress sigma = S - p I (S only when
+// with_S), over the pairs of `pairs` with the kernel gradients of g (the same pairs), owned particles, then the ghosts from their owners: the slopes of the linear reconstruction
+// (Scratch::contact). Shared with MCSPH-R, whose axis problem is on the pressure alone.
+PetscErrorCode ContactSlopes(Sim sim, const PairGeometry &pairs, const PairGeometry &g, const std::vector<Vec2> &v,
+                             bool with_S)
 {
-  const PairGeometry &g  = *sim->scratch.conv.geom;
-  const Ghosted      &gh = sim->particles->ghost; // m, rho and v of owned and ghost particles (halo.hpp)
+  const Ghosted      &gh = sim->particles->ghost; // m, rho, p and S of owned and ghost particles (halo.hpp)
   auto               &c  = sim->scratch.contact;
   std::vector<Grad2> &L  = c.slope;
-  const bool          has_S = sim->pipeline.has_S;
   PetscInt            n;
 
   PetscFunctionBeginUser;
@@ -32,12 +32,12 @@ PetscErrorCode StageContactSlopes(Sim sim, PetscReal)
   const PetscInt nx = n + sim->particles->halo.ng;
   L.assign(nx, Grad2{0.0, 0.0, 0.0, 0.0});
   for (auto *d : {&c.dsxx, &c.dsxy, &c.dsyy}) d->assign(nx, Vec2{0.0, 0.0});
-  for (size_t k = 0; k < g.i.size(); k++) {
-    const PetscInt  i = g.i[k], j = g.j[k];
-    const Vec2      dv = gh.v[j] - gh.v[i], G = g.gradW[k];
+  for (size_t k = 0; k < pairs.i.size(); k++) {
+    const PetscInt  i = pairs.i[k], j = pairs.j[k];
+    const Vec2      dv = v[j] - v[i], G = g.gradW[k];
     const PetscReal Vi = gh.m[i] / gh.rho[i], Vj = gh.m[j] / gh.rho[j];
-    const Stress    Si = has_S ? gh.S[i] : Stress{}, Sj = has_S ? gh.S[j] : Stress{};
-    // sigma_j - sigma_i, component by component (sigma = S - p I).
+    const Stress    Si = with_S ? gh.S[i] : Stress{}, Sj = with_S ? gh.S[j] : Stress{};
+    // sigma_j - sigma_i, component by component.
     const PetscReal dp = gh.p[j] - gh.p[i];
     const PetscReal dxx = Sj.xx - Si.xx - dp, dxy = Sj.xy - Si.xy, dyy = Sj.yy - Si.yy - dp;
     pair::AddGradient(L[i], Vj, dv, G);
@@ -55,6 +55,29 @@ PetscErrorCode StageContactSlopes(Sim sim, PetscReal)
   PetscFunctionReturn(0);
 }
 
+// The impedance rho c of owned and ghost particles (Scratch::contact.Z), with the EOS's bulk sound speed floored as
+// in the step-size limit (a state in deep tension keeps an impedance).
+void ContactImpedance(Sim sim, PetscInt nx)
+{
+  const Ghosted &gh    = sim->particles->ghost;
+  const bool     has_e = sim->pipeline.has_e;
+  auto          &Z     = sim->scratch.contact.Z;
+  Z.resize(nx);
+  for (PetscInt i = 0; i < nx; i++) {
+    const Material &mat = sim->bodies[gh.body[i]].material;
+    const PetscReal c2  = eos::SoundSpeed2(mat.eos, gh.rho[i], has_e ? gh.e[i] : 0.0);
+    Z[i]                = gh.rho[i] * std::sqrt(std::max(c2, 0.01 * eos::ReferenceSoundSpeed2(mat.eos)));
+  }
+}
+
+PetscErrorCode StageContactSlopes(Sim sim, PetscReal)
+{
+  PetscFunctionBeginUser;
+  const PairGeometry &g = *sim->scratch.conv.geom;
+  PetscCall(ContactSlopes(sim, g, g, sim->particles->ghost.v, sim->pipeline.has_S));
+  PetscFunctionReturn(0);
+}
+
 // Every pair through its contact: the Riemann solution on the axis, the means across it, and the rates of
 // riemann_terms.hpp into L, drho, acc and dedt.
 PetscErrorCode StageContactRates(Sim sim, PetscReal)
@@ -64,10 +87,10 @@ PetscErrorCode StageContactRates(Sim sim, PetscReal)
   const auto             &v     = gh.v;
   const auto             &m     = gh.m;
   const auto             &rho   = gh.rho;
-  const bool              has_S = sim->pipeline.has_S, has_e = sim->pipeline.has_e;
+  const bool              has_S = sim->pipeline.has_S;
   const bool              recon = sim->scheme.contact_reconstruction == ContactReconstruction::Linear;
   auto                   &s     = sim->scratch.conv;
-  std::vector<PetscReal> &Z     = sim->scratch.contact.Z;
+  const auto             &Z     = sim->scratch.contact.Z;
   const auto             &slope = sim->scratch.contact.slope;
   PetscInt                n;
 
@@ -79,15 +102,8 @@ PetscErrorCode StageContactRates(Sim sim, PetscReal)
   s.dedt.assign(nx, 0.0);
   s.drho.resize(nx);
   s.vol.resize(nx);
-  Z.resize(nx);
-  // Impedance rho c with the EOS's bulk sound speed, floored as in the step-size limit (a state in deep tension
-  // keeps an impedance).
-  for (PetscInt i = 0; i < nx; i++) {
-    const Material &mat = sim->bodies[gh.body[i]].material;
-    const PetscReal c2  = eos::SoundSpeed2(mat.eos, rho[i], has_e ? gh.e[i] : 0.0);
-    Z[i]                = rho[i] * std::sqrt(std::max(c2, 0.01 * eos::ReferenceSoundSpeed2(mat.eos)));
-    s.vol[i]            = m[i] / rho[i];
-  }
+  ContactImpedance(sim, nx);
+  for (PetscInt i = 0; i < nx; i++) s.vol[i] = m[i] / rho[i];
   for (size_t k = 0; k < g.i.size(); k++) {
     const PetscInt  i = g.i[k], j = g.j[k];
     const Vec2      G  = g.gradW[k];

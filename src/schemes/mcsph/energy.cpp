@@ -59,7 +59,13 @@ PetscErrorCode StageEnergy(Sim sim, PetscReal dt)
   } else {
     if (sim->pipeline.has_S)
       for (size_t k = 0; k < gn.i.size(); k++) book(k, pair::StressBracket(A[gn.i[k]], A[gn.j[k]], gn.gradW[k]));
-    for (size_t k = 0; k < gn.i.size(); k++) book(k, -(pr[gn.i[k]] + pr[gn.j[k]]) * gs.gradW[k]);
+    // The pressure correction's per-pair bracket when a scheme's correction has one (MCSPH-R: -2 P*_ij/(rho_i rho_j)
+    // grad W from the pair's Riemann problem), else P_i/rho_i^2 + P_j/rho_j^2.
+    const std::vector<Vec2> &pb = sim->scratch.step.press_b;
+    if (!pb.empty())
+      for (size_t k = 0; k < gn.i.size(); k++) book(k, pb[k]);
+    else
+      for (size_t k = 0; k < gn.i.size(); k++) book(k, -(pr[gn.i[k]] + pr[gn.j[k]]) * gs.gradW[k]);
   }
   // The remedies' work when they left it to this stage (-mcsph_energy_velocity centred): with the same velocity as
   // every other force, so that the pairwise work still cancels the kinetic-energy change exactly.

@@ -1,0 +1,122 @@
+// MCSPH-R's stages (-mcsph_scheme mcsph_r): the paper's continuity (Eq. 24) and pressure correction (Eqs. 25.1-25.2)
+// with the pair values of the split taken from one Riemann problem on each pair's axis (riemann_terms.hpp), the
+// problem of the pressure alone (the deviatoric stress has acted in Eq. 23.2): on the axis a particle's state is
+// u = v** . e and P = p, with impedance rho c. Continuity takes the contact's normal velocity U* (with the pressure
+// of the last step), the pressure correction its normal pressure P* (with p(rho*, e) of the EOS step):
+//   div v**_i = sum_j 2 (m_j/rho_j) (U*_ij - u_i) |grad_i W_ij|,   dv_i = -dt sum_j 2 m_j P*_ij/(rho_i rho_j) grad_i W_ij.
+// With U* and P* the pair means these are the paper's sums; the difference is the upwind dissipation of the Riemann
+// problem, Z (u_L - u_R)/2 in P* (none where the reconstructed states agree), in place of an artificial viscosity.
+// The energy stage books the pressure work pair by pair with the same bracket (Scratch::step.press_b).
+#include <algorithm>
+#include <cmath>
+#include "mcsph/stages.hpp"
+#include "mcsph/swarm.hpp"
+#include "mcsph/stages/pair_terms.hpp"
+#include "mcsph/stages/riemann_terms.hpp"
+
+namespace mcsph {
+namespace {
+// The pair's axis states from v and the pressure, reconstructed to the contact when asked (Scratch::contact holds
+// the slopes of v and of sigma = -p I).
+struct AxisPair {
+  pair::AxisState L, R;
+  Vec2            e;
+  PetscReal       g;
+};
+
+bool AxisOf(Sim sim, size_t k, const PairGeometry &g, const std::vector<Vec2> &v, bool recon, AxisPair &a)
+{
+  const Ghosted &gh = sim->particles->ghost;
+  const auto    &c  = sim->scratch.contact;
+  const PetscInt i = sim->particles->geom_n.i[k], j = sim->particles->geom_n.j[k]; // the pairs both geometries share
+  a.g              = std::sqrt(Norm2(g.gradW[k]));
+  if (a.g == 0.0) return false; // beyond the support (a pair of the skin)
+  a.e = (1.0 / a.g) * g.gradW[k];
+  a.L = {Dot(v[i], a.e), gh.p[i], c.Z[i]};
+  a.R = {Dot(v[j], a.e), gh.p[j], c.Z[j]};
+  if (recon) {
+    const auto     &x = sim->scheme.predicted_geometry ? gh.x_star : gh.x; // the positions of the geometry
+    const PetscReal r = std::sqrt(Norm2(sim->particles->domain.Separation(x[i], x[j])));
+    pair::ReconstructAxisVelocity(a.L, a.R, pair::AxisSlope(c.slope[i], a.e), pair::AxisSlope(c.slope[j], a.e), r);
+    pair::Reconstruct(a.L.P, a.R.P, pair::AxisPressureSlope({c.dsxx[i], c.dsxy[i], c.dsyy[i]}, a.e),
+                      pair::AxisPressureSlope({c.dsxx[j], c.dsxy[j], c.dsyy[j]}, a.e), r);
+  }
+  return true;
+}
+
+const PairGeometry &SplitGeometry(Sim sim)
+{
+  return sim->scheme.predicted_geometry ? sim->particles->geom_star : sim->particles->geom_n;
+}
+} // namespace
+
+PetscErrorCode StageRiemannContinuity(Sim sim, PetscReal dt)
+{
+  PetscInt                n;
+  Field<PetscReal>        rho;
+  const Ghosted          &gh    = sim->particles->ghost; // v**, m, rho(t - dt), p, e and body of owned and ghost
+  const PairGeometry     &g     = SplitGeometry(sim);
+  const PairGeometry     &pairs = sim->particles->geom_n; // the interacting pairs (both geometries share them)
+  const bool              recon = sim->scheme.contact_reconstruction == ContactReconstruction::Linear;
+  std::vector<PetscReal> &divv  = sim->scratch.step.divv;
+  std::vector<PetscReal> &V     = sim->scratch.continuity.vol;
+
+  PetscFunctionBeginUser;
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  const PetscInt nx = n + sim->particles->halo.ng;
+  V.resize(nx);
+  divv.assign(nx, 0.0);
+  for (PetscInt i = 0; i < nx; i++) V[i] = gh.m[i] / gh.rho[i];
+  ContactImpedance(sim, nx);
+  if (recon) PetscCall(ContactSlopes(sim, pairs, g, gh.v_star, false));
+  for (size_t k = 0; k < pairs.i.size(); k++) {
+    AxisPair a;
+    if (!AxisOf(sim, k, g, gh.v_star, recon, a)) continue;
+    const PetscInt           i = pairs.i[k], j = pairs.j[k];
+    const pair::ContactState c = pair::AcousticRiemann(a.L, a.R);
+    const PetscReal          ui = Dot(gh.v_star[i], a.e), uj = Dot(gh.v_star[j], a.e);
+    divv[i] += 2.0 * V[j] * (c.u - ui) * a.g;
+    divv[j] += 2.0 * V[i] * (uj - c.u) * a.g;
+  }
+  PetscCall(rho.Get(sim->particles->swarm, field::rho));
+  for (PetscInt i = 0; i < n; i++) rho[i] -= rho[i] * divv[i] * dt;
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode StageRiemannPressureCorrection(Sim sim, PetscReal dt)
+{
+  PetscInt            n;
+  Field<Vec2>         v, vs;
+  const Ghosted      &gh    = sim->particles->ghost; // v**, m, rho*, p, e and body of owned and ghost particles
+  const PairGeometry &g     = SplitGeometry(sim);
+  const PairGeometry &pairs = sim->particles->geom_n; // the interacting pairs (both geometries share them)
+  const bool          recon = sim->scheme.contact_reconstruction == ContactReconstruction::Linear;
+  std::vector<Vec2>  &acc   = sim->scratch.pressure_correction.acc;
+  std::vector<Vec2>  &pb    = sim->scratch.step.press_b;
+  auto               &pr    = sim->scratch.step.pr;
+
+  PetscFunctionBeginUser;
+  PetscCall(ParticlesGetLocalSize(sim->particles, &n));
+  const PetscInt nx = n + sim->particles->halo.ng;
+  acc.assign(nx, Vec2{0.0, 0.0});
+  pb.assign(pairs.i.size(), Vec2{0.0, 0.0});
+  pr.resize(nx);
+  for (PetscInt i = 0; i < nx; i++) pr[i] = gh.p[i] / (gh.rho[i] * gh.rho[i]); // for the monitors that read it
+  ContactImpedance(sim, nx);
+  if (recon) PetscCall(ContactSlopes(sim, pairs, g, gh.v_star, false));
+  for (size_t k = 0; k < pairs.i.size(); k++) {
+    AxisPair a;
+    if (!AxisOf(sim, k, g, gh.v_star, recon, a)) continue;
+    const PetscInt           i = pairs.i[k], j = pairs.j[k];
+    const pair::ContactState c = pair::AcousticRiemann(a.L, a.R);
+    const Vec2               b = (-2.0 * c.P / (gh.rho[i] * gh.rho[j])) * g.gradW[k]; // a_i += m_j b, a_j -= m_i b
+    pb[k]                      = b;
+    acc[i]                     = acc[i] + gh.m[j] * b;
+    acc[j]                     = acc[j] - gh.m[i] * b;
+  }
+  PetscCall(v.Get(sim->particles->swarm, field::v));
+  PetscCall(vs.Get(sim->particles->swarm, field::v_star));
+  for (PetscInt i = 0; i < n; i++) v[i] = vs[i] + dt * acc[i];
+  PetscFunctionReturn(0);
+}
+} // namespace mcsph
