@@ -89,31 +89,31 @@ struct Body {
 };
 
 struct Scheme {
-  PetscReal          hdx                 = 1.3;  // h = hdx * spacing (docs/method.md, "Choice of h")
-  PetscReal          cfl                 = 0.05; // dt = cfl min h/(c+|v|) (docs/performance.md, "Energy against steps")
-  PetscReal          skin                = 0.2;  // pair-list skin, in units of the largest h
-  strength::Limiter  limiter             = strength::Limiter::RadialReturn;
-  KernelType         kernel              = KernelType::CubicSpline; // -mcsph_kernel
-  EnergyVelocity     energy_velocity     = EnergyVelocity::New;
-  JaumannVelocity    jaumann_velocity    = JaumannVelocity::Star;
-  DensityUpdate      density_update      = DensityUpdate::Star;
-  GradientCorrection gradient_correction = GradientCorrection::None;
-  SmoothingLength    smoothing_length    = SmoothingLength::Fixed; // -mcsph_smoothing_length
+  PetscReal             hdx              = 1.3;  // h = hdx * spacing (docs/method.md, "Choice of h")
+  PetscReal             cfl              = 0.05; // dt = cfl min h/(c+|v|) (docs/performance.md, "Energy against steps")
+  PetscReal             skin             = 0.2;  // pair-list skin, in units of the largest h
+  strength::Limiter     limiter          = strength::Limiter::RadialReturn;
+  KernelType            kernel           = KernelType::CubicSpline; // -mcsph_kernel
+  EnergyVelocity        energy_velocity  = EnergyVelocity::New;
+  JaumannVelocity       jaumann_velocity = JaumannVelocity::Star;
+  DensityUpdate         density_update   = DensityUpdate::Star;
+  GradientCorrection    gradient_correction    = GradientCorrection::None;
+  SmoothingLength       smoothing_length       = SmoothingLength::Fixed;        // -mcsph_smoothing_length
   ContactReconstruction contact_reconstruction = ContactReconstruction::Linear; // -mcsph_contact_reconstruction
-  PetscBool          predicted_geometry  = PETSC_TRUE;             // Eq. 24-25.1 evaluated on r* of Eq. 23.3
-  PetscBool          keep_szz            = PETSC_TRUE;
-  Vec2               g{0.0, 0.0};
+  PetscBool             predicted_geometry     = PETSC_TRUE; // Eq. 24-25.1 evaluated on r* of Eq. 23.3
+  PetscBool             keep_szz               = PETSC_TRUE;
+  Vec2                  g{0.0, 0.0};
   // Monaghan artificial viscosity (Eqs. 20-21), artificial stress (Monaghan 2000, Gray et al. 2001; eps 0 is off)
   // and XSPH (Monaghan 1989; eps 0 is off, conventional scheme only). The conventional scheme has the viscosity on
   // (alpha = beta = 1 unless set); for MCSPH both are remedies outside the method, off unless set
   // (docs/stability.md, "Remedies"): alpha = beta = 0 unless -mcsph_av_alpha / -mcsph_av_beta are given.
-  PetscReal          av_alpha = 1.0, av_beta = 1.0, av_eta = 0.1; // eta^2 = (av_eta h)^2 in Eq. 21
-  PetscReal          art_stress_eps = 0.0, art_stress_n = 4.0;
-  PetscReal          xsph_eps     = 0.0;
+  PetscReal             av_alpha = 1.0, av_beta = 1.0, av_eta = 0.1; // eta^2 = (av_eta h)^2 in Eq. 21
+  PetscReal             art_stress_eps = 0.0, art_stress_n = 4.0;
+  PetscReal             xsph_eps     = 0.0;
   // -mcsph_av_switch and the constants of the Morris & Monaghan switch: alpha in [av_alpha_min, av_alpha_max], decay
   // time h / (av_decay c).
-  AvSwitch           av_switch    = AvSwitch::None;
-  PetscReal          av_alpha_min = 0.1, av_alpha_max = 1.5, av_decay = 0.2;
+  AvSwitch              av_switch    = AvSwitch::None;
+  PetscReal             av_alpha_min = 0.1, av_alpha_max = 1.5, av_decay = 0.2;
 };
 
 // Per-particle quantities that live only within one step (not migrated). Arrays read at a neighbour span owned plus

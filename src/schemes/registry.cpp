@@ -85,8 +85,8 @@ static PetscErrorCode ParseSettings(MPI_Comm comm, const char key[], const char 
     const size_t      eq   = item.find('=');
     const std::string name = item.substr(0, eq);
     PetscCheck(!name.empty() && name[0] != '-', comm, PETSC_ERR_ARG_WRONG,
-               "%s \"%s\": \"%s\" is not name=value (the name without -mcsph_, e.g. density_update=motion)", key,
-               str, item.c_str());
+               "%s \"%s\": \"%s\" is not name=value (the name without -mcsph_, e.g. density_update=motion)", key, str,
+               item.c_str());
     PetscCheck(name != "scheme" && name.rfind("for_", 0) != 0, comm, PETSC_ERR_ARG_WRONG,
                "%s \"%s\": -mcsph_%s cannot be a scheme setting", key, str, name.c_str());
     out.emplace_back("-mcsph_" + name, eq == std::string::npos ? "" : item.substr(eq + 1));
@@ -103,14 +103,15 @@ PetscErrorCode SchemeInsertSettings(PetscOptionItems *PetscOptionsObject, MPI_Co
   PetscFunctionBeginUser;
   PetscCall(SchemeGetRegistry(&reg));
   for (const std::string &name : reg->List()) {
-    const std::string key  = "-mcsph_for_" + name;
-    const bool        mine = name == SchemeName(ops);
-    char              str[PETSC_MAX_PATH_LEN * 4] = "";
-    PetscBool         set;
+    const std::string                                key                         = "-mcsph_for_" + name;
+    const bool                                       mine                        = name == SchemeName(ops);
+    char                                             str[PETSC_MAX_PATH_LEN * 4] = "";
+    PetscBool                                        set;
     std::vector<std::pair<std::string, std::string>> opts;
     PetscCall(PetscOptionsString(key.c_str(),
                                  ("Settings a scene file gives for -mcsph_scheme " + name +
-                                  " (\"name=value ...\", each name an -mcsph_ option without -mcsph_): used when that scheme runs, each unless given otherwise")
+                                  " (\"name=value ...\", each name an -mcsph_ option without -mcsph_): used when that "
+                                  "scheme runs, each unless given otherwise")
                                    .c_str(),
                                  "SchemeInsertSettings", str, str, sizeof(str), &set));
     if (!set) continue;

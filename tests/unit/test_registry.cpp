@@ -89,7 +89,8 @@ int main(int argc, char **argv)
   {
     const SchemeRegistry *schemes;
     PetscCall(SchemeGetRegistry(&schemes));
-    Verdict("scheme names: mcsph conventional contact mcsph_r", schemes->Names(" ") == "mcsph conventional contact mcsph_r");
+    Verdict("scheme names: mcsph conventional contact mcsph_r",
+            schemes->Names(" ") == "mcsph conventional contact mcsph_r");
   }
   Verdict("each EOS type and strength model has its registered name",
           std::string(EOSTypeName(eos::Type::MieGruneisen)) == "mie_gruneisen" &&

@@ -30,12 +30,12 @@ int main(int argc, char **argv)
 {
   PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
   {
-    const pair::AxisState s{120.0, 3e9, 1.5e7};
+    const pair::AxisState    s{120.0, 3e9, 1.5e7};
     const pair::ContactState c = pair::AcousticRiemann(s, s);
     Verdict("equal states are their own contact", Close(c.u, s.u, 1e-14, 120) && Close(c.P, s.P, 1e-14, 3e9));
   }
   {
-    const pair::AxisState L{300.0, 2e9, 1.4e7}, R{-50.0, 5e8, 2.1e7};
+    const pair::AxisState    L{300.0, 2e9, 1.4e7}, R{-50.0, 5e8, 2.1e7};
     const pair::ContactState a = pair::AcousticRiemann(L, R);
     const pair::ContactState b = pair::AcousticRiemann({-R.u, R.P, R.Z}, {-L.u, L.P, L.Z}); // mirrored
     Verdict("the solver is mirror-symmetric", Close(a.u, -b.u, 1e-13, 300) && Close(a.P, b.P, 1e-13, 1e10));
@@ -43,7 +43,7 @@ int main(int argc, char **argv)
             Close(a.P - L.P, L.Z * (L.u - a.u), 1e-12, 1e10) && Close(a.P - R.P, R.Z * (a.u - R.u), 1e-12, 1e10));
   }
   {
-    const double Z = 1.5e7, u = 1550.0, P = 0.0;
+    const double             Z = 1.5e7, u = 1550.0, P = 0.0;
     const pair::ContactState c = pair::AcousticRiemann({u, P, Z}, {-u, P, Z}); // symmetric impact
     Verdict("symmetric impact: U* = 0, P* = Z u", Close(c.u, 0.0, 1e-14, u) && Close(c.P, Z * u, 1e-14, Z * u));
     const pair::ContactState d = pair::AcousticRiemann({0.0, 2e9, Z}, {0.0, 1e9, Z}); // pressure jump at rest
@@ -53,8 +53,9 @@ int main(int argc, char **argv)
     Verdict("no dissipation without a jump", f.P == P && f.u == u);
   }
   {
-    Verdict("minmod", pair::Minmod(1.0, 2.0) == 1.0 && pair::Minmod(-3.0, -2.0) == -2.0 &&
-                        pair::Minmod(1.0, -1.0) == 0.0 && pair::Minmod(0.0, 5.0) == 0.0);
+    Verdict("minmod",
+            pair::Minmod(1.0, 2.0) == 1.0 && pair::Minmod(-3.0, -2.0) == -2.0 && pair::Minmod(1.0, -1.0) == 0.0 &&
+              pair::Minmod(0.0, 5.0) == 0.0);
     // u(s) = 10 + 4 s along the axis; particles at s = 0 and s = r: both sides reconstruct to u(r/2).
     const double    r = 0.5;
     pair::AxisState L{10.0, 0, 1}, R{10.0 + 4.0 * r, 0, 1};
@@ -84,16 +85,17 @@ int main(int argc, char **argv)
   {
     // One pair, the rates of riemann_terms.hpp: m_i a_i + m_j a_j = 0 and
     // m_i (de_i + v_i . a_i) + m_j (de_j + v_j . a_j) = 0.
-    const double mi = 2.0e-5, mj = 3.5e-5, rhoi = 2700, rhoj = 3100, gn = 4.0e6;
-    const Vec2   e{0.28, -0.96}, vi{900.0, 40.0}, vj{-300.0, 10.0};
-    const Vec2   ti{-2e9, 3e8}, tj{-1e9, -2e8};
-    const pair::ContactState c = pair::AcousticRiemann({Dot(vi, e), -Dot(ti, e), 1.4e7}, {Dot(vj, e), -Dot(tj, e), 1.9e7});
+    const double             mi = 2.0e-5, mj = 3.5e-5, rhoi = 2700, rhoj = 3100, gn = 4.0e6;
+    const Vec2               e{0.28, -0.96}, vi{900.0, 40.0}, vj{-300.0, 10.0};
+    const Vec2               ti{-2e9, 3e8}, tj{-1e9, -2e8};
+    const pair::ContactState c = pair::AcousticRiemann({Dot(vi, e), -Dot(ti, e), 1.4e7},
+                                                       {Dot(vj, e), -Dot(tj, e), 1.9e7});
     const Vec2   vs = pair::ContactVelocity(c, 0.5 * (vi + vj), e), ts = pair::ContactTraction(c, 0.5 * (ti + tj), e);
     const double coef = 2.0 * gn / (rhoi * rhoj);
     const Vec2   ai = (mj * coef) * ts, aj = -(mi * coef) * ts;
     const double dei = -mj * coef * pair::ContactWork(vi, vs, ts), dej = mi * coef * pair::ContactWork(vj, vs, ts);
-    const Vec2   p  = mi * ai + mj * aj;
-    const double dE = mi * (dei + Dot(vi, ai)) + mj * (dej + Dot(vj, aj));
+    const Vec2   p     = mi * ai + mj * aj;
+    const double dE    = mi * (dei + Dot(vi, ai)) + mj * (dej + Dot(vj, aj));
     const double scale = mi * std::abs(dei) + mi * std::abs(Dot(vi, ai));
     Verdict("a pair conserves momentum exactly", std::abs(p.x) + std::abs(p.y) <= 1e-15 * mi * std::sqrt(Norm2(ai)));
     Verdict("a pair conserves total energy exactly", std::abs(dE) <= 1e-14 * scale);

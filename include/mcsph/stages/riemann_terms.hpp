@@ -65,8 +65,8 @@ inline void Reconstruct(PetscReal &a, PetscReal &b, PetscReal sa, PetscReal sb, 
 {
   const PetscReal sc = (b - a) / r;
   const PetscReal ac = a + 0.5 * r * Minmod(sa, sc), bc = b - 0.5 * r * Minmod(sb, sc);
-  a                  = ac;
-  b                  = bc;
+  a = ac;
+  b = bc;
 }
 
 // The normal velocities of i and j extrapolated to the contact at the pair midpoint (r/2 from each), each with its

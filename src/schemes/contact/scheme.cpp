@@ -2,6 +2,7 @@
 // conventional scheme's state, update and midpoint predictor-corrector step (src/schemes/conventional/), with every
 // pair term taken from the contact of a Riemann problem on the pair's axis (stages.cpp, riemann_terms.hpp) and no
 // artificial viscosity.
+#include <cstring>
 #include "mcsph/log.hpp"
 #include "mcsph/scheme.hpp"
 #include "mcsph/stages.hpp"
@@ -12,86 +13,47 @@ bool ReconstructOn(const _p_Sim *sim)
 {
   return sim->scheme.contact_reconstruction == ContactReconstruction::Linear;
 }
-bool ArtStressOn(const _p_Sim *sim)
-{
-  return sim->scheme.art_stress_eps > 0.0;
-}
-bool VariableHOn(const _p_Sim *sim)
-{
-  return sim->scheme.smoothing_length == SmoothingLength::Density;
-}
 
 using namespace field;
 using G         = Ghost;
 const int kCore = -1;
 
-// The records, as the conventional scheme's (src/schemes/conventional/scheme.cpp).
+// The scheme's own records (the others are the conventional scheme's: src/schemes/conventional/scheme.cpp).
 // clang-format off
-const Stage ContactStages[] = {
-  {"Geometry", "kernel gradients on the pass's positions (r(t), then r(t + dt/2))",
-   &MCSPH_Geometry, kCore,
-   /* reads */ {x, h}, /* writes */ {}, /* ghost reads */ {G::x, G::h},
-   /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
-   StageConvGeometry},
-  {"EOS", "p = p(rho, e) (Eqs. 30-32 or the material's EOS)",
-   &MCSPH_EOS, kCore,
-   /* reads */ {rho, body}, /* writes */ {p}, /* ghost reads */ {},
-   /* consumes */ {}, /* produces */ {}, /* own scratch */ nullptr,
-   StageEOS, nullptr,
-   /* with energy */ {{Effect::Energy, {e}, {}, {}}}},
+const Stage Slopes =
   {"Slopes", "standard gradients of v and sigma (Eqs. 7-8), owned and ghost: the slopes of the reconstruction",
    &MCSPH_ContactSlopes, kCore,
    /* reads */ {m, rho, v, p}, /* writes */ {}, /* ghost reads */ {G::v, G::rho, G::p},
    /* consumes */ {}, /* produces */ {}, /* own scratch */ "contact",
    StageContactSlopes, ReconstructOn,
-   /* with strength */ {{Effect::Strength, {S}, {}, {G::S}}}},
+   /* with strength */ {{Effect::Strength, {S}, {}, {G::S}}}};
+const Stage Contacts =
   {"Contacts", "Parshikov & Medin 2002: U*, P* of each pair's Riemann problem in drho/dt, dv/dt, de/dt, L",
    &MCSPH_ContactRates, kCore,
    /* reads */ {x, m, rho, p, v, body}, /* writes */ {}, /* ghost reads */ {G::x, G::v, G::rho, G::p},
-   /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
+   /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv, contact",
    StageContactRates, nullptr,
-   /* with strength, energy */ {{Effect::Strength, {S}, {}, {G::S}}, {Effect::Energy, {e}, {}, {G::e}}}},
-  {"ArtStress", "Monaghan 2000, Gray et al. 2001: artificial stress in the momentum and energy sums",
-   &MCSPH_ArtificialStress, kCore,
-   /* reads */ {x, v, m, h, rho, p}, /* writes */ {}, /* ghost reads */ {G::x, G::v, G::rho, G::p},
-   /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
-   StageArtificialStress, ArtStressOn,
-   /* with strength */ {{Effect::Strength, {S}, {}, {G::S}}}},
-  {"ConvUpdate", "q = q(t) + tau f (midpoint predictor-corrector), Jaumann rate Eqs. 27-29, body force",
-   &MCSPH_ConvUpdate, kCore,
-   /* reads */ {x, v, rho, body}, /* writes */ {x, v, rho}, /* ghost reads */ {},
-   /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
-   StageConvUpdate, nullptr,
-   /* with strength, energy */ {{Effect::Strength, {S}, {S}, {}}, {Effect::Energy, {e}, {e}, {}}}},
-  {"Hold", "held bodies: v = v_hold, x = x(t) + tau v_hold",
-   &MCSPH_Hold, (int)Effect::Hold,
-   /* reads */ {body}, /* writes */ {x, v}, /* ghost reads */ {},
-   /* consumes */ {}, /* produces */ {}, /* own scratch */ "conv",
-   StageConvHold},
-  {"Plasticity", "Eqs. 33-35: von Mises limit S -> f S",
-   &MCSPH_Plasticity, (int)Effect::Plasticity,
-   /* reads */ {S, body}, /* writes */ {S}, /* ghost reads */ {},
-   /* consumes */ {}, /* produces */ {}, /* own scratch */ nullptr,
-   StagePlasticity},
-  {"SmoothLen", "h = hdx (m/rho)^(1/2) of the pass's density (Monaghan 2005 section 2.5)",
-   &MCSPH_SmoothingLength, kCore,
-   /* reads */ {m, rho}, /* writes */ {h}, /* ghost reads */ {},
-   /* consumes */ {}, /* produces */ {}, /* own scratch */ nullptr,
-   StageSmoothingLength, VariableHOn},
-};
+   /* with strength, energy */ {{Effect::Strength, {S}, {}, {G::S}}, {Effect::Energy, {e}, {}, {G::e}}}};
 // clang-format on
 
+// The conventional scheme's list (geometry, EOS, its artificial stress, update, hold, yield limit, smoothing length)
+// with its continuity and momentum replaced by the slopes and the contacts; its viscosity must stay off.
 PetscErrorCode ContactStageList(Sim sim, std::vector<Stage> &stages)
 {
+  SchemeOps          conv;
+  std::vector<Stage> base;
   PetscFunctionBeginUser;
   PetscCheck(sim->scheme.av_alpha == 0.0 && sim->scheme.av_beta == 0.0, sim->comm, PETSC_ERR_ARG_INCOMP,
              "-mcsph_scheme contact has no artificial viscosity (its dissipation is the Riemann problem's): "
              "-mcsph_av_alpha and -mcsph_av_beta must stay 0");
+  PetscCall(SchemeCreate_Conventional(&conv));
+  PetscCall(conv.stages(sim, base));
   stages.clear();
-  for (const Stage &s : ContactStages) {
-    if (s.effect >= 0 && !sim->pipeline.on[s.effect]) continue;
-    if (s.when && !s.when(sim)) continue;
-    stages.push_back(s);
+  for (const Stage &s : base) {
+    if (!strcmp(s.name, "ConvContinuity")) {
+      if (ReconstructOn(sim)) stages.push_back(Slopes);
+    } else if (!strcmp(s.name, "ConvMomentum")) stages.push_back(Contacts);
+    else stages.push_back(s);
   }
   PetscFunctionReturn(0);
 }
@@ -99,11 +61,12 @@ PetscErrorCode ContactStageList(Sim sim, std::vector<Stage> &stages)
 PetscErrorCode ContactView(Sim sim, PetscViewer viewer)
 {
   PetscFunctionBeginUser;
-  PetscCall(PetscViewerASCIIPrintf(viewer,
-                                   "  contact SPH (Parshikov & Medin 2002): acoustic Riemann problem on each pair axis, "
-                                   "reconstruction %s, no artificial viscosity, artificial stress eps %g; midpoint "
-                                   "predictor-corrector\n",
-                                   ReconstructOn(sim) ? "linear (minmod)" : "none", (double)sim->scheme.art_stress_eps));
+  PetscCall(
+    PetscViewerASCIIPrintf(viewer,
+                           "  contact SPH (Parshikov & Medin 2002): acoustic Riemann problem on each pair axis, "
+                           "reconstruction %s, no artificial viscosity, artificial stress eps %g; midpoint "
+                           "predictor-corrector\n",
+                           ReconstructOn(sim) ? "linear (minmod)" : "none", (double)sim->scheme.art_stress_eps));
   PetscFunctionReturn(0);
 }
 } // namespace

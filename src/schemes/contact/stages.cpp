@@ -17,8 +17,9 @@
 
 namespace mcsph {
 // The standard SPH gradients (Eqs. 7-8) of a velocity v and of the total stress sigma = S - p I (S only when
-// with_S), over the pairs of `pairs` with the kernel gradients of g (the same pairs), owned particles, then the ghosts from their owners: the slopes of the linear reconstruction
-// (Scratch::contact). Shared with MCSPH-R, whose axis problem is on the pressure alone.
+// with_S), over the pairs of `pairs` with the kernel gradients of g (the same pairs), owned particles, then the
+// ghosts from their owners: the slopes of the linear reconstruction (Scratch::contact). Shared with MCSPH-R, whose
+// axis problem is on the pressure alone.
 PetscErrorCode ContactSlopes(Sim sim, const PairGeometry &pairs, const PairGeometry &g, const std::vector<Vec2> &v,
                              bool with_S)
 {
@@ -38,7 +39,7 @@ PetscErrorCode ContactSlopes(Sim sim, const PairGeometry &pairs, const PairGeome
     const PetscReal Vi = gh.m[i] / gh.rho[i], Vj = gh.m[j] / gh.rho[j];
     const Stress    Si = with_S ? gh.S[i] : Stress{}, Sj = with_S ? gh.S[j] : Stress{};
     // sigma_j - sigma_i, component by component.
-    const PetscReal dp = gh.p[j] - gh.p[i];
+    const PetscReal dp  = gh.p[j] - gh.p[i];
     const PetscReal dxx = Sj.xx - Si.xx - dp, dxy = Sj.xy - Si.xy, dyy = Sj.yy - Si.yy - dp;
     pair::AddGradient(L[i], Vj, dv, G);
     pair::AddGradient(L[j], Vi, dv, G);
@@ -82,17 +83,17 @@ PetscErrorCode StageContactSlopes(Sim sim, PetscReal)
 // riemann_terms.hpp into L, drho, acc and dedt.
 PetscErrorCode StageContactRates(Sim sim, PetscReal)
 {
-  const PairGeometry     &g     = *sim->scratch.conv.geom;
-  const Ghosted          &gh    = sim->particles->ghost; // x, v, m, rho, p, e, S and body of owned and ghost particles
-  const auto             &v     = gh.v;
-  const auto             &m     = gh.m;
-  const auto             &rho   = gh.rho;
-  const bool              has_S = sim->pipeline.has_S;
-  const bool              recon = sim->scheme.contact_reconstruction == ContactReconstruction::Linear;
-  auto                   &s     = sim->scratch.conv;
-  const auto             &Z     = sim->scratch.contact.Z;
-  const auto             &slope = sim->scratch.contact.slope;
-  PetscInt                n;
+  const PairGeometry &g     = *sim->scratch.conv.geom;
+  const Ghosted      &gh    = sim->particles->ghost; // x, v, m, rho, p, e, S and body of owned and ghost particles
+  const auto         &v     = gh.v;
+  const auto         &m     = gh.m;
+  const auto         &rho   = gh.rho;
+  const bool          has_S = sim->pipeline.has_S;
+  const bool          recon = sim->scheme.contact_reconstruction == ContactReconstruction::Linear;
+  auto               &s     = sim->scratch.conv;
+  const auto         &Z     = sim->scratch.contact.Z;
+  const auto         &slope = sim->scratch.contact.slope;
+  PetscInt            n;
 
   PetscFunctionBeginUser;
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
@@ -109,12 +110,12 @@ PetscErrorCode StageContactRates(Sim sim, PetscReal)
     const Vec2      G  = g.gradW[k];
     const PetscReal gn = std::sqrt(Norm2(G));
     if (gn == 0.0) continue; // beyond the support (a pair of the skin)
-    const Vec2   e  = (1.0 / gn) * G;
-    const Stress Si = has_S ? gh.S[i] : Stress{}, Sj = has_S ? gh.S[j] : Stress{};
-    const Vec2   ti = pair::StressDot(Si, e) - gh.p[i] * e, tj = pair::StressDot(Sj, e) - gh.p[j] * e; // sigma . e
+    const Vec2      e  = (1.0 / gn) * G;
+    const Stress    Si = has_S ? gh.S[i] : Stress{}, Sj = has_S ? gh.S[j] : Stress{};
+    const Vec2      ti = pair::StressDot(Si, e) - gh.p[i] * e, tj = pair::StressDot(Sj, e) - gh.p[j] * e; // sigma . e
     pair::AxisState L{Dot(v[i], e), -Dot(ti, e), Z[i]}, R{Dot(v[j], e), -Dot(tj, e), Z[j]};
     if (recon) {
-      const PetscReal r = std::sqrt(Norm2(sim->particles->domain.Separation(gh.x[i], gh.x[j])));
+      const PetscReal r  = std::sqrt(Norm2(sim->particles->domain.Separation(gh.x[i], gh.x[j])));
       const auto     &cc = sim->scratch.contact;
       pair::ReconstructAxisVelocity(L, R, pair::AxisSlope(slope[i], e), pair::AxisSlope(slope[j], e), r);
       pair::Reconstruct(L.P, R.P, pair::AxisPressureSlope({cc.dsxx[i], cc.dsxy[i], cc.dsyy[i]}, e),

@@ -26,7 +26,9 @@ PetscErrorCode MCSPHRStageList(Sim sim, std::vector<Stage> &stages)
   PetscCall(SchemeCreate_MCSPH(&mcsph));
   PetscCall(mcsph.stages(sim, stages));
   for (Stage &s : stages) {
-    const std::vector<EffectUse> with_e = {{Effect::Energy, {field::e}, {}, {G::e}}};
+    const std::vector<EffectUse> with_e = {
+      {Effect::Energy, {field::e}, {}, {G::e}}
+    };
     if (!strcmp(s.name, "Continuity")) {
       s.equations   = "Eq. 24 with the pair's Riemann velocity: rho* = rho - rho dt 2 sum_j V_j (U*_ij - u_i) |grad W|";
       s.event       = &MCSPH_RiemannContinuity;
@@ -36,9 +38,10 @@ PetscErrorCode MCSPHRStageList(Sim sim, std::vector<Stage> &stages)
       s.apply       = StageRiemannContinuity;
       s.uses        = with_e;
     } else if (!strcmp(s.name, "PressCorr")) {
-      s.equations   = "Eqs. 25.1-25.2 with the pair's Riemann pressure: v(t) = v** - dt sum_j 2 m_j P*_ij/(rho_i rho_j) grad W";
-      s.event       = &MCSPH_RiemannPressureCorrection;
-      s.reads       = {field::v_star, field::body};
+      s.equations = "Eqs. 25.1-25.2 with the pair's Riemann pressure: v(t) = v** - dt sum_j 2 m_j P*_ij/(rho_i rho_j) "
+                    "grad W";
+      s.event     = &MCSPH_RiemannPressureCorrection;
+      s.reads     = {field::v_star, field::body};
       s.ghost_reads = {G::x, G::v_star, G::rho, G::p};
       s.produces    = {"pr", "press_b"};
       s.scratch     = "pressure_correction, contact";
@@ -52,11 +55,12 @@ PetscErrorCode MCSPHRStageList(Sim sim, std::vector<Stage> &stages)
 PetscErrorCode MCSPHRView(Sim sim, PetscViewer viewer)
 {
   PetscFunctionBeginUser;
-  PetscCall(PetscViewerASCIIPrintf(viewer,
-                                   "  MCSPH-R: the MCSPH split (paper Eqs. 22-25) with continuity and pressure correction "
-                                   "from each pair's acoustic Riemann problem, reconstruction %s; no artificial viscosity\n",
-                                   sim->scheme.contact_reconstruction == ContactReconstruction::Linear ? "linear (minmod)"
-                                                                                                       : "none"));
+  PetscCall(
+    PetscViewerASCIIPrintf(viewer,
+                           "  MCSPH-R: the MCSPH split (paper Eqs. 22-25) with continuity and pressure correction "
+                           "from each pair's acoustic Riemann problem, reconstruction %s; no artificial viscosity\n",
+                           sim->scheme.contact_reconstruction == ContactReconstruction::Linear ? "linear (minmod)"
+                                                                                               : "none"));
   PetscFunctionReturn(0);
 }
 } // namespace

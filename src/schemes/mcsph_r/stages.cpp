@@ -3,7 +3,8 @@
 // problem of the pressure alone (the deviatoric stress has acted in Eq. 23.2): on the axis a particle's state is
 // u = v** . e and P = p, with impedance rho c. Continuity takes the contact's normal velocity U* (with the pressure
 // of the last step), the pressure correction its normal pressure P* (with p(rho*, e) of the EOS step):
-//   div v**_i = sum_j 2 (m_j/rho_j) (U*_ij - u_i) |grad_i W_ij|,   dv_i = -dt sum_j 2 m_j P*_ij/(rho_i rho_j) grad_i W_ij.
+//   div v**_i = sum_j 2 (m_j/rho_j) (U*_ij - u_i) |grad_i W_ij|,
+//   dv_i      = -dt sum_j 2 m_j P*_ij/(rho_i rho_j) grad_i W_ij.
 // With U* and P* the pair means these are the paper's sums; the difference is the upwind dissipation of the Riemann
 // problem, Z (u_L - u_R)/2 in P* (none where the reconstructed states agree), in place of an artificial viscosity.
 // The energy stage books the pressure work pair by pair with the same bracket (Scratch::step.press_b).
@@ -29,7 +30,7 @@ bool AxisOf(Sim sim, size_t k, const PairGeometry &g, const std::vector<Vec2> &v
   const Ghosted &gh = sim->particles->ghost;
   const auto    &c  = sim->scratch.contact;
   const PetscInt i = sim->particles->geom_n.i[k], j = sim->particles->geom_n.j[k]; // the pairs both geometries share
-  a.g              = std::sqrt(Norm2(g.gradW[k]));
+  a.g = std::sqrt(Norm2(g.gradW[k]));
   if (a.g == 0.0) return false; // beyond the support (a pair of the skin)
   a.e = (1.0 / a.g) * g.gradW[k];
   a.L = {Dot(v[i], a.e), gh.p[i], c.Z[i]};
@@ -73,7 +74,7 @@ PetscErrorCode StageRiemannContinuity(Sim sim, PetscReal dt)
     AxisPair a;
     if (!AxisOf(sim, k, g, gh.v_star, recon, a)) continue;
     const PetscInt           i = pairs.i[k], j = pairs.j[k];
-    const pair::ContactState c = pair::AcousticRiemann(a.L, a.R);
+    const pair::ContactState c  = pair::AcousticRiemann(a.L, a.R);
     const PetscReal          ui = Dot(gh.v_star[i], a.e), uj = Dot(gh.v_star[j], a.e);
     divv[i] += 2.0 * V[j] * (c.u - ui) * a.g;
     divv[j] += 2.0 * V[i] * (uj - c.u) * a.g;
