@@ -48,9 +48,9 @@ const char    *SchemeName(const SchemeOps &ops);
 PetscErrorCode SchemeCheckOptions(MPI_Comm comm, const SchemeOps &ops);
 
 // The settings a scene file gives for one scheme (-mcsph_for_<scheme> "x=v y", for -mcsph_x v -mcsph_y), so that
-// the scene file serves every scheme: those of the run's scheme go into the options database, each unless given otherwise (the
-// command line, or an options file, wins); those of other schemes are parsed and checked only. -mcsph_for_<name> with
-// no such scheme is an error. Called while the options are read, right after -mcsph_scheme.
+// the scene file serves every scheme: those of the run's scheme go into the options database, each unless given
+// otherwise (the command line, or an options file, wins); those of other schemes are parsed and checked only.
+// -mcsph_for_<name> with no such scheme is an error. Called while the options are read, right after -mcsph_scheme.
 struct SchemeSettings {
   std::string              key;        // -mcsph_for_<scheme> of the run, if given
   std::vector<std::string> added;      // "-mcsph_x v", as added
