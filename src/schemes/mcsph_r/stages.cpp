@@ -49,18 +49,34 @@ const PairGeometry &SplitGeometry(Sim sim)
 {
   return sim->scheme.predicted_geometry ? sim->particles->geom_star : sim->particles->geom_n;
 }
+
+// The impedances, the slopes (when reconstructing) and then every pair's axis states and contact, handed to
+// fn(k, i, j, axis, contact): the part both stages share.
+template <class Fn>
+PetscErrorCode ForEachContact(Sim sim, PetscInt nx, Fn fn)
+{
+  const PairGeometry &g     = SplitGeometry(sim);
+  const PairGeometry &pairs = sim->particles->geom_n; // the interacting pairs (both geometries share them)
+  const bool          recon = sim->scheme.contact_reconstruction == ContactReconstruction::Linear;
+  PetscFunctionBeginUser;
+  ContactImpedance(sim, nx);
+  if (recon) PetscCall(ContactSlopes(sim, pairs, g, sim->particles->ghost.v_star, false));
+  for (size_t k = 0; k < pairs.i.size(); k++) {
+    AxisPair a;
+    if (!AxisOf(sim, k, g, sim->particles->ghost.v_star, recon, a)) continue;
+    fn(k, pairs.i[k], pairs.j[k], a, pair::AcousticRiemann(a.L, a.R));
+  }
+  PetscFunctionReturn(0);
+}
 } // namespace
 
 PetscErrorCode StageRiemannContinuity(Sim sim, PetscReal dt)
 {
   PetscInt                n;
   Field<PetscReal>        rho;
-  const Ghosted          &gh    = sim->particles->ghost; // v**, m, rho(t - dt), p, e and body of owned and ghost
-  const PairGeometry     &g     = SplitGeometry(sim);
-  const PairGeometry     &pairs = sim->particles->geom_n; // the interacting pairs (both geometries share them)
-  const bool              recon = sim->scheme.contact_reconstruction == ContactReconstruction::Linear;
-  std::vector<PetscReal> &divv  = sim->scratch.step.divv;
-  std::vector<PetscReal> &V     = sim->scratch.continuity.vol;
+  const Ghosted          &gh   = sim->particles->ghost; // v**, m, rho(t - dt), p, e and body of owned and ghost
+  std::vector<PetscReal> &divv = sim->scratch.step.divv;
+  std::vector<PetscReal> &V    = sim->scratch.continuity.vol;
 
   PetscFunctionBeginUser;
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
@@ -68,17 +84,12 @@ PetscErrorCode StageRiemannContinuity(Sim sim, PetscReal dt)
   V.resize(nx);
   divv.assign(nx, 0.0);
   for (PetscInt i = 0; i < nx; i++) V[i] = gh.m[i] / gh.rho[i];
-  ContactImpedance(sim, nx);
-  if (recon) PetscCall(ContactSlopes(sim, pairs, g, gh.v_star, false));
-  for (size_t k = 0; k < pairs.i.size(); k++) {
-    AxisPair a;
-    if (!AxisOf(sim, k, g, gh.v_star, recon, a)) continue;
-    const PetscInt           i = pairs.i[k], j = pairs.j[k];
-    const pair::ContactState c  = pair::AcousticRiemann(a.L, a.R);
-    const PetscReal          ui = Dot(gh.v_star[i], a.e), uj = Dot(gh.v_star[j], a.e);
-    divv[i] += 2.0 * V[j] * (c.u - ui) * a.g;
-    divv[j] += 2.0 * V[i] * (uj - c.u) * a.g;
-  }
+  PetscCall(
+    ForEachContact(sim, nx, [&](size_t, PetscInt i, PetscInt j, const AxisPair &a, const pair::ContactState &c) {
+      const PetscReal ui = Dot(gh.v_star[i], a.e), uj = Dot(gh.v_star[j], a.e);
+      divv[i] += 2.0 * V[j] * (c.u - ui) * a.g;
+      divv[j] += 2.0 * V[i] * (uj - c.u) * a.g;
+    }));
   PetscCall(rho.Get(sim->particles->swarm, field::rho));
   for (PetscInt i = 0; i < n; i++) rho[i] -= rho[i] * divv[i] * dt;
   PetscFunctionReturn(0);
@@ -86,35 +97,28 @@ PetscErrorCode StageRiemannContinuity(Sim sim, PetscReal dt)
 
 PetscErrorCode StageRiemannPressureCorrection(Sim sim, PetscReal dt)
 {
-  PetscInt            n;
-  Field<Vec2>         v, vs;
-  const Ghosted      &gh    = sim->particles->ghost; // v**, m, rho*, p, e and body of owned and ghost particles
-  const PairGeometry &g     = SplitGeometry(sim);
-  const PairGeometry &pairs = sim->particles->geom_n; // the interacting pairs (both geometries share them)
-  const bool          recon = sim->scheme.contact_reconstruction == ContactReconstruction::Linear;
-  std::vector<Vec2>  &acc   = sim->scratch.pressure_correction.acc;
-  std::vector<Vec2>  &pb    = sim->scratch.step.press_b;
-  auto               &pr    = sim->scratch.step.pr;
+  PetscInt           n;
+  Field<Vec2>        v, vs;
+  const Ghosted     &gh  = sim->particles->ghost; // v**, m, rho*, p, e and body of owned and ghost particles
+  const auto        &G   = SplitGeometry(sim).gradW;
+  std::vector<Vec2> &acc = sim->scratch.pressure_correction.acc;
+  std::vector<Vec2> &pb  = sim->scratch.step.press_b;
+  auto              &pr  = sim->scratch.step.pr;
 
   PetscFunctionBeginUser;
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   const PetscInt nx = n + sim->particles->halo.ng;
   acc.assign(nx, Vec2{0.0, 0.0});
-  pb.assign(pairs.i.size(), Vec2{0.0, 0.0});
+  pb.assign(sim->particles->geom_n.i.size(), Vec2{0.0, 0.0});
   pr.resize(nx);
   for (PetscInt i = 0; i < nx; i++) pr[i] = gh.p[i] / (gh.rho[i] * gh.rho[i]); // for the monitors that read it
-  ContactImpedance(sim, nx);
-  if (recon) PetscCall(ContactSlopes(sim, pairs, g, gh.v_star, false));
-  for (size_t k = 0; k < pairs.i.size(); k++) {
-    AxisPair a;
-    if (!AxisOf(sim, k, g, gh.v_star, recon, a)) continue;
-    const PetscInt           i = pairs.i[k], j = pairs.j[k];
-    const pair::ContactState c = pair::AcousticRiemann(a.L, a.R);
-    const Vec2               b = (-2.0 * c.P / (gh.rho[i] * gh.rho[j])) * g.gradW[k]; // a_i += m_j b, a_j -= m_i b
-    pb[k]                      = b;
-    acc[i]                     = acc[i] + gh.m[j] * b;
-    acc[j]                     = acc[j] - gh.m[i] * b;
-  }
+  PetscCall(
+    ForEachContact(sim, nx, [&](size_t k, PetscInt i, PetscInt j, const AxisPair &, const pair::ContactState &c) {
+      const Vec2 b = (-2.0 * c.P / (gh.rho[i] * gh.rho[j])) * G[k]; // a_i += m_j b, a_j -= m_i b
+      pb[k]        = b;
+      acc[i]       = acc[i] + gh.m[j] * b;
+      acc[j]       = acc[j] - gh.m[i] * b;
+    }));
   PetscCall(v.Get(sim->particles->swarm, field::v));
   PetscCall(vs.Get(sim->particles->swarm, field::v_star));
   for (PetscInt i = 0; i < n; i++) v[i] = vs[i] + dt * acc[i];
