@@ -30,9 +30,13 @@ struct Domain {
   }
 };
 
-// Particles sorted by cell (counting sort): the particles of cell c are order[start[c] .. start[c+1]).
+// Particles sorted by cell (counting sort) on the part of the domain's cell grid that holds them: the cells
+// lo[d] .. lo[d] + n[d] - 1 of the grid in each direction (all of a periodic direction), so that a build costs the
+// particles' extent, not the domain's. Local cell c = (iy - lo[1]) n[0] + (ix - lo[0]) holds the particles
+// order[start[c] .. start[c+1]).
 struct CellList {
   std::vector<PetscInt> start, order, cell_of;
+  PetscInt              lo[2] = {0, 0}, n[2] = {0, 0};
 };
 
 struct PairList {

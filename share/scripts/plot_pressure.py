@@ -46,6 +46,12 @@ values outside.
 output: PREFIX_pressure_t{time:.2f}us.png for --field p, otherwise
 PREFIX_{field}_t{time:.2f}us.png; PREFIX defaults to the input file name
 without extension (in the input's directory).  Written names are printed.
+
+several files: one figure with a panel per file (runs side by side, like
+the paper's Fig. 6), each at the frame --time or --step selects (default:
+its last), one colour range and one extent for all, titled by --labels
+(default: the file names); written as PREFIX_{tag}_panels.png, PREFIX
+defaulting to the first file's.  --all is for one file only.
 Marker size: each particle is drawn as a disc of diameter sqrt(2)*dx,
 dx = sqrt(m/rho) the side of the area it represents (m is per metre depth),
 so a lattice is covered without gaps; dx falls back to h/1.3 if m or rho
@@ -56,6 +62,7 @@ examples:
   plot_pressure.py out.h5                  # last frame
   plot_pressure.py out.h5 --time 2.5 --vmin -2 --vmax 12
   plot_pressure.py out.h5 --all --out frames/impact
+  plot_pressure.py a.h5 b.h5 --labels "MCSPH,SAV2" --time 8 --out fig6
 """
 
 
@@ -63,7 +70,8 @@ def parse_args(argv):
     ap = argparse.ArgumentParser(
         prog=PROG, description=__doc__.strip().splitlines()[0],
         epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("file", metavar="FILE.h5", help="mcsph HDF5 snapshot file")
+    ap.add_argument("file", metavar="FILE.h5", nargs="+",
+                    help="mcsph HDF5 snapshot file (several: one panel each)")
     sel = ap.add_mutually_exclusive_group()
     sel.add_argument("--time", type=float, metavar="T_us",
                      help="plot the frame nearest this time (microseconds)")
@@ -83,7 +91,31 @@ def parse_args(argv):
                     help="resolution of the PNG (default: 150)")
     ap.add_argument("--body", type=int, choices=(0, 1),
                     help="plot only this body (0 projectile, 1 target)")
+    ap.add_argument("--labels", metavar="A,B,...",
+                    help="panel titles, one per file (several files)")
+    ap.add_argument("--cols", type=int, default=5,
+                    help="panels per row (several files; default: 5)")
+    ap.add_argument("--window", metavar="X0,X1,Y0,Y1",
+                    help="the region shown, in mm (several files; default: "
+                    "all particles)")
     a = ap.parse_args(argv)
+    if len(a.file) > 1 and a.all:
+        ap.error("--all plots every frame of one file; give one file")
+    if a.labels is not None:
+        a.labels = [t.strip() for t in a.labels.split(",")]
+        if len(a.labels) != len(a.file):
+            ap.error("--labels has %d names for %d files"
+                     % (len(a.labels), len(a.file)))
+    if a.cols < 1:
+        ap.error("--cols must be at least 1")
+    if a.window is not None:
+        try:
+            a.window = [float(t) for t in a.window.split(",")]
+        except ValueError:
+            a.window = []
+        if len(a.window) != 4 or not (a.window[0] < a.window[1] and
+                                      a.window[2] < a.window[3]):
+            ap.error("--window needs X0,X1,Y0,Y1 in mm with X0 < X1, Y0 < Y1")
     if a.vmin is not None and a.vmax is not None and a.vmin >= a.vmax:
         ap.error("--vmin must be smaller than --vmax")
     if a.dpi < 20 or a.dpi > 1200:
@@ -199,6 +231,114 @@ def plot_frame(frame, x, val, side, field, vmin, vmax, cmap, dpi, outname,
     plt.close(fig)
 
 
+def select_frame(path, frames, a):
+    """The frame of one file that --step or --time picks, else its last."""
+    if a.step is not None:
+        chosen = [f for f in frames if f["step"] == a.step]
+        if not chosen:
+            raise McsphInputError(
+                "no frame with step %d in %s (steps %d..%d, %d frames)"
+                % (a.step, path, frames[0]["step"], frames[-1]["step"],
+                   len(frames)))
+        return chosen[0]
+    if a.time is not None:
+        return mcsph_h5.nearest_frame(frames, a.time)
+    return frames[-1]
+
+
+def plot_panels(a):
+    """One figure, a panel per file at the selected frame: one colour range,
+    one extent (the union of the panels'), marker sizes as plot_frame's."""
+    import numpy as np
+    import matplotlib.pyplot as plt
+    labels = a.labels or [os.path.basename(f) for f in a.file]
+    panels = []
+    for path, label in zip(a.file, labels):
+        frames = mcsph_h5.read_frames(path)
+        if not mcsph_h5.is_complete(path):
+            warn("%s has no 'complete' attribute: partial run" % path)
+            label += " [incomplete run]"
+        fr = select_frame(path, frames, a)
+        x, val, side = frame_data(fr, a.field, a.body)
+        keep = np.isfinite(x).all(axis=1)
+        if not keep.any():
+            raise McsphInputError("%s: frame %s has no particle to plot"
+                                  % (path, fr.group))
+        x, val, side = x[keep], val[keep], side[keep]
+        if np.all(np.isnan(side)):
+            ext = np.ptp(x, axis=0)
+            side = np.full(len(val), np.sqrt(max(ext[0] * ext[1], 1e-12) /
+                                             max(len(val), 1)))
+        panels.append((label, fr, x, val, side))
+    if a.vmin is None or a.vmax is None:
+        lo, hi = robust_range([p[3] for p in panels])
+        vmin = lo if a.vmin is None else a.vmin
+        vmax = hi if a.vmax is None else a.vmax
+        if vmin >= vmax:
+            raise McsphInputError(
+                "colour range is empty (vmin %.4g >= vmax %.4g); give both "
+                "--vmin and --vmax" % (vmin, vmax))
+    else:
+        vmin, vmax = a.vmin, a.vmax
+    smax = max(np.nanmax(p[4]) for p in panels)
+    lo = np.min([p[2].min(axis=0) for p in panels], axis=0) - smax
+    hi = np.max([p[2].max(axis=0) for p in panels], axis=0) + smax
+    margin = 0.03 * (hi - lo).max()
+    lo, hi = lo - margin, hi + margin
+    if a.window is not None:
+        lo = np.array([a.window[0], a.window[2]])
+        hi = np.array([a.window[1], a.window[3]])
+    cols = min(a.cols, len(panels))
+    rows = (len(panels) + cols - 1) // cols
+    w = 3.2
+    hgt = min(max(w * (hi[1] - lo[1]) / (hi[0] - lo[0]), 1.5), 6.0)
+    fig, axes = plt.subplots(rows, cols, figsize=(w * cols + 1.2,
+                                                  (hgt + 0.6) * rows),
+                             dpi=a.dpi, squeeze=False)
+    scs = []
+    for k, ax in enumerate(axes.flat):
+        if k >= len(panels):
+            ax.axis("off")
+            continue
+        label, fr, x, val, side = panels[k]
+        sc = ax.scatter(x[:, 0], x[:, 1], c=val, s=1.0, cmap=a.cmap,
+                        vmin=vmin, vmax=vmax, marker="o", linewidths=0,
+                        rasterized=True)
+        scs.append((ax, sc, side))
+        ax.set_xlim(lo[0], hi[0])
+        ax.set_ylim(lo[1], hi[1])
+        ax.set_aspect("equal")
+        ax.set_title("%s\nt = %.2f µs" % (label, fr["time_us"]), fontsize=9)
+        ax.tick_params(labelsize=7)
+        if k % cols == 0:
+            ax.set_ylabel("y (mm)", fontsize=8)
+        if k >= len(panels) - cols:
+            ax.set_xlabel("x (mm)", fontsize=8)
+    allv = np.concatenate([p[3][np.isfinite(p[3])] for p in panels])
+    extend = {(True, True): "both", (True, False): "min",
+              (False, True): "max"}.get(
+        (bool(allv.size) and allv.min() < vmin,
+         bool(allv.size) and allv.max() > vmax), "neither")
+    cb = fig.colorbar(scs[0][1], ax=axes.ravel().tolist(), extend=extend,
+                      shrink=0.9, pad=0.02)
+    cb.set_label(FIELDS[a.field][2])
+    fig.canvas.draw()
+    for ax, sc, side in scs:
+        p0 = ax.transData.transform((0.0, 0.0))
+        p1 = ax.transData.transform((1.0, 0.0))
+        diam = side * np.sqrt(2.0) * abs(p1[0] - p0[0]) * 72.0 / fig.dpi
+        diam = np.where(np.isfinite(diam), diam, np.nanmedian(diam))
+        sc.set_sizes(np.maximum(diam, 0.3) ** 2)
+    out = "%s_%s_panels.png" % (mcsph_h5.output_prefix(a.out, a.file[0]),
+                                FIELDS[a.field][3])
+    try:
+        fig.savefig(out, dpi=a.dpi, bbox_inches="tight")
+    except OSError as exc:
+        raise McsphInputError("cannot write %s (%s)" % (out, exc))
+    plt.close(fig)
+    print(out)
+
+
 def run(a):
     """The script's work for parsed arguments a; errors are raised, not printed."""
     import numpy as np
@@ -208,24 +348,16 @@ def run(a):
     if a.cmap not in matplotlib.colormaps:
         raise McsphInputError("unknown colour map '%s'" % a.cmap)
 
-    frames = mcsph_h5.read_frames(a.file)
-    partial = not mcsph_h5.is_complete(a.file)
+    if len(a.file) > 1:
+        plot_panels(a)
+        return
+    path = a.file[0]
+    frames = mcsph_h5.read_frames(path)
+    partial = not mcsph_h5.is_complete(path)
     if partial:
         warn("%s has no 'complete' attribute: partial run, plotting "
-             "what is there" % a.file)
-    if a.all:
-        chosen = frames
-    elif a.step is not None:
-        chosen = [f for f in frames if f["step"] == a.step]
-        if not chosen:
-            raise McsphInputError(
-                "no frame with step %d in %s (steps %d..%d, %d frames)"
-                % (a.step, a.file, frames[0]["step"], frames[-1]["step"],
-                   len(frames)))
-    elif a.time is not None:
-        chosen = [mcsph_h5.nearest_frame(frames, a.time)]
-    else:
-        chosen = [frames[-1]]
+             "what is there" % path)
+    chosen = frames if a.all else [select_frame(path, frames, a)]
 
     data = []
     for fr in chosen:
@@ -248,7 +380,7 @@ def run(a):
     else:
         vmin, vmax = a.vmin, a.vmax
 
-    prefix = mcsph_h5.output_prefix(a.out, a.file)
+    prefix = mcsph_h5.output_prefix(a.out, path)
     tag = FIELDS[a.field][3]
     used = set()
     for fr, x, val, side in data:

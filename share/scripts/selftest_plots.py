@@ -4,7 +4,8 @@
 Writes a synthetic snapshot file (disc projectile hitting a plate, three
 frames, one with (N,1)/(N*2,) shaped datasets as PETSc may write them),
 gauge and conservation tables in a temporary directory, runs
-plot_pressure.py, plot_gauges.py and plot_conservation.py on them and checks
+plot_pressure.py (one file, and several as panels), plot_gauges.py and
+plot_conservation.py on them and checks
 the PNGs exist and are non-trivial (> 10 kB) and that user mistakes give
 exit code 2 with a message and no traceback.
 
@@ -309,6 +310,20 @@ def run_tests(workdir, python, verbose):
                                "--vmax", "1"), "pressure vmin > vmax")
     c.expect_usage_error(c.run("plot_pressure.py", gauges),
                          "pressure on a text file")
+    # several files: one figure, a panel each
+    names = c.expect_pngs(c.run("plot_pressure.py", h5, partial, "--labels",
+                                "A,B", "--time", "2.5", "--window=-12,20,-16,16",
+                                "--cols", "1", "--out", "panels"),
+                          "pressure panels", 1)
+    c.check([os.path.basename(n) for n in names] ==
+            ["panels_pressure_panels.png"],
+            "pressure panels: name panels_pressure_panels.png")
+    c.expect_usage_error(c.run("plot_pressure.py", h5, partial, "--labels",
+                               "A"), "pressure panels, labels too few")
+    c.expect_usage_error(c.run("plot_pressure.py", h5, partial, "--all"),
+                         "pressure panels with --all")
+    c.expect_usage_error(c.run("plot_pressure.py", h5, partial, "--window",
+                               "1,0,0,1"), "pressure panels, empty window")
 
     # --- plot_gauges --------------------------------------------------------
     c.expect_pngs(c.run("plot_gauges.py", gauges, "--reference", ref,

@@ -5,28 +5,44 @@
 #include "mcsph/kernels/cubic_spline.hpp"
 
 namespace mcsph {
-static inline PetscInt CellIndex(const Domain &dom, Vec2 x, PetscInt *cx, PetscInt *cy)
+// The grid cell (ix, iy) of x, clamped to the grid.
+static inline void GridCell(const Domain &dom, Vec2 x, PetscInt *cx, PetscInt *cy)
 {
   PetscInt ix = (PetscInt)std::floor((x.x - dom.lo[0]) / dom.cell[0]);
   PetscInt iy = (PetscInt)std::floor((x.y - dom.lo[1]) / dom.cell[1]);
-  ix          = std::min(std::max(ix, (PetscInt)0), dom.ncell[0] - 1);
-  iy          = std::min(std::max(iy, (PetscInt)0), dom.ncell[1] - 1);
-  *cx         = ix;
-  *cy         = iy;
-  return iy * dom.ncell[0] + ix;
+  *cx         = std::min(std::max(ix, (PetscInt)0), dom.ncell[0] - 1);
+  *cy         = std::min(std::max(iy, (PetscInt)0), dom.ncell[1] - 1);
 }
 
 PetscErrorCode CellListBuild(const Domain &dom, PetscInt n, const Vec2 *x, CellList &cl)
 {
-  const PetscInt nc = dom.ncell[0] * dom.ncell[1];
+  PetscInt lo[2] = {dom.ncell[0], dom.ncell[1]}, hi[2] = {-1, -1};
 
   PetscFunctionBeginUser;
+  cl.cell_of.resize(n);
+  for (PetscInt p = 0; p < n; p++) { // the grid cells first (kept in cell_of), then their range
+    PetscInt c[2];
+    GridCell(dom, x[p], &c[0], &c[1]);
+    cl.cell_of[p] = c[1] * dom.ncell[0] + c[0];
+    for (int d = 0; d < 2; d++) {
+      lo[d] = std::min(lo[d], c[d]);
+      hi[d] = std::max(hi[d], c[d]);
+    }
+  }
+  for (int d = 0; d < 2; d++) {
+    if (dom.periodic[d] || n == 0) { // a periodic direction keeps every cell: its neighbours wrap around the grid
+      lo[d] = 0;
+      hi[d] = n == 0 ? -1 : dom.ncell[d] - 1;
+    }
+    cl.lo[d] = lo[d];
+    cl.n[d]  = hi[d] - lo[d] + 1;
+  }
+  const PetscInt nc = cl.n[0] * cl.n[1];
   cl.start.assign(nc + 1, 0);
   cl.order.resize(n);
-  cl.cell_of.resize(n);
   for (PetscInt p = 0; p < n; p++) {
-    PetscInt cx, cy;
-    cl.cell_of[p] = CellIndex(dom, x[p], &cx, &cy);
+    const PetscInt ix = cl.cell_of[p] % dom.ncell[0], iy = cl.cell_of[p] / dom.ncell[0];
+    cl.cell_of[p] = (iy - cl.lo[1]) * cl.n[0] + (ix - cl.lo[0]);
     cl.start[cl.cell_of[p] + 1]++;
   }
   for (PetscInt c = 0; c < nc; c++) cl.start[c + 1] += cl.start[c];
@@ -48,9 +64,9 @@ PetscErrorCode PairListBuild(const Domain &dom, const CellList &cl, PetscInt n, 
   PetscFunctionBeginUser;
   pl.i.clear();
   pl.j.clear();
-  for (PetscInt cy = 0; cy < dom.ncell[1]; cy++) {
-    for (PetscInt cx = 0; cx < dom.ncell[0]; cx++) {
-      const PetscInt        c = cy * dom.ncell[0] + cx;
+  for (PetscInt cy = 0; cy < cl.n[1]; cy++) {
+    for (PetscInt cx = 0; cx < cl.n[0]; cx++) {
+      const PetscInt        c = cy * cl.n[0] + cx;
       // Visit each neighbouring cell once: in a periodic direction with fewer than 2 k + 1 cells two offsets can
       // name the same cell, so collect the distinct ones first.
       const PetscInt        k = pl.stencil;
@@ -60,11 +76,11 @@ PetscErrorCode PairListBuild(const Domain &dom, const CellList &cl, PetscInt n, 
       PetscInt *nb = k > 1 ? nbk.data() : nb9;
       for (PetscInt oy = -k; oy <= k; oy++) {
         for (PetscInt ox = -k; ox <= k; ox++) {
-          PetscInt ix = cx + ox, iy = cy + oy;
+          PetscInt ix = cx + ox, iy = cy + oy; // local cells (a periodic direction: local = grid)
           if (dom.periodic[0]) ix = ((ix % dom.ncell[0]) + dom.ncell[0]) % dom.ncell[0];
           if (dom.periodic[1]) iy = ((iy % dom.ncell[1]) + dom.ncell[1]) % dom.ncell[1];
-          if (ix < 0 || iy < 0 || ix >= dom.ncell[0] || iy >= dom.ncell[1]) continue;
-          const PetscInt d = iy * dom.ncell[0] + ix;
+          if (ix < 0 || iy < 0 || ix >= cl.n[0] || iy >= cl.n[1]) continue; // no particle beyond the range
+          const PetscInt d = iy * cl.n[0] + ix;
           if (d < c) continue; // each unordered cell pair once
           if (std::find(nb, nb + nnb, d) == nb + nnb) nb[nnb++] = d;
         }

@@ -175,18 +175,22 @@ PetscErrorCode ParticlesMigrate(Particles P, PetscBool *reordered)
     // place). A particle going further (a periodic wrap across three or more ranks, a restart on another rank
     // count) goes with DMSwarm's basic migration to the rank whose region holds it (DMSwarm_rank); PETSc 3.18 selects
     // the migration type only through the private DM_Swarm.
+    // When no particle changes rank the migration is skipped: it would move nothing, and DMSwarm's point location
+    // on a DMDA costs the rank's whole cell grid, not its particles.
     const Halo &halo = P->halo;
     PetscInt    nnow;
-    PetscBool   far = PETSC_FALSE, far_any;
+    PetscBool   flags[2] = {PETSC_FALSE, PETSC_FALSE}, any[2]; // some particle changes rank, goes further than next
     Field<Vec2> x;
     PetscCall(DMSwarmGetLocalSize(P->swarm, &nnow));
     PetscCall(x.Get(P->swarm, field::x));
     const PetscInt px = halo.rank % halo.nproc[0], py = halo.rank / halo.nproc[0];
-    for (PetscInt q = 0; q < nnow && !far; q++) {
+    for (PetscInt q = 0; q < nnow && !flags[1]; q++) {
       const PetscMPIInt o = HaloOwnerOf(P, x[q]);
-      if (std::abs(o % halo.nproc[0] - px) > 1 || std::abs(o / halo.nproc[0] - py) > 1) far = PETSC_TRUE;
+      if (o != halo.rank) flags[0] = PETSC_TRUE;
+      if (std::abs(o % halo.nproc[0] - px) > 1 || std::abs(o / halo.nproc[0] - py) > 1) flags[1] = PETSC_TRUE;
     }
-    PetscCall(MPIU_Allreduce(&far, &far_any, 1, MPIU_BOOL, MPI_LOR, P->comm));
+    PetscCall(MPIU_Allreduce(flags, any, 2, MPIU_BOOL, MPI_LOR, P->comm));
+    const PetscBool moves = any[0], far_any = any[1];
     if (far_any) {
       PetscInt *r;
       PetscCall(DMSwarmGetField(P->swarm, DMSwarmField_rank, NULL, NULL, (void **)&r));
@@ -200,7 +204,7 @@ PetscErrorCode ParticlesMigrate(Particles P, PetscBool *reordered)
       sw->migrate_type              = DMSWARM_MIGRATE_BASIC;
       PetscCall(DMSwarmMigrate(P->swarm, PETSC_TRUE));
       sw->migrate_type = type;
-    } else PetscCall(DMSwarmMigrate(P->swarm, PETSC_TRUE));
+    } else if (moves) PetscCall(DMSwarmMigrate(P->swarm, PETSC_TRUE));
   }
   PetscCall(DMSwarmGetSize(P->swarm, &nglobal_after));
   PetscCheck(nglobal_after == nglobal_before - nremoved_global, P->comm, PETSC_ERR_PLIB,

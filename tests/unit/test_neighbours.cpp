@@ -2,8 +2,10 @@
 // pair set, for a disordered cloud with two smoothing lengths (the symmetric average h_ij) in an open and in a
 // y-periodic domain (minimum image), and that a list built with a skin stays complete while particles move less
 // than half the skin (with h growing, its move plus its h growth), that a search spanning two cells each side finds
-// every pair when h outgrew the cells, and that PairListOrder gives the order of a full sort by particle ids. Guards
-// against missed pairs at cell and periodic boundaries and against an order that would make N ranks differ from one.
+// every pair when h outgrew the cells, that a small body in a wide domain is binned over its own cells only, and that
+// PairListOrder gives the order of a full sort by particle ids. Guards against missed pairs at cell and periodic
+// boundaries, against a build that costs the domain instead of the particles, and against an order that would make
+// N ranks differ from one.
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -141,6 +143,38 @@ int main(int argc, char **argv)
     Verdict("list with skin still complete after moves below skin/2",
             Active(dom, binned, y, h) == Active(dom, fresh, y, h) &&
               !PairListStale(dom, binned, n, y.data(), h.data()));
+  }
+  // A small body in a domain sized for a long run (the margin for the fastest particle): the cell list spans the
+  // cells the particles occupy, not the domain's, and still finds every pair; a periodic direction keeps all cells.
+  for (int periodic = 0; periodic < 2; periodic++) {
+    const PetscInt         n = 400;
+    const PetscReal        h = 1.3, skin = 0.4 * h, side = kernel::kSupport * h + skin;
+    Domain                 dom;
+    std::vector<Vec2>      x(n);
+    std::vector<PetscReal> hv(n, h);
+    dom.lo[0]       = -2000.0;
+    dom.lo[1]       = periodic ? 0.0 : -1500.0;
+    dom.hi[0]       = 2000.0;
+    dom.hi[1]       = periodic ? 30.0 : 1500.0;
+    dom.periodic[1] = periodic ? PETSC_TRUE : PETSC_FALSE;
+    for (int d = 0; d < 2; d++) {
+      dom.ncell[d] = (PetscInt)std::floor(dom.Length(d) / side);
+      dom.cell[d]  = dom.Length(d) / dom.ncell[d];
+    }
+    for (PetscInt p = 0; p < n; p++) x[p] = {10.0 + 20.0 * U(gen), periodic ? 30.0 * U(gen) * 0.999999 : 5.0 * U(gen)};
+    CellList cl;
+    PairList binned, brute;
+    PetscCall(CellListBuild(dom, n, x.data(), cl));
+    PetscCall(PairListBuild(dom, cl, n, x.data(), hv.data(), skin, binned));
+    PetscCall(PairListBuildBruteForce(dom, n, x.data(), hv.data(), skin, brute));
+    std::set<std::pair<PetscInt, PetscInt>> a, b;
+    for (size_t k = 0; k < binned.i.size(); k++) a.insert({binned.i[k], binned.j[k]});
+    for (size_t k = 0; k < brute.i.size(); k++) b.insert({brute.i[k], brute.j[k]});
+    const bool spans = cl.n[0] <= (PetscInt)(20.0 / dom.cell[0]) + 2 &&
+      (periodic ? cl.n[1] == dom.ncell[1] : cl.n[1] <= (PetscInt)(5.0 / dom.cell[1]) + 2);
+    Verdict(periodic ? "small body, y-periodic: cells of the body only in x, pair sets identical"
+                     : "small body in a wide domain: cells of the body only, pair sets identical",
+            spans && a == b && a.size() == binned.i.size() && !a.empty());
   }
   PetscCall(PetscFinalize());
   return 0;
