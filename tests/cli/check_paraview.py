@@ -13,9 +13,11 @@ README's picture) to WORKDIR/paraview_high_velocity.png and checks that it shows
 The rendering gets a virtual X server of its own, XVFB (Xvfb), started with -displayfd: the server takes a free
 display itself, where xvfb-run -a can pick the display of an xvfb-run started at the same moment and lose it."""
 import atexit
+import ctypes
 import os
 import subprocess
 import sys
+import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SRCDIR = os.path.join(HERE, "..", "..")
@@ -208,6 +210,21 @@ check("rings (no energy equation): no internal_energy, the stress there",
 png = os.path.join(work, "paraview_high_velocity.png")
 if os.path.exists(png):
     os.remove(png)
+# The X server must accept a client before VTK opens its window (VTK aborts the process on a failed connection; seen
+# on a loaded machine): up to 10 s of XOpenDisplay attempts, then a clear failure instead of the abort.
+x11 = ctypes.CDLL("libX11.so.6")
+x11.XOpenDisplay.restype = ctypes.c_void_p
+x11.XOpenDisplay.argtypes = [ctypes.c_char_p]
+x11.XCloseDisplay.argtypes = [ctypes.c_void_p]
+for _ in range(40):
+    xd = x11.XOpenDisplay(os.environ["DISPLAY"].encode())
+    if xd:
+        x11.XCloseDisplay(xd)
+        break
+    time.sleep(0.25)
+if not xd:
+    print(f"check_paraview.py: the X server on {os.environ['DISPLAY']} accepts no client (alive: {server.poll() is None})")
+    sys.exit(1)
 info = render_paraview.render("high_velocity.xmf", 1.0, png)
 check("render_paraview.py writes the PNG", os.path.isfile(png))
 if os.path.isfile(png):
