@@ -166,6 +166,31 @@ def robust_range(values):
     return float(lo), float(hi)
 
 
+def colour_range(a, values):
+    """--vmin/--vmax, the missing one from the data's robust range."""
+    if a.vmin is not None and a.vmax is not None:
+        return a.vmin, a.vmax
+    lo, hi = robust_range(values)
+    vmin = lo if a.vmin is None else a.vmin
+    vmax = hi if a.vmax is None else a.vmax
+    if vmin >= vmax:
+        raise McsphInputError(
+            "colour range is empty (vmin %.4g >= vmax %.4g); give both "
+            "--vmin and --vmax" % (vmin, vmax))
+    return vmin, vmax
+
+
+def sides_or_estimate(x, side):
+    """The particles' sides, or with no size information at all one side
+    estimated from the bounding box."""
+    import numpy as np
+    if not np.all(np.isnan(side)):
+        return side
+    ext = np.ptp(x, axis=0)
+    return np.full(len(side), np.sqrt(max(ext[0] * ext[1], 1e-12) /
+                                      max(len(side), 1)))
+
+
 def plot_frame(frame, x, val, side, field, vmin, vmax, cmap, dpi, outname,
                partial):
     import numpy as np
@@ -176,11 +201,7 @@ def plot_frame(frame, x, val, side, field, vmin, vmax, cmap, dpi, outname,
         warn("%s: %d particles with non-finite position skipped"
              % (frame.group, int((~finite).sum())))
         x, val, side = x[finite], val[finite], side[finite]
-    if np.all(np.isnan(side)):
-        # no size information at all: estimate from the bounding box
-        ext = np.ptp(x, axis=0)
-        side = np.full(len(val), np.sqrt(max(ext[0] * ext[1], 1e-12) /
-                                         max(len(val), 1)))
+    side = sides_or_estimate(x, side)
     smax = np.nanmax(side)
     lo, hi = x.min(axis=0) - smax, x.max(axis=0) + smax
     span = hi - lo
@@ -265,21 +286,9 @@ def plot_panels(a):
             raise McsphInputError("%s: frame %s has no particle to plot"
                                   % (path, fr.group))
         x, val, side = x[keep], val[keep], side[keep]
-        if np.all(np.isnan(side)):
-            ext = np.ptp(x, axis=0)
-            side = np.full(len(val), np.sqrt(max(ext[0] * ext[1], 1e-12) /
-                                             max(len(val), 1)))
+        side = sides_or_estimate(x, side)
         panels.append((label, fr, x, val, side))
-    if a.vmin is None or a.vmax is None:
-        lo, hi = robust_range([p[3] for p in panels])
-        vmin = lo if a.vmin is None else a.vmin
-        vmax = hi if a.vmax is None else a.vmax
-        if vmin >= vmax:
-            raise McsphInputError(
-                "colour range is empty (vmin %.4g >= vmax %.4g); give both "
-                "--vmin and --vmax" % (vmin, vmax))
-    else:
-        vmin, vmax = a.vmin, a.vmax
+    vmin, vmax = colour_range(a, [p[3] for p in panels])
     smax = max(np.nanmax(p[4]) for p in panels)
     lo = np.min([p[2].min(axis=0) for p in panels], axis=0) - smax
     hi = np.max([p[2].max(axis=0) for p in panels], axis=0) + smax
@@ -369,16 +378,7 @@ def run(a):
     if not data:
         raise McsphInputError("nothing to plot")
 
-    if a.vmin is None or a.vmax is None:
-        lo, hi = robust_range([d[2] for d in data])
-        vmin = lo if a.vmin is None else a.vmin
-        vmax = hi if a.vmax is None else a.vmax
-        if vmin >= vmax:
-            raise McsphInputError(
-                "colour range is empty (vmin %.4g >= vmax %.4g); give both "
-                "--vmin and --vmax" % (vmin, vmax))
-    else:
-        vmin, vmax = a.vmin, a.vmax
+    vmin, vmax = colour_range(a, [d[2] for d in data])
 
     prefix = mcsph_h5.output_prefix(a.out, path)
     tag = FIELDS[a.field][3]
