@@ -91,7 +91,7 @@ struct Body {
 struct Scheme {
   PetscReal             hdx              = 1.3;  // h = hdx * spacing (docs/method.md, "Choice of h")
   PetscReal             cfl              = 0.05; // dt = cfl min h/(c+|v|) (docs/performance.md, "Energy against steps")
-  PetscReal             skin             = 0.2;  // pair-list skin, in units of the largest h
+  PetscReal             skin             = 0.4;  // pair-list skin, in units of the largest h (docs/performance.md)
   strength::Limiter     limiter          = strength::Limiter::RadialReturn;
   KernelType            kernel           = KernelType::CubicSpline; // -mcsph_kernel
   EnergyVelocity        energy_velocity  = EnergyVelocity::New;
