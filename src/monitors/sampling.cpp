@@ -91,8 +91,11 @@ PetscErrorCode SmoothOverBody(Sim sim, PetscInt b, SmoothedQuantity q, std::vect
   for (size_t k = 0; k < pl.i.size(); k++) {
     const PetscInt i = pl.i[k], j = pl.j[k];
     if (body[i] != b || body[j] != b) continue;
-    const PetscReal r = std::sqrt(Norm2(sim->particles->domain.Separation(x[i], x[j])));
-    const PetscReal W = KernelW(sim->scheme.kernel, r, 0.5 * (h[i] + h[j]));
+    const PetscReal r2 = Norm2(sim->particles->domain.Separation(x[i], x[j])), hij = 0.5 * (h[i] + h[j]);
+    const PetscReal rc = kernel::kSupport * hij;
+    if (r2 > rc * rc * (1.0 + 1e-9)) continue; // a pair of the skin, surely beyond the support: W would be 0
+    const PetscReal r = std::sqrt(r2);
+    const PetscReal W = KernelW(sim->scheme.kernel, r, hij);
     if (W == 0.0) continue;
     num[i] += m[j] / rho[j] * W * value(j);
     den[i] += m[j] / rho[j] * W;
