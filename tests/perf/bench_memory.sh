@@ -4,12 +4,13 @@
 # in all and on the largest rank, the cost per particle beyond the fixed cost of the processes (the slope between
 # the two runs), and the rate of the large run.
 #   bash tests/perf/bench_memory.sh [BUILD_DIR] [RANKS] [STEPS] [DX_SMALL DX_LARGE]
-# Defaults: BUILD_DIR build, RANKS 2, STEPS 20, DX 0.12e-3 (12,539 particles) and 0.0135e-3 (about 1 million).
+# Defaults: BUILD_DIR build, RANKS 2, STEPS 60 (the first steps hold the first builds: fewer understate the rate),
+# DX 0.12e-3 (12,539 particles) and 0.0135e-3 (979,142).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${1:-$here/build}"
 ranks="${2:-2}"
-steps="${3:-20}"
+steps="${3:-60}"
 dxs=("${4:-0.12e-3}" "${5:-0.0135e-3}")
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
