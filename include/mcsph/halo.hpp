@@ -30,9 +30,10 @@ struct RankRegion {
 };
 
 struct Halo {
-  PetscSF                 sf = nullptr;  // roots: owned particles [0, n); leaves: ghost slots [0, nsf) (extended n + k)
-  PetscInt                n = 0, ng = 0; // owned; ghosts and mirror images in the extended arrays
-  PetscInt                nsf    = 0;    // ghosts from the SF: [n, n + nsf); images: [n + nsf, n + ng)
+  PetscSF                 sf = nullptr;   // roots: the send list; leaves: ghost slots [0, nsf) (extended n + k)
+  std::vector<PetscInt>   send;           // the owned particle of each root, by destination rank
+  PetscInt                n = 0, ng = 0;  // owned; ghosts and mirror images in the extended arrays
+  PetscInt                nsf    = 0;     // ghosts from the SF: [n, n + nsf); images: [n + nsf, n + ng)
   bool                    mirror = false; // axisymmetric: mirror images of the particles near the axis r = 0
   std::vector<PetscInt>   mirror_src;     // extended index of each image's source
   PetscMPIInt             rank = 0, size = 1;
@@ -44,7 +45,7 @@ struct Halo {
   PetscBool    stale = PETSC_FALSE; // some particle on some rank moved more than half the skin (StageCheckFinite)
   MPI_Datatype vec2 = MPI_DATATYPE_NULL, stress = MPI_DATATYPE_NULL;
   std::vector<std::pair<PetscInt, MPI_Datatype>> packed; // contiguous reals of each width used by HaloUpdateFields
-  std::vector<PetscReal>                         buf;    // packed owned + ghost values
+  mutable std::vector<PetscReal>                 buf;    // scratch: the send list's packed values, then the ghosts
 };
 
 // Extended per-particle arrays: [0, n) the owned values, [n, n + ng) the ghosts. m, h, body and pid are refreshed

@@ -8,13 +8,18 @@
 #include "mcsph/kernels/kernel.hpp"
 
 namespace mcsph {
-// v.resize(n) without std::vector's growth reserve: a vector that grows past its capacity by resize doubles it, so
-// an array resized every step to a size that wanders (the pairs of a configuration) holds up to twice what it needs.
-// Here the capacity is the largest size the array has had.
+// v sized n for an array the caller overwrites whole (its contents are not kept). std::vector::resize past the
+// capacity doubles it and copies, holding old and new arrays at once, so an array resized every step to a size that
+// wanders (the pairs of a configuration) would hold up to twice what it needs and peak at three times. Here a growth
+// frees the old array before it takes the new one, with a sixteenth more room so that a slowly growing size does not
+// reallocate every step.
 template <class T>
-void ResizeExact(std::vector<T> &v, size_t n)
+void ResizeDiscard(std::vector<T> &v, size_t n)
 {
-  if (n > v.capacity()) v.reserve(n);
+  if (n > v.capacity()) {
+    std::vector<T>().swap(v);
+    v.reserve(n + n / 16);
+  }
   v.resize(n);
 }
 

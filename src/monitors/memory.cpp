@@ -78,7 +78,7 @@ PetscErrorCode SimViewMemory(Sim sim, PetscViewer viewer)
                                gh.S, gh.body, gh.pid);
   double       part[]  = {swarm,
                           ghost,
-                          Bytes(ha.buf, ha.mirror_src, ha.sends_per_rank),
+                          Bytes(ha.buf, ha.send, ha.mirror_src, ha.sends_per_rank),
                           Bytes(P->cells.start, P->cells.order, P->cells.cell_of),
                           Bytes(P->pairs.i, P->pairs.j, P->pairs.x_build, P->pairs.h_build),
                           PairGeometryBytes(P->geom_n),

@@ -62,13 +62,13 @@ PetscErrorCode PairListBuild(const Domain &dom, const CellList &cl, PetscInt n, 
                              PetscReal skin, PairList &pl)
 {
   PetscFunctionBeginUser;
-  // Room for the last list and a quarter more before the first growth: push_back past the capacity doubles it, and
-  // the build's high-water mark is the largest memory a run holds (the list changes little between builds).
+  // Room for the last list and an eighth more, growing by an eighth when full: push_back past the capacity would
+  // double it, and the list changes little between builds.
   const size_t last = pl.i.size();
   pl.i.clear();
   pl.j.clear();
-  pl.i.reserve(last + last / 4);
-  pl.j.reserve(last + last / 4);
+  pl.i.reserve(last + last / 8);
+  pl.j.reserve(last + last / 8);
   for (PetscInt cy = 0; cy < cl.n[1]; cy++) {
     for (PetscInt cx = 0; cx < cl.n[0]; cx++) {
       const PetscInt        c = cy * cl.n[0] + cx;
@@ -98,6 +98,10 @@ PetscErrorCode PairListBuild(const Domain &dom, const CellList &cl, PetscInt n, 
           for (PetscInt b = b0; b < cl.start[d + 1]; b++) {
             const PetscInt q = cl.order[b];
             if (WithinCutoff(dom, x, h, p, q, skin)) {
+              if (pl.i.size() == pl.i.capacity()) {
+                pl.i.reserve(pl.i.size() + pl.i.size() / 8 + 1024);
+                pl.j.reserve(pl.i.capacity());
+              }
               pl.i.push_back(std::min(p, q));
               pl.j.push_back(std::max(p, q));
             }
@@ -201,31 +205,47 @@ static inline bool PairGradient(const Domain &dom, KernelType kern, const Vec2 *
 
 static void InverseH(const PetscReal *h, size_t n, std::vector<PetscReal> &inv_h)
 {
-  ResizeExact(inv_h, n);
+  ResizeDiscard(inv_h, n);
   for (size_t p = 0; p < n; p++) inv_h[p] = 1.0 / h[p];
 }
 
 PetscErrorCode PairGeometryCompute(const Domain &dom, const PairList &pl, const Vec2 *x, const PetscReal *h,
                                    PairGeometry &g)
 {
-  const size_t np = pl.i.size();
-  size_t       a  = 0;
+  // The active pairs are about two thirds of the list's. They are found a block of the list at a time and appended,
+  // so the arrays hold the active pairs, not the list's: when a block would not fit, the capacity is set to the
+  // active fraction so far extrapolated over the list, with a small reserve.
+  constexpr size_t kBlock = 1024;
+  const size_t     np     = pl.i.size();
+  PetscInt         bi[kBlock], bj[kBlock];
+  Vec2             bg[kBlock];
 
   PetscFunctionBeginUser;
   InverseH(h, (size_t)pl.npoints, g.inv_h);
-  ResizeExact(g.i, np);
-  ResizeExact(g.j, np);
-  ResizeExact(g.gradW, np);
-  for (size_t k = 0; k < np; k++) {
-    if (!PairGradient(dom, g.kernel, x, h, g.inv_h.data(), pl.i[k], pl.j[k], &g.gradW[a])) continue;
-    g.i[a] = pl.i[k];
-    g.j[a] = pl.j[k];
-    a++;
+  g.i.clear();
+  g.j.clear();
+  g.gradW.clear();
+  for (size_t k0 = 0; k0 < np; k0 += kBlock) {
+    const size_t k1 = std::min(np, k0 + kBlock);
+    size_t       b  = 0;
+    for (size_t k = k0; k < k1; k++) {
+      if (!PairGradient(dom, g.kernel, x, h, g.inv_h.data(), pl.i[k], pl.j[k], &bg[b])) continue;
+      bi[b] = pl.i[k];
+      bj[b] = pl.j[k];
+      b++;
+    }
+    const size_t a = g.i.size();
+    if (a + b > g.i.capacity()) {
+      const size_t want = std::min(np, std::max(a + b, (size_t)((double)(a + b) * (double)np / (double)k1 * 1.02)));
+      g.i.reserve(want);
+      g.j.reserve(want);
+      g.gradW.reserve(want);
+    }
+    g.i.insert(g.i.end(), bi, bi + b);
+    g.j.insert(g.j.end(), bj, bj + b);
+    g.gradW.insert(g.gradW.end(), bg, bg + b);
   }
-  g.i.resize(a);
-  g.j.resize(a);
-  g.gradW.resize(a);
-  g.active = (PetscInt)a;
+  g.active = (PetscInt)g.i.size();
   PetscFunctionReturn(0);
 }
 
@@ -237,7 +257,7 @@ PetscErrorCode PairGeometryUpdate(const Domain &dom, const PairGeometry &base, c
   PetscFunctionBeginUser;
   g.i.clear(); // the pairs are base's: stages index both geometries with base.i, base.j
   g.j.clear();
-  ResizeExact(g.gradW, np);
+  ResizeDiscard(g.gradW, np);
   for (size_t k = 0; k < np; k++)
     if (!PairGradient(dom, base.kernel, x, h, base.inv_h.data(), base.i[k], base.j[k], &g.gradW[k]))
       g.gradW[k] = {0.0, 0.0};

@@ -143,17 +143,23 @@ PetscErrorCode HaloBuild(_p_Particles *P, const Vec2 *xbuild)
   PetscCallMPI(MPI_Alltoallv(sbuf.data(), scount.data(), sdispl.data(), MPIU_INT, rbuf.data(), rcount.data(),
                              rdispl.data(), MPIU_INT, P->comm));
 
-  // Leaves in order of source rank, then of the source's particle index.
+  // The SF's roots are the send list (sbuf: a particle sent to two ranks is two roots), packed before each update;
+  // its leaves the ghost slots, in order of source rank, then of the source's particle index. Ghost k from rank q
+  // is root first[q] + (k - rdispl[q]) of q, first[q] being where q's sends to this rank start in its list.
+  std::vector<PetscMPIInt> first(halo.size);
+  PetscCallMPI(MPI_Alltoall(sdispl.data(), 1, MPI_INT, first.data(), 1, MPI_INT, P->comm));
   const PetscInt           ng = rdispl[halo.size];
   std::vector<PetscSFNode> remote(ng);
   for (PetscMPIInt q = 0; q < halo.size; q++)
     for (PetscMPIInt k = rdispl[q]; k < rdispl[q + 1]; k++) {
       remote[k].rank  = q;
-      remote[k].index = rbuf[k];
+      remote[k].index = first[q] + (k - rdispl[q]);
     }
+  halo.send.assign(sbuf.begin(), sbuf.end());
   PetscCall(PetscSFDestroy(&halo.sf));
   PetscCall(PetscSFCreate(P->comm, &halo.sf));
-  PetscCall(PetscSFSetGraph(halo.sf, n, ng, NULL, PETSC_COPY_VALUES, remote.data(), PETSC_COPY_VALUES));
+  PetscCall(PetscSFSetGraph(halo.sf, (PetscInt)halo.send.size(), ng, NULL, PETSC_COPY_VALUES, remote.data(),
+                            PETSC_COPY_VALUES));
   PetscCall(PetscSFSetUp(halo.sf));
   halo.n   = n;
   halo.ng  = ng;
@@ -213,16 +219,29 @@ static void MirrorFill(const Halo &halo, size_t itemsize, char *base, const Pets
   }
 }
 
-PetscErrorCode HaloBcast(const Halo &halo, MPI_Datatype unit, size_t itemsize, void *ext, const PetscReal *signs)
+// The SF exchange of packed items: root holds the send list's items (halo.send), leaf receives the ghosts'.
+static PetscErrorCode HaloExchange(const Halo &halo, MPI_Datatype unit, const void *root, void *leaf)
 {
   PetscFunctionBeginUser;
   PetscCheck(halo.sf, PETSC_COMM_SELF, PETSC_ERR_ORDER, "HaloBuild() must come before a halo update");
   PetscCall(PetscLogEventBegin(MCSPH_HaloUpdate, 0, 0, 0, 0));
-  char *base = (char *)ext;
-  PetscCall(PetscSFBcastBegin(halo.sf, unit, base, base + halo.n * itemsize, MPI_REPLACE));
-  PetscCall(PetscSFBcastEnd(halo.sf, unit, base, base + halo.n * itemsize, MPI_REPLACE));
-  MirrorFill(halo, itemsize, base, signs);
+  PetscCall(PetscSFBcastBegin(halo.sf, unit, root, leaf, MPI_REPLACE));
+  PetscCall(PetscSFBcastEnd(halo.sf, unit, root, leaf, MPI_REPLACE));
   PetscCall(PetscLogEventEnd(MCSPH_HaloUpdate, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode HaloBcast(const Halo &halo, MPI_Datatype unit, size_t itemsize, void *ext, const PetscReal *signs)
+{
+  char *base = (char *)ext;
+
+  PetscFunctionBeginUser;
+  halo.buf.resize((halo.send.size() * itemsize + sizeof(PetscReal) - 1) / sizeof(PetscReal));
+  char *root = reinterpret_cast<char *>(halo.buf.data());
+  for (size_t s = 0; s < halo.send.size(); s++)
+    std::memcpy(root + s * itemsize, base + (size_t)halo.send[s] * itemsize, itemsize);
+  PetscCall(HaloExchange(halo, unit, root, base + halo.n * itemsize));
+  MirrorFill(halo, itemsize, base, signs);
   PetscFunctionReturn(0);
 }
 
@@ -236,6 +255,21 @@ static PetscErrorCode UpdateField(_p_Particles *P, const char fname[], std::vect
   std::copy(f.data, f.data + P->halo.n, ext.begin());
   PetscCall(HaloUpdateArray(P->halo, ext));
   PetscFunctionReturn(0);
+}
+
+// The extended array of a halo item, sized for nx owned and ghost particles, as reals.
+static PetscReal *ItemArray(const HaloItem &it, PetscInt nx)
+{
+  if (it.ext_real) {
+    it.ext_real->resize(nx);
+    return it.ext_real->data();
+  }
+  if (it.ext_vec2) {
+    it.ext_vec2->resize(nx);
+    return reinterpret_cast<PetscReal *>(it.ext_vec2->data()); // Vec2 is two contiguous reals
+  }
+  it.ext_stress->resize(nx);
+  return reinterpret_cast<PetscReal *>(it.ext_stress->data()); // Stress is four
 }
 
 PetscErrorCode HaloUpdateFields(_p_Particles *P, const HaloItem *items, size_t nitems)
@@ -259,36 +293,28 @@ PetscErrorCode HaloUpdateFields(_p_Particles *P, const HaloItem *items, size_t n
     PetscCallMPI(MPI_Type_commit(&unit));
     halo.packed.push_back({w, unit});
   }
-  halo.buf.resize((size_t)nx * w);
-  std::vector<PetscReal> signs;
-  if (!halo.mirror_src.empty())
-    for (const HaloItem &it : range) {
-      const PetscReal *sg = it.ext_vec2 ? MirrorSigns<Vec2>() : it.ext_stress ? MirrorSigns<Stress>() : nullptr;
-      for (PetscInt c = 0; c < it.bs; c++) signs.push_back(sg ? sg[c] : 1.0);
-    }
+  // Owned values straight into the extended arrays; the send list's packed, item after item, into the root part of
+  // buf; the ghosts' unpacked from its leaf part.
+  const size_t ns = halo.send.size();
+  halo.buf.resize((ns + (size_t)halo.nsf) * w);
+  PetscReal *root = halo.buf.data(), *leaf = halo.buf.data() + ns * w;
   for (const HaloItem &it : range) {
     Field<PetscReal> f;
     PetscCall(f.Get(P->swarm, it.field));
-    for (PetscInt i = 0; i < n; i++)
-      for (PetscInt c = 0; c < it.bs; c++) halo.buf[(size_t)i * w + off + c] = f.data[i * it.bs + c];
+    PetscReal *e = ItemArray(it, nx);
+    std::copy(f.data, f.data + (size_t)n * it.bs, e);
+    for (size_t s = 0; s < ns; s++)
+      for (PetscInt c = 0; c < it.bs; c++) root[s * w + off + c] = f.data[(size_t)halo.send[s] * it.bs + c];
     off += it.bs;
   }
-  PetscCall(HaloBcast(halo, unit, w * sizeof(PetscReal), halo.buf.data(), signs.empty() ? nullptr : signs.data()));
+  PetscCall(HaloExchange(halo, unit, root, leaf));
   off = 0;
   for (const HaloItem &it : range) {
-    PetscReal *e = nullptr;
-    if (it.ext_real) {
-      it.ext_real->resize(nx);
-      e = it.ext_real->data();
-    } else if (it.ext_vec2) {
-      it.ext_vec2->resize(nx);
-      e = reinterpret_cast<PetscReal *>(it.ext_vec2->data()); // Vec2 is two contiguous reals
-    } else {
-      it.ext_stress->resize(nx);
-      e = reinterpret_cast<PetscReal *>(it.ext_stress->data()); // Stress is four
-    }
-    for (PetscInt i = 0; i < nx; i++)
-      for (PetscInt c = 0; c < it.bs; c++) e[i * it.bs + c] = halo.buf[(size_t)i * w + off + c];
+    PetscReal *e = ItemArray(it, nx) + (size_t)n * it.bs;
+    for (PetscInt g = 0; g < halo.nsf; g++)
+      for (PetscInt c = 0; c < it.bs; c++) e[g * it.bs + c] = leaf[(size_t)g * w + off + c];
+    const PetscReal *sg = it.ext_vec2 ? MirrorSigns<Vec2>() : it.ext_stress ? MirrorSigns<Stress>() : nullptr;
+    MirrorFill(halo, it.bs * sizeof(PetscReal), reinterpret_cast<char *>(ItemArray(it, nx)), sg);
     off += it.bs;
   }
   PetscFunctionReturn(0);

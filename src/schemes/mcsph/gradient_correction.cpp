@@ -33,7 +33,7 @@ PetscErrorCode PairGeometryCorrect(Sim sim, const Vec2 *x, PairGeometry &g)
   // An owned particle's B is complete (all its pairs are in the list); a ghost's comes from its owner.
   for (PetscInt i = 0; i < n; i++) Binv[i] = pair::InverseOrIdentity(Binv[i], det_min);
   PetscCall(HaloUpdateArray(sim->particles->halo, Binv));
-  ResizeExact(g.gradWj, g.gradW.size());
+  ResizeDiscard(g.gradWj, g.gradW.size());
   for (size_t k = 0; k < pairs.i.size(); k++) {
     const Vec2 raw = g.gradW[k];
     g.gradW[k]     = pair::CorrectGradient(Binv[pairs.i[k]], raw);
