@@ -1,7 +1,8 @@
 #pragma once
 // The particle halo (src/parallel/halo.cpp): ghost copies of other ranks' particles that lie within one kernel
 // support of the largest h plus the pair-list skin of this rank's cell region, exchanged with a PetscSF whose roots
-// are the owned particles and whose leaves are the ghost slots. Ghost values live in extended arrays outside the
+// are the send list (the owned particles another rank needs, packed before each exchange) and whose leaves are the
+// ghost slots. Ghost values live in extended arrays outside the
 // DMSwarm (index i < n: owned particle i of the swarm; n <= i < n + ng: ghost i - n), so they are never counted,
 // written or migrated.
 //

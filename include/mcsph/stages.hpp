@@ -2,6 +2,7 @@
 // The stages of the schemes, each a swarm field operation declared by a record (pipeline.hpp) in its scheme's stage
 // list: src/schemes/mcsph/ (paper section 5), src/schemes/conventional/, and the stages both use (src/stages/: EOS,
 // plasticity). The pure pair math is in stages/pair_terms.hpp and stages/conventional_terms.hpp.
+#include <algorithm>
 #include "mcsph/sim.hpp"
 #include "mcsph/scheme.hpp"
 
@@ -26,7 +27,10 @@ PetscErrorCode PairGeometryCorrect(Sim sim, const Vec2 *x, PairGeometry &g);
 inline void    RemedyBracketAdd(Sim sim, size_t k, Vec2 b)
 {
   std::vector<Vec2> &rb = sim->scratch.step.remedy_b;
-  if (rb.empty()) rb.assign(sim->particles->geom_n.i.size(), Vec2{0.0, 0.0});
+  if (rb.empty()) {
+    ResizeDiscard(rb, sim->particles->geom_n.i.size());
+    std::fill(rb.begin(), rb.end(), Vec2{0.0, 0.0});
+  }
   rb[k] = rb[k] + b;
 }
 // The positions of the split's second geometry, on which continuity, the pressure correction and the Jaumann update

@@ -310,11 +310,11 @@ PetscErrorCode HaloUpdateFields(_p_Particles *P, const HaloItem *items, size_t n
   PetscCall(HaloExchange(halo, unit, root, leaf));
   off = 0;
   for (const HaloItem &it : range) {
-    PetscReal *e = ItemArray(it, nx) + (size_t)n * it.bs;
+    PetscReal *e = ItemArray(it, nx), *eg = e + (size_t)n * it.bs;
     for (PetscInt g = 0; g < halo.nsf; g++)
-      for (PetscInt c = 0; c < it.bs; c++) e[g * it.bs + c] = leaf[(size_t)g * w + off + c];
+      for (PetscInt c = 0; c < it.bs; c++) eg[g * it.bs + c] = leaf[(size_t)g * w + off + c];
     const PetscReal *sg = it.ext_vec2 ? MirrorSigns<Vec2>() : it.ext_stress ? MirrorSigns<Stress>() : nullptr;
-    MirrorFill(halo, it.bs * sizeof(PetscReal), reinterpret_cast<char *>(ItemArray(it, nx)), sg);
+    MirrorFill(halo, it.bs * sizeof(PetscReal), reinterpret_cast<char *>(e), sg);
     off += it.bs;
   }
   PetscFunctionReturn(0);

@@ -126,7 +126,8 @@ PetscErrorCode StageRiemannPressureCorrection(Sim sim, PetscReal dt)
   PetscCall(ParticlesGetLocalSize(sim->particles, &n));
   const PetscInt nx = n + sim->particles->halo.ng;
   acc.assign(nx, Vec2{0.0, 0.0});
-  pb.assign(sim->particles->geom_n.i.size(), Vec2{0.0, 0.0});
+  ResizeDiscard(pb, sim->particles->geom_n.i.size());
+  std::fill(pb.begin(), pb.end(), Vec2{0.0, 0.0});
   pr.resize(nx);
   for (PetscInt i = 0; i < nx; i++) pr[i] = gh.p[i] / (gh.rho[i] * gh.rho[i]); // for the monitors that read it
   const bool             axisymmetric = sim->scheme.geometry == Geometry::Axisymmetric;
